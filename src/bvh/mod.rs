@@ -1,0 +1,1 @@
+//! BVH import and retargeting onto the 21-joint skeleton (in progress).

@@ -1,0 +1,26 @@
+//! cinecam: an automatic virtual cinematographer.
+//!
+//! The core is plain safe Rust, one module per concept; [`ffi`] is the only
+//! place that touches raw pointers, and the CLI and bindings call the same
+//! core functions.
+
+pub mod adjust;
+pub mod bvh;
+pub mod composition;
+pub mod error;
+pub mod intrinsics;
+pub mod metrics;
+pub mod motion;
+pub mod placement;
+pub mod pose;
+pub mod poses;
+pub mod projection;
+pub mod rng;
+pub mod skeleton;
+
+pub use adjust::{AdjustMethod, AdjustOptions, Adjustment, ExactAdjuster};
+pub use composition::{Composition, CompositionParams};
+pub use error::{Error, ErrorKind, Result};
+pub use intrinsics::{GateFit, Intrinsics};
+pub use placement::Placement;
+pub use pose::Pose;

@@ -1,0 +1,1 @@
+//! The procedural action library (in progress).
