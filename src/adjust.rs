@@ -310,7 +310,14 @@ impl<'a> Problem<'a> {
 
     fn solve_with_translation(&self, c0: &Placement, start: Angles) -> Option<(Vec3, Angles)> {
         let rot = c0.rotation();
-        let directions = [-Vec3::Z, Vec3::Z, -Vec3::X, Vec3::X, Vec3::Y, -Vec3::Y].map(|d| rot * d);
+        // The six camera axes first, then their pairwise diagonals (dolly + truck, truck + crane, ...).
+        let axes = [-Vec3::Z, Vec3::Z, -Vec3::X, Vec3::X, Vec3::Y, -Vec3::Y];
+        let opposite = |i: usize, j: usize| i / 2 == j / 2;
+        let diagonals = (0..6)
+            .flat_map(|i| (i + 1..6).map(move |j| (i, j)))
+            .filter(|&(i, j)| !opposite(i, j))
+            .map(|(i, j)| (axes[i] + axes[j]).normalize());
+        let directions: Vec<Vec3> = axes.into_iter().chain(diagonals).map(|d| rot * d).collect();
         let feasible = |d: Vec3, m: f32| {
             let p = c0.position + d * m;
             if !self.clear_of_actor_and_ground(p) {
@@ -409,16 +416,24 @@ mod tests {
     }
 
     #[test]
-    fn a_tight_full_shot_needs_a_dolly() {
-        // The actor fills the frame height and sits in the centre; a pan alone would push a hand out.
-        let pose = build_pose(&PoseParams { arm_raise: [85.0, 85.0], elbow_bend: [0.0, 0.0], ..PoseParams::neutral(PoseKind::Standing) });
-        let c0 = Placement::looking_at(Vec3::new(0.0, 1.0, 2.3), Vec3::new(0.0, 1.0, 0.0));
-        let before = composition::evaluate(&pose, &c0, &Intrinsics::default(), &CompositionParams::default());
-        assert!(before.visible.iter().all(|v| *v), "the test needs a full shot");
+    fn a_wide_gesture_that_fills_the_frame_needs_a_dolly() {
+        // Arms spread across most of the frame width: a pan alone would push a hand out.
+        let pose = build_pose(&PoseParams { arm_raise: [88.0, 88.0], elbow_bend: [0.0, 0.0], ..PoseParams::neutral(PoseKind::Standing) });
+        let c0 = Placement::looking_at(Vec3::new(0.0, 1.3, 2.1), Vec3::new(0.0, 1.3, 0.0));
         let a = adjust(&pose, c0);
-        assert!(a.solved, "{:?} {:?}", a.method, a.after.rotsft_px);
-        assert!(a.metrics.adjdis_m > 0.0 && a.metrics.adjdis_m <= 2.0);
+        assert!(a.before.visible[Joint::LeftHand.index()] && a.before.visible[Joint::RightHand.index()]);
+        assert!(!a.before.visible[Joint::LeftFoot.index()], "a medium shot");
+        assert!(a.solved);
+        assert_ne!(a.method, AdjustMethod::Rotation, "pan/tilt alone cannot keep both hands in");
         assert_eq!(a.after.visible, a.before.visible);
+        // Without roll, the translation stage must find a short move.
+        let options = AdjustOptions::default();
+        let problem = Problem::new(&pose, &a.before, &Intrinsics::default(), &options);
+        let start = Angles { yaw: c0.yaw, pitch: c0.pitch, roll: c0.roll };
+        let (p, angles) = problem.solve_with_translation(&c0, start).expect("a dolly/truck solution");
+        let moved = (p - c0.position).length();
+        assert!(moved > 0.0 && moved <= 2.0, "{moved}");
+        assert!(problem.keeps_visibility(p, angles));
     }
 
     #[test]

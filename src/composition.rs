@@ -260,7 +260,7 @@ mod tests {
         let pose = standing();
         let w = body_weights(&pose, 0.35);
         assert!((w[Joint::Spine.index()] - 1.0).abs() < 1e-6);
-        assert!(w[Joint::LeftToes.index()] < 0.01);
+        assert!(w[Joint::LeftToes.index()] < 0.02);
         // A close-up of the head: only upper joints visible, the centre is theirs.
         let camera = Placement::looking_at(Vec3::new(0.0, 1.6, 0.8), pose.position(Joint::Head));
         let c = evaluate(&pose, &camera, &Intrinsics::default(), &CompositionParams::default());

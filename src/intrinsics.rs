@@ -126,10 +126,10 @@ mod tests {
 
     #[test]
     fn default_fov_matches_unity_physical_camera() {
-        // Unity: 35 mm on 36×24, 16:9, horizontal fit → gate 36×20.25 → vFOV 32.3°.
+        // Unity: 35 mm on 36×24, 16:9, horizontal fit → gate 36×20.25 → vFOV 32.27°.
         let i = Intrinsics::default();
         assert!((i.image_gate_mm().1 - 20.25).abs() < 1e-4);
-        assert!((i.vertical_fov_deg() - 32.35).abs() < 0.05, "{}", i.vertical_fov_deg());
+        assert!((i.vertical_fov_deg() - 32.27).abs() < 0.01, "{}", i.vertical_fov_deg());
     }
 
     #[test]

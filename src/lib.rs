@@ -7,7 +7,10 @@
 pub mod adjust;
 pub mod bvh;
 pub mod composition;
+pub mod demo;
 pub mod error;
+pub mod eval;
+pub mod ffi;
 pub mod intrinsics;
 pub mod metrics;
 pub mod motion;
@@ -16,6 +19,8 @@ pub mod pose;
 pub mod poses;
 pub mod projection;
 pub mod rng;
+pub mod scene;
+pub mod sampling;
 pub mod skeleton;
 
 pub use adjust::{AdjustMethod, AdjustOptions, Adjustment, ExactAdjuster};
@@ -24,3 +29,4 @@ pub use error::{Error, ErrorKind, Result};
 pub use intrinsics::{GateFit, Intrinsics};
 pub use placement::Placement;
 pub use pose::Pose;
+pub use scene::Scene;

@@ -88,6 +88,11 @@ impl PoseParams {
         p.spine_twist = rng.range(-20.0, 20.0);
         p.head_yaw = rng.range(-45.0, 45.0);
         p.head_pitch = rng.range(-20.0, 25.0);
+        if kind == PoseKind::LyingSide {
+            // The left arm is underneath: raising it would push it into the floor.
+            p.arm_raise[0] = rng.range(0.0, 10.0);
+            p.elbow_bend[0] = rng.range(0.0, 30.0);
+        }
         if kind == PoseKind::Standing {
             let step = rng.range(-20.0, 20.0);
             p.leg_flex = [step, -step * 0.5];
@@ -110,7 +115,7 @@ fn base_posture(kind: PoseKind) -> (f32, Quat, f32, f32, f32) {
         // On the back: the body's up turns to −Z, the face to +Y.
         PoseKind::LyingBack => (0.12, deg_quat(0.0, -90.0, 0.0), 0.0, 0.0, 0.0),
         // On the left side: the body's up turns to −X, the face stays horizontal.
-        PoseKind::LyingSide => (0.20, deg_quat(0.0, 0.0, 90.0), 20.0, 30.0, 0.0),
+        PoseKind::LyingSide => (0.30, deg_quat(0.0, 0.0, 90.0), 20.0, 30.0, 0.0),
     }
 }
 
@@ -158,7 +163,8 @@ mod tests {
                 let params = PoseParams::random(kind, &mut rng);
                 let pose = build_pose(&params);
                 let lowest = pose.positions().iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
-                assert!(lowest > -0.05 && lowest < 0.35, "{kind:?}: lowest joint at {lowest}");
+                let low = pose.positions().iter().enumerate().min_by(|a, b| a.1.y.total_cmp(&b.1.y)).unwrap().0;
+                assert!(lowest > -0.05 && lowest < 0.35, "{kind:?}: lowest joint {} at {lowest}", crate::skeleton::JOINT_NAMES[low]);
                 let upper = pose.position(Joint::LeftLowerArm) - pose.position(Joint::LeftUpperArm);
                 assert!((upper.length() - 0.28 * params.scale).abs() < 1e-4);
             }

@@ -1,0 +1,43 @@
+//! The `cinecam` command line: thin wrappers over the library's core functions.
+
+mod adjust;
+mod bench;
+mod common;
+mod eval;
+mod examples;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "cinecam",
+    version,
+    about = "An automatic virtual cinematographer: rule-of-thirds camera adjustment and camera trajectories for an actor's motion.",
+    after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    Adjust(adjust::Args),
+    Eval(eval::Args),
+    Bench(bench::Args),
+    Examples(examples::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Adjust(a) => adjust::run(a),
+        Command::Eval(a) => eval::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Examples(a) => examples::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}

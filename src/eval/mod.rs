@@ -1,0 +1,3 @@
+//! Evaluations that print the figures recorded in docs/RESULTS.md.
+
+pub mod adjustment;

@@ -1,0 +1,709 @@
+//! The C ABI: a thin layer that checks pointers and lengths, converts to core
+//! types, calls the core, and turns errors into a status plus a thread-local
+//! message. No export lets a panic unwind into the host.
+//!
+//! Conventions: every buffer comes with its length in elements; optional
+//! pointers are documented as "may be NULL"; handles are immutable after
+//! creation, so one handle may be used from many threads at once.
+
+#![allow(non_camel_case_types)]
+
+use std::cell::RefCell;
+use std::ffi::{CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::adjust::{AdjustOptions, ExactAdjuster};
+use crate::composition::{self, CompositionParams};
+use crate::error::{Error, ErrorKind, Result};
+use crate::intrinsics::{GateFit, Intrinsics};
+use crate::placement::Placement;
+use crate::pose::{POSE_FLOATS, Pose};
+use crate::scene::{self, Scene};
+use crate::skeleton::JOINT_COUNT;
+
+pub const CINECAM_VERSION_MAJOR: u32 = 0;
+pub const CINECAM_VERSION_MINOR: u32 = 1;
+pub const CINECAM_VERSION_PATCH: u32 = 0;
+/// Bumped on every incompatible change of a signature, struct layout or enum value.
+pub const CINECAM_ABI_VERSION: u32 = 1;
+pub const CINECAM_JOINT_COUNT: u32 = 21;
+/// Floats in one pose: 21 joints × [x, y, z, yaw, pitch, roll].
+pub const CINECAM_POSE_FLOATS: u32 = 126;
+pub const CINECAM_PLACEMENT_FLOATS: u32 = 6;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum cinecam_status {
+    CINECAM_STATUS_OK = 0,
+    /// A required pointer was NULL.
+    CINECAM_STATUS_NULL_POINTER = 1,
+    /// A buffer has the wrong number of elements.
+    CINECAM_STATUS_INVALID_LENGTH = 2,
+    /// A value is outside its documented range.
+    CINECAM_STATUS_INVALID_ARGUMENT = 3,
+    /// NaN or infinity in an input.
+    CINECAM_STATUS_NON_FINITE = 4,
+    /// Malformed JSON or text input.
+    CINECAM_STATUS_PARSE_ERROR = 5,
+    /// No joint of the actor is on frame from the given camera.
+    CINECAM_STATUS_NO_JOINT_ON_FRAME = 6,
+    /// The output buffer is too small; the required size was written.
+    CINECAM_STATUS_BUFFER_TOO_SMALL = 7,
+    /// The caller was built against another ABI version.
+    CINECAM_STATUS_ABI_MISMATCH = 8,
+    /// Not available in this build.
+    CINECAM_STATUS_NOT_AVAILABLE = 9,
+    /// A bug in cinecam; the call had no effect. Please report the message.
+    CINECAM_STATUS_INTERNAL_ERROR = 10,
+}
+use cinecam_status::*;
+
+impl From<ErrorKind> for cinecam_status {
+    fn from(kind: ErrorKind) -> Self {
+        match kind {
+            ErrorKind::InvalidArgument => CINECAM_STATUS_INVALID_ARGUMENT,
+            ErrorKind::InvalidLength => CINECAM_STATUS_INVALID_LENGTH,
+            ErrorKind::NonFinite => CINECAM_STATUS_NON_FINITE,
+            ErrorKind::Parse => CINECAM_STATUS_PARSE_ERROR,
+            ErrorKind::NoJointOnFrame => CINECAM_STATUS_NO_JOINT_ON_FRAME,
+            ErrorKind::NotAvailable => CINECAM_STATUS_NOT_AVAILABLE,
+        }
+    }
+}
+
+/// Failures of the C layer itself, with the status they map to.
+struct FfiError(cinecam_status, String);
+
+impl From<Error> for FfiError {
+    fn from(e: Error) -> Self {
+        FfiError(e.kind.into(), e.message)
+    }
+}
+
+thread_local! {
+    static LAST_ERROR: RefCell<CString> = RefCell::new(CString::default());
+}
+
+fn set_last_error(message: &str) {
+    let c = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
+    LAST_ERROR.with(|e| *e.borrow_mut() = c);
+}
+
+/// Runs `body`, records its error message, and never lets a panic escape.
+fn guard(function: &str, body: impl FnOnce() -> std::result::Result<(), FfiError>) -> cinecam_status {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(Ok(())) => {
+            set_last_error("");
+            CINECAM_STATUS_OK
+        }
+        Ok(Err(FfiError(status, message))) => {
+            set_last_error(&format!("{function}: {message}"));
+            status
+        }
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            set_last_error(&format!("{function}: internal error (please report): {what}"));
+            CINECAM_STATUS_INTERNAL_ERROR
+        }
+    }
+}
+
+fn null(name: &str) -> FfiError {
+    FfiError(CINECAM_STATUS_NULL_POINTER, format!("{name} is NULL"))
+}
+
+/// # Safety
+/// `ptr` must be NULL or point to `len` readable, initialised `T`s.
+unsafe fn input<'a, T>(ptr: *const T, len: usize, name: &str) -> std::result::Result<&'a [T], FfiError> {
+    if ptr.is_null() {
+        return if len == 0 { Ok(&[]) } else { Err(null(name)) };
+    }
+    if !(ptr as usize).is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("{name} is not aligned for its element type")));
+    }
+    // SAFETY: the caller promises `len` readable elements at `ptr`.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, len) })
+}
+
+/// # Safety
+/// `ptr` must be NULL or point to `len` writable `T`s not aliased by any input.
+unsafe fn output<'a, T>(ptr: *mut T, len: usize, name: &str) -> std::result::Result<&'a mut [T], FfiError> {
+    if ptr.is_null() {
+        return Err(null(name));
+    }
+    if !(ptr as usize).is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("{name} is not aligned for its element type")));
+    }
+    // SAFETY: the caller promises `len` writable elements at `ptr`.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, len) })
+}
+
+/// # Safety
+/// `ptr` must be NULL or point to a readable `T`.
+unsafe fn reference<'a, T>(ptr: *const T, name: &str) -> std::result::Result<&'a T, FfiError> {
+    // SAFETY: forwarded to the caller's contract.
+    unsafe { input(ptr, 1, name) }?.first().ok_or_else(|| null(name))
+}
+
+/// # Safety
+/// `ptr` must be NULL or point to a writable `T`.
+unsafe fn write<T>(ptr: *mut T, value: T, name: &str) -> std::result::Result<(), FfiError> {
+    // SAFETY: forwarded to the caller's contract.
+    unsafe { output(ptr, 1, name) }?[0] = value;
+    Ok(())
+}
+
+fn expect_len(len: usize, expected: usize, name: &str, what: &str) -> std::result::Result<(), FfiError> {
+    if len == expected {
+        Ok(())
+    } else {
+        Err(FfiError(CINECAM_STATUS_INVALID_LENGTH, format!("{name}: expected {expected} {what}, got {len}")))
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Plain structs
+
+/// Like Unity's physical camera. Get the defaults from `cinecam_intrinsics_default`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct cinecam_intrinsics {
+    pub focal_length_mm: f32,
+    pub sensor_width_mm: f32,
+    pub sensor_height_mm: f32,
+    pub width_px: u32,
+    pub height_px: u32,
+    /// 0 vertical, 1 horizontal (Unity's default), 2 fill, 3 overscan.
+    pub gate_fit: u32,
+    pub near_clip_m: f32,
+}
+
+impl From<&Intrinsics> for cinecam_intrinsics {
+    fn from(i: &Intrinsics) -> Self {
+        cinecam_intrinsics {
+            focal_length_mm: i.focal_length_mm,
+            sensor_width_mm: i.sensor_width_mm,
+            sensor_height_mm: i.sensor_height_mm,
+            width_px: i.width_px,
+            height_px: i.height_px,
+            gate_fit: i.gate_fit as u32,
+            near_clip_m: i.near_clip_m,
+        }
+    }
+}
+
+impl cinecam_intrinsics {
+    fn to_core(self) -> Result<Intrinsics> {
+        let gate_fit = GateFit::from_u32(self.gate_fit)
+            .ok_or_else(|| Error::invalid(format!("intrinsics.gate_fit is {}; expected 0..=3", self.gate_fit)))?;
+        let i = Intrinsics {
+            focal_length_mm: self.focal_length_mm,
+            sensor_width_mm: self.sensor_width_mm,
+            sensor_height_mm: self.sensor_height_mm,
+            width_px: self.width_px,
+            height_px: self.height_px,
+            gate_fit,
+            near_clip_m: self.near_clip_m,
+        };
+        i.validate()?;
+        Ok(i)
+    }
+}
+
+/// Options of the composition analysis and the exact adjuster.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct cinecam_adjust_options {
+    /// σ of the body-centre weights around the torso, metres (default 0.35).
+    pub body_sigma_m: f32,
+    /// Head-minus-hips height at or above which the actor counts as standing (default 0.35).
+    pub lie_threshold_m: f32,
+    /// Largest camera translation the adjuster may use, metres (default 2).
+    pub max_translation_m: f32,
+    /// Distance to the line counted as on it, pixels (default 0.05).
+    pub tolerance_px: f32,
+    /// Minimum distance from the camera to any joint and to the ground, metres (default 0.25).
+    pub clearance_m: f32,
+}
+
+impl From<&AdjustOptions> for cinecam_adjust_options {
+    fn from(o: &AdjustOptions) -> Self {
+        cinecam_adjust_options {
+            body_sigma_m: o.composition.body_sigma_m,
+            lie_threshold_m: o.composition.lie_threshold_m,
+            max_translation_m: o.max_translation_m,
+            tolerance_px: o.tolerance_px,
+            clearance_m: o.clearance_m,
+        }
+    }
+}
+
+impl cinecam_adjust_options {
+    fn to_core(self) -> Result<AdjustOptions> {
+        let o = AdjustOptions {
+            composition: CompositionParams { body_sigma_m: self.body_sigma_m, lie_threshold_m: self.lie_threshold_m },
+            max_translation_m: self.max_translation_m,
+            tolerance_px: self.tolerance_px,
+            clearance_m: self.clearance_m,
+        };
+        o.validate()?;
+        Ok(o)
+    }
+}
+
+/// The composition of one pose seen from one camera.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct cinecam_composition {
+    /// Weighted mean of the on-frame joints, pixels (u right, v down); valid if `has_body_centre`.
+    pub body_centre_px: [f32; 2],
+    /// Algorithm 1's two alignment candidates (u1, v1, u2, v2); equal when one line applies.
+    pub candidates_px: [f32; 4],
+    /// RoTSft: distance of the body centre to the nearer candidate, pixels (−1 without a centre).
+    pub rotsft_px: f32,
+    /// `ra`: angle about +Y from the actor's facing to the camera, degrees in [0, 360).
+    pub relative_angle_deg: f32,
+    /// `hpd`: head height minus hips height, metres.
+    pub head_pelvis_height_m: f32,
+    pub visible_count: u32,
+    /// M_b: 1 if joint j is on frame.
+    pub visible: [u8; 21],
+    pub has_body_centre: u8,
+    /// 1 standing, 0 lying.
+    pub standing: u8,
+    /// 0 front, 1 right, 2 back, 3 left.
+    pub shot_side: u8,
+}
+
+/// What an adjustment achieved (the paper's Table I metrics for one pair).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct cinecam_adjust_report {
+    pub rotsft_before_px: f32,
+    pub rotsft_after_px: f32,
+    /// How far the camera moved, metres.
+    pub adjdis_m: f32,
+    /// Share of joints whose visibility is unchanged, percent.
+    pub visacc_pct: f32,
+    /// λ-weighted aesthetic loss L_aes of the result.
+    pub aesthetic_loss: f32,
+    /// 0 unchanged, 1 pan/tilt, 2 pan/tilt + roll, 3 dolly/truck/crane + pan/tilt, 4 partial.
+    pub method: u32,
+    /// 1 when the centre is on its line and every joint kept its visibility.
+    pub solved: u8,
+}
+
+/// A parsed scene: frames, camera, intrinsics and emotion.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct cinecam_scene_info {
+    pub frame_count: usize,
+    pub fps: f32,
+    pub emotion: f32,
+    pub camera: [f32; 6],
+    pub intrinsics: cinecam_intrinsics,
+}
+
+/// Opaque: the exact rule-of-thirds adjuster.
+pub struct cinecam_exact_adjustor {
+    inner: ExactAdjuster,
+}
+
+/// Opaque: a parsed scene.
+pub struct cinecam_scene {
+    inner: Scene,
+}
+
+// ---------------------------------------------------------------------------
+// Version and errors
+
+static VERSION: &std::ffi::CStr = c"0.1.0";
+
+/// The library version, e.g. "0.1.0"; a static string.
+#[unsafe(no_mangle)]
+pub extern "C" fn cinecam_version() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// The ABI version the library was built with; compare with `CINECAM_ABI_VERSION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn cinecam_abi_version() -> u32 {
+    CINECAM_ABI_VERSION
+}
+
+/// Returns `CINECAM_STATUS_ABI_MISMATCH` unless `expected` (pass `CINECAM_ABI_VERSION`) matches the library.
+#[unsafe(no_mangle)]
+pub extern "C" fn cinecam_check_abi(expected: u32) -> cinecam_status {
+    guard("cinecam_check_abi", || {
+        if expected == CINECAM_ABI_VERSION {
+            Ok(())
+        } else {
+            Err(FfiError(
+                CINECAM_STATUS_ABI_MISMATCH,
+                format!("the caller was built for ABI {expected}, this library is ABI {CINECAM_ABI_VERSION}; rebuild the bindings against include/cinecam.h"),
+            ))
+        }
+    })
+}
+
+/// The message of the last failed call on this thread ("" after a success).
+/// Valid until the next cinecam call on the same thread; copy it to keep it.
+#[unsafe(no_mangle)]
+pub extern "C" fn cinecam_last_error_message() -> *const c_char {
+    LAST_ERROR.with(|e| e.borrow().as_ptr())
+}
+
+// ---------------------------------------------------------------------------
+// Intrinsics and options
+
+/// Writes the default intrinsics: 35 mm, 36×24 mm sensor, 1920×1080, horizontal fit, near 0.1 m.
+///
+/// # Safety
+/// `out` must be NULL or point to a writable `cinecam_intrinsics`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_intrinsics_default(out: *mut cinecam_intrinsics) -> cinecam_status {
+    guard("cinecam_intrinsics_default", || unsafe { write(out, (&Intrinsics::default()).into(), "out") })
+}
+
+/// Vertical and horizontal field of view in degrees (set Unity's `Camera.fieldOfView` to the vertical one).
+///
+/// # Safety
+/// `intrinsics` must point to a readable struct; the outputs to writable floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_intrinsics_fov(
+    intrinsics: *const cinecam_intrinsics,
+    out_vertical_deg: *mut f32,
+    out_horizontal_deg: *mut f32,
+) -> cinecam_status {
+    guard("cinecam_intrinsics_fov", || unsafe {
+        let i = reference(intrinsics, "intrinsics")?.to_core()?;
+        write(out_vertical_deg, i.vertical_fov_deg(), "out_vertical_deg")?;
+        write(out_horizontal_deg, i.horizontal_fov_deg(), "out_horizontal_deg")
+    })
+}
+
+/// Writes the default adjustment options.
+///
+/// # Safety
+/// `out` must be NULL or point to a writable `cinecam_adjust_options`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_adjust_options_default(out: *mut cinecam_adjust_options) -> cinecam_status {
+    guard("cinecam_adjust_options_default", || unsafe { write(out, (&AdjustOptions::default()).into(), "out") })
+}
+
+/// # Safety
+/// As for `input`.
+unsafe fn read_camera(camera: *const f32, camera_len: usize) -> std::result::Result<Placement, FfiError> {
+    let c = unsafe { input(camera, camera_len, "camera") }?;
+    expect_len(c.len(), 6, "camera", "floats [x, y, z, yaw, pitch, roll]")?;
+    Ok(Placement::from_slice_checked(c, &|| "camera".to_string())?)
+}
+
+/// # Safety
+/// As for `input`.
+unsafe fn read_pose(pose: *const f32, pose_len: usize) -> std::result::Result<Pose, FfiError> {
+    let p = unsafe { input(pose, pose_len, "pose") }?;
+    Ok(Pose::from_flat(p, "pose")?)
+}
+
+unsafe fn read_options(options: *const cinecam_adjust_options) -> std::result::Result<AdjustOptions, FfiError> {
+    if options.is_null() { Ok(AdjustOptions::default()) } else { Ok(unsafe { *options }.to_core()?) }
+}
+
+// ---------------------------------------------------------------------------
+// Projection and composition
+
+/// Projects the 21 joints of `pose` (126 floats) through `camera` (6 floats).
+/// Writes 42 floats (u, v per joint, pixels, top-left origin) to `out_uv` and
+/// 21 bytes (1 on frame, 0 off) to `out_visible`. Joints behind the camera get (0, 0).
+///
+/// # Safety
+/// Every pointer must be valid for its stated length.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_project_pose(
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    pose: *const f32,
+    pose_len: usize,
+    out_uv: *mut f32,
+    out_uv_len: usize,
+    out_visible: *mut u8,
+    out_visible_len: usize,
+) -> cinecam_status {
+    guard("cinecam_project_pose", || unsafe {
+        let i = reference(intrinsics, "intrinsics")?.to_core()?;
+        let camera = read_camera(camera, camera_len)?;
+        let pose = read_pose(pose, pose_len)?;
+        expect_len(out_uv_len, 2 * JOINT_COUNT, "out_uv", "floats")?;
+        expect_len(out_visible_len, JOINT_COUNT, "out_visible", "bytes")?;
+        let uv = output(out_uv, out_uv_len, "out_uv")?;
+        let vis = output(out_visible, out_visible_len, "out_visible")?;
+        let projected = crate::projection::Camera::new(&camera, &i).project_pose(&pose);
+        for (j, p) in projected.iter().enumerate() {
+            uv[2 * j] = p.uv.x;
+            uv[2 * j + 1] = p.uv.y;
+            vis[j] = p.on_frame as u8;
+        }
+        Ok(())
+    })
+}
+
+/// Body centre, visibility, shot side and Algorithm 1's candidates for a pose and a camera.
+/// `options` may be NULL for the defaults.
+///
+/// # Safety
+/// Every pointer must be valid for its stated length.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_evaluate_composition(
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    pose: *const f32,
+    pose_len: usize,
+    options: *const cinecam_adjust_options,
+    out: *mut cinecam_composition,
+) -> cinecam_status {
+    guard("cinecam_evaluate_composition", || unsafe {
+        let i = reference(intrinsics, "intrinsics")?.to_core()?;
+        let camera = read_camera(camera, camera_len)?;
+        let pose = read_pose(pose, pose_len)?;
+        let params = read_options(options)?.composition;
+        let c = composition::evaluate(&pose, &camera, &i, &params);
+        write(out, composition_to_c(&c), "out")
+    })
+}
+
+fn composition_to_c(c: &composition::Composition) -> cinecam_composition {
+    let centre = c.body_centre.unwrap_or_default();
+    let cand = c.candidates().unwrap_or_default();
+    cinecam_composition {
+        body_centre_px: [centre.x, centre.y],
+        candidates_px: [cand[0].x, cand[0].y, cand[1].x, cand[1].y],
+        rotsft_px: c.rotsft_px.unwrap_or(-1.0),
+        relative_angle_deg: c.relative_angle_deg,
+        head_pelvis_height_m: c.head_pelvis_height_m,
+        visible_count: c.visible_count() as u32,
+        visible: c.visible.map(u8::from),
+        has_body_centre: c.body_centre.is_some() as u8,
+        standing: (c.stance == composition::Stance::Standing) as u8,
+        shot_side: c.side as u8,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Exact adjustment
+
+/// Creates an exact adjuster; `options` may be NULL for the defaults. Free with `cinecam_exact_adjustor_free`.
+///
+/// # Safety
+/// `out` must point to a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_exact_adjustor_new(
+    options: *const cinecam_adjust_options,
+    out: *mut *mut cinecam_exact_adjustor,
+) -> cinecam_status {
+    guard("cinecam_exact_adjustor_new", || unsafe {
+        let out = output(out, 1, "out")?;
+        out[0] = std::ptr::null_mut();
+        let inner = ExactAdjuster::new(read_options(options)?)?;
+        out[0] = Box::into_raw(Box::new(cinecam_exact_adjustor { inner }));
+        Ok(())
+    })
+}
+
+/// Frees an adjuster; NULL is ignored.
+///
+/// # Safety
+/// `adjustor` must come from `cinecam_exact_adjustor_new` and not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_exact_adjustor_free(adjustor: *mut cinecam_exact_adjustor) {
+    if !adjustor.is_null() {
+        // SAFETY: created by Box::into_raw in cinecam_exact_adjustor_new.
+        drop(unsafe { Box::from_raw(adjustor) });
+    }
+}
+
+/// Adjusts `camera` (6 floats) so the actor's body centre in `pose` (126 floats) lies on its
+/// rule-of-thirds line with every joint's visibility kept, moving as little as possible.
+/// Writes 6 floats to `out_camera`; `out_report` may be NULL. `out_camera` may equal `camera`.
+/// When `solved` is 0 the result is the best partial turn that keeps visibility.
+///
+/// # Safety
+/// Every pointer must be valid for its stated length.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_exact_adjust(
+    adjustor: *const cinecam_exact_adjustor,
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    pose: *const f32,
+    pose_len: usize,
+    out_camera: *mut f32,
+    out_camera_len: usize,
+    out_report: *mut cinecam_adjust_report,
+) -> cinecam_status {
+    guard("cinecam_exact_adjust", || unsafe {
+        let adjustor = reference(adjustor, "adjustor")?;
+        let i = reference(intrinsics, "intrinsics")?.to_core()?;
+        let c0 = read_camera(camera, camera_len)?;
+        let pose = read_pose(pose, pose_len)?;
+        expect_len(out_camera_len, 6, "out_camera", "floats")?;
+        let a = adjustor.inner.adjust(&pose, &c0, &i)?;
+        output(out_camera, 6, "out_camera")?.copy_from_slice(&a.placement.to_array());
+        if !out_report.is_null() {
+            write(
+                out_report,
+                cinecam_adjust_report {
+                    rotsft_before_px: a.metrics.rotsft_before_px.unwrap_or(-1.0),
+                    rotsft_after_px: a.metrics.rotsft_after_px.unwrap_or(-1.0),
+                    adjdis_m: a.metrics.adjdis_m,
+                    visacc_pct: a.metrics.visacc_pct,
+                    aesthetic_loss: a.metrics.l_aes,
+                    method: a.method as u32,
+                    solved: a.solved as u8,
+                },
+                "out_report",
+            )?;
+        }
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Scenes and trajectories as JSON
+
+/// Parses a scene from UTF-8 JSON (`json_len` bytes, no terminator needed). Free with `cinecam_scene_free`.
+///
+/// # Safety
+/// `json` must be valid for `json_len` bytes; `out` must point to a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_scene_from_json(json: *const c_char, json_len: usize, out: *mut *mut cinecam_scene) -> cinecam_status {
+    guard("cinecam_scene_from_json", || unsafe {
+        let out = output(out, 1, "out")?;
+        out[0] = std::ptr::null_mut();
+        let bytes = input(json.cast::<u8>(), json_len, "json")?;
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| FfiError(CINECAM_STATUS_PARSE_ERROR, format!("json is not UTF-8 at byte {}", e.valid_up_to())))?;
+        let inner = Scene::from_json(text)?;
+        out[0] = Box::into_raw(Box::new(cinecam_scene { inner }));
+        Ok(())
+    })
+}
+
+/// Frees a scene; NULL is ignored.
+///
+/// # Safety
+/// `scene` must come from `cinecam_scene_from_json` and not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_scene_free(scene: *mut cinecam_scene) {
+    if !scene.is_null() {
+        // SAFETY: created by Box::into_raw in cinecam_scene_from_json.
+        drop(unsafe { Box::from_raw(scene) });
+    }
+}
+
+/// Frame count, fps, emotion, initial camera and intrinsics of a scene.
+///
+/// # Safety
+/// `scene` must be a live scene; `out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_scene_get_info(scene: *const cinecam_scene, out: *mut cinecam_scene_info) -> cinecam_status {
+    guard("cinecam_scene_get_info", || unsafe {
+        let s = &reference(scene, "scene")?.inner;
+        let info = cinecam_scene_info {
+            frame_count: s.frames.len(),
+            fps: s.fps,
+            emotion: s.emotion,
+            camera: s.camera.to_array(),
+            intrinsics: (&s.intrinsics).into(),
+        };
+        write(out, info, "out")
+    })
+}
+
+/// Copies the actor's frames (frame_count × 126 floats) into `out`.
+///
+/// # Safety
+/// `scene` must be a live scene; `out` valid for `out_len` floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_scene_get_frames(scene: *const cinecam_scene, out: *mut f32, out_len: usize) -> cinecam_status {
+    guard("cinecam_scene_get_frames", || unsafe {
+        let s = &reference(scene, "scene")?.inner;
+        expect_len(out_len, s.frames.len() * POSE_FLOATS, "out", "floats (frame_count x 126)")?;
+        let out = output(out, out_len, "out")?;
+        for (pose, chunk) in s.frames.iter().zip(out.chunks_exact_mut(POSE_FLOATS)) {
+            pose.write_flat(chunk);
+        }
+        Ok(())
+    })
+}
+
+/// Writes a trajectory JSON (cameras plus per-frame composition metrics) for `scene`.
+/// `cameras` holds frame_count × 6 floats. The JSON and a terminating NUL go to `buffer`;
+/// `*out_len` receives the JSON's length in bytes without the NUL. If `buffer` is NULL or
+/// `buffer_len` is too small, returns `CINECAM_STATUS_BUFFER_TOO_SMALL` with `*out_len` set,
+/// so call once to size the buffer and again to fill it.
+///
+/// # Safety
+/// `scene` must be a live scene; `cameras` valid for `cameras_len` floats;
+/// `buffer` NULL or valid for `buffer_len` bytes; `out_len` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_to_json(
+    scene: *const cinecam_scene,
+    cameras: *const f32,
+    cameras_len: usize,
+    buffer: *mut c_char,
+    buffer_len: usize,
+    out_len: *mut usize,
+) -> cinecam_status {
+    guard("cinecam_trajectory_to_json", || unsafe {
+        let s = &reference(scene, "scene")?.inner;
+        let flat = input(cameras, cameras_len, "cameras")?;
+        expect_len(flat.len(), s.frames.len() * 6, "cameras", "floats (frame_count x 6)")?;
+        let cams = flat
+            .chunks_exact(6)
+            .enumerate()
+            .map(|(t, c)| Placement::from_slice_checked(c, &|| format!("cameras[{t}]")))
+            .collect::<Result<Vec<_>>>()?;
+        let json = scene::trajectory_value(s, &cams, "host", &CompositionParams::default())?.to_string();
+        write(out_len, json.len(), "out_len")?;
+        if buffer.is_null() || buffer_len < json.len() + 1 {
+            return Err(FfiError(
+                CINECAM_STATUS_BUFFER_TOO_SMALL,
+                format!("buffer holds {buffer_len} bytes; the trajectory needs {} (JSON plus NUL)", json.len() + 1),
+            ));
+        }
+        let buf = output(buffer.cast::<u8>(), buffer_len, "buffer")?;
+        buf[..json.len()].copy_from_slice(json.as_bytes());
+        buf[json.len()] = 0;
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn version_constants_match_the_crate() {
+        assert_eq!(CINECAM_VERSION_MAJOR.to_string(), env!("CARGO_PKG_VERSION_MAJOR"));
+        assert_eq!(CINECAM_VERSION_MINOR.to_string(), env!("CARGO_PKG_VERSION_MINOR"));
+        assert_eq!(CINECAM_VERSION_PATCH.to_string(), env!("CARGO_PKG_VERSION_PATCH"));
+        assert_eq!(VERSION.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
+        assert_eq!(CINECAM_JOINT_COUNT as usize, JOINT_COUNT);
+        assert_eq!(CINECAM_POSE_FLOATS as usize, POSE_FLOATS);
+    }
+
+    #[test]
+    fn a_panic_becomes_a_status_and_a_message() {
+        let status = guard("test", || panic!("boom"));
+        assert_eq!(status, CINECAM_STATUS_INTERNAL_ERROR);
+        let msg = unsafe { std::ffi::CStr::from_ptr(cinecam_last_error_message()) };
+        assert!(msg.to_str().unwrap().contains("boom"));
+    }
+}

@@ -1,0 +1,306 @@
+//! The scene and trajectory JSON formats (docs/SCENE_FORMAT.md). Parsing walks
+//! a `serde_json::Value` by hand so every error names its place, e.g.
+//! `actor.frames[12][3]: expected 6 numbers, got 5`.
+
+use serde_json::{Map, Value, json};
+
+use crate::composition::{self, CompositionParams};
+use crate::error::{Error, Result};
+use crate::intrinsics::{GateFit, Intrinsics};
+use crate::placement::Placement;
+use crate::pose::Pose;
+use crate::skeleton::{JOINT_COUNT, JOINT_NAMES};
+
+pub const SCENE_FORMAT: &str = "cinecam-scene";
+pub const TRAJECTORY_FORMAT: &str = "cinecam-trajectory";
+pub const FORMAT_VERSION: u64 = 1;
+/// Longest accepted motion: one hour at 30 fps. Longer requests are refused, not attempted.
+pub const MAX_FRAMES: usize = 108_000;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub name: String,
+    pub fps: f32,
+    pub intrinsics: Intrinsics,
+    /// E > 0: below 1 relaxed, above 1 tense.
+    pub emotion: f32,
+    pub camera: Placement,
+    pub actor_name: String,
+    pub frames: Vec<Pose>,
+}
+
+fn field<'a>(obj: &'a Map<String, Value>, key: &str, path: &str) -> Result<&'a Value> {
+    obj.get(key).ok_or_else(|| Error::parse(format!("{path}: missing required field \"{key}\"")))
+}
+
+fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>> {
+    v.as_object().ok_or_else(|| Error::parse(format!("{path}: expected an object, got {}", kind(v))))
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+fn number(v: &Value, path: &str) -> Result<f32> {
+    let x = v.as_f64().ok_or_else(|| Error::parse(format!("{path}: expected a number, got {}", kind(v))))?;
+    let f = x as f32;
+    if !f.is_finite() {
+        return Err(Error::parse(format!("{path}: {x} does not fit a 32-bit float")));
+    }
+    Ok(f)
+}
+
+fn numbers<const N: usize>(v: &Value, path: &str) -> Result<[f32; N]> {
+    let a = v.as_array().ok_or_else(|| Error::parse(format!("{path}: expected {N} numbers, got {}", kind(v))))?;
+    if a.len() != N {
+        return Err(Error::parse(format!("{path}: expected {N} numbers, got {}", a.len())));
+    }
+    let mut out = [0.0; N];
+    for (i, x) in a.iter().enumerate() {
+        out[i] = number(x, &format!("{path}[{i}]"))?;
+    }
+    Ok(out)
+}
+
+fn optional<'a>(obj: &'a Map<String, Value>, key: &str) -> Option<&'a Value> {
+    obj.get(key).filter(|v| !v.is_null())
+}
+
+fn parse_intrinsics(v: &Value, path: &str) -> Result<Intrinsics> {
+    let o = object(v, path)?;
+    let mut i = Intrinsics::default();
+    if let Some(f) = optional(o, "focal_length_mm") {
+        i.focal_length_mm = number(f, &format!("{path}.focal_length_mm"))?;
+    }
+    if let Some(s) = optional(o, "sensor_size_mm") {
+        [i.sensor_width_mm, i.sensor_height_mm] = numbers::<2>(s, &format!("{path}.sensor_size_mm"))?;
+    }
+    if let Some(r) = optional(o, "resolution_px") {
+        let [w, h] = numbers::<2>(r, &format!("{path}.resolution_px"))?;
+        for (x, axis) in [(w, 0), (h, 1)] {
+            if x.fract() != 0.0 || x < 1.0 || x > crate::intrinsics::MAX_RESOLUTION_PX as f32 {
+                return Err(Error::parse(format!(
+                    "{path}.resolution_px[{axis}]: expected a whole number of pixels in 1..={}, got {x}",
+                    crate::intrinsics::MAX_RESOLUTION_PX
+                )));
+            }
+        }
+        (i.width_px, i.height_px) = (w as u32, h as u32);
+    }
+    if let Some(g) = optional(o, "gate_fit") {
+        let name = g.as_str().ok_or_else(|| Error::parse(format!("{path}.gate_fit: expected a string, got {}", kind(g))))?;
+        i.gate_fit = GateFit::from_name(name).ok_or_else(|| {
+            Error::parse(format!("{path}.gate_fit: unknown gate fit \"{name}\"; expected vertical, horizontal, fill or overscan"))
+        })?;
+    }
+    if let Some(n) = optional(o, "near_clip_m") {
+        i.near_clip_m = number(n, &format!("{path}.near_clip_m"))?;
+    }
+    i.validate().map_err(|e| Error::parse(e.message.replacen("intrinsics", path, 1)))?;
+    Ok(i)
+}
+
+fn parse_frames(v: &Value, path: &str) -> Result<Vec<Pose>> {
+    let frames = v.as_array().ok_or_else(|| Error::parse(format!("{path}: expected an array of frames, got {}", kind(v))))?;
+    if frames.is_empty() {
+        return Err(Error::parse(format!("{path}: expected at least one frame, got 0")));
+    }
+    if frames.len() > MAX_FRAMES {
+        return Err(Error::parse(format!("{path}: {} frames is more than the maximum of {MAX_FRAMES}; split the shot", frames.len())));
+    }
+    frames
+        .iter()
+        .enumerate()
+        .map(|(t, f)| {
+            let fp = format!("{path}[{t}]");
+            let joints = f.as_array().ok_or_else(|| Error::parse(format!("{fp}: expected {JOINT_COUNT} joints, got {}", kind(f))))?;
+            if joints.len() != JOINT_COUNT {
+                return Err(Error::parse(format!("{fp}: expected {JOINT_COUNT} joints, got {}", joints.len())));
+            }
+            let mut pose = Pose { joints: [Placement::default(); JOINT_COUNT] };
+            for (j, joint) in joints.iter().enumerate() {
+                pose.joints[j] = Placement::from_array(numbers::<6>(joint, &format!("{fp}[{j}]"))?);
+            }
+            Ok(pose)
+        })
+        .collect()
+}
+
+impl Scene {
+    pub fn from_json(text: &str) -> Result<Scene> {
+        let value: Value = serde_json::from_str(text)
+            .map_err(|e| Error::parse(format!("line {}, column {}: {e}", e.line(), e.column())))?;
+        Scene::from_value(&value)
+    }
+
+    pub fn from_value(value: &Value) -> Result<Scene> {
+        let root = object(value, "scene")?;
+        let format = field(root, "format", "scene")?;
+        if format.as_str() != Some(SCENE_FORMAT) {
+            return Err(Error::parse(format!("format: expected \"{SCENE_FORMAT}\", got {format}")));
+        }
+        let version = field(root, "version", "scene")?;
+        if version.as_u64() != Some(FORMAT_VERSION) {
+            return Err(Error::parse(format!("version: this build reads version {FORMAT_VERSION}, got {version}")));
+        }
+        let fps = optional(root, "fps").map(|v| number(v, "fps")).transpose()?.unwrap_or(30.0);
+        if fps <= 0.0 || fps > 1000.0 {
+            return Err(Error::parse(format!("fps: expected a frame rate in (0, 1000], got {fps}")));
+        }
+        let intrinsics = optional(root, "intrinsics").map(|v| parse_intrinsics(v, "intrinsics")).transpose()?.unwrap_or_default();
+        let emotion = optional(root, "emotion").map(|v| number(v, "emotion")).transpose()?.unwrap_or(1.0);
+        if emotion <= 0.0 {
+            return Err(Error::parse(format!("emotion: expected E > 0 (below 1 relaxed, above 1 tense), got {emotion}")));
+        }
+        let camera = Placement::from_array(numbers::<6>(field(root, "camera", "scene")?, "camera")?);
+        let actor = object(field(root, "actor", "scene")?, "actor")?;
+        let actor_name = optional(actor, "name").and_then(Value::as_str).unwrap_or("actor").to_string();
+        let frames = parse_frames(field(actor, "frames", "actor")?, "actor.frames")?;
+        let name = optional(root, "name").and_then(Value::as_str).unwrap_or("").to_string();
+        Ok(Scene { name, fps, intrinsics, emotion, camera, actor_name, frames })
+    }
+
+    pub fn to_value(&self) -> Value {
+        let frames: Vec<Value> = self.frames.iter().map(|p| Value::Array(p.joints.iter().map(|j| placement_json(j)).collect())).collect();
+        json!({
+            "format": SCENE_FORMAT,
+            "version": FORMAT_VERSION,
+            "name": self.name,
+            "fps": self.fps,
+            "intrinsics": intrinsics_json(&self.intrinsics),
+            "emotion": self.emotion,
+            "camera": placement_json(&self.camera),
+            "actor": { "name": self.actor_name, "joints": JOINT_NAMES, "frames": frames },
+        })
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(&self.to_value()).expect("a Value always serialises")
+    }
+}
+
+/// Rounds to 0.01 mm / 0.00001° so files stay small and stable.
+fn rounded(x: f32) -> f64 {
+    (x as f64 * 1e5).round() / 1e5
+}
+
+pub fn placement_json(p: &Placement) -> Value {
+    Value::Array(p.to_array().iter().map(|x| json!(rounded(*x))).collect())
+}
+
+pub fn intrinsics_json(i: &Intrinsics) -> Value {
+    json!({
+        "focal_length_mm": rounded(i.focal_length_mm),
+        "sensor_size_mm": [rounded(i.sensor_width_mm), rounded(i.sensor_height_mm)],
+        "resolution_px": [i.width_px, i.height_px],
+        "gate_fit": i.gate_fit.name(),
+        "near_clip_m": rounded(i.near_clip_m),
+    })
+}
+
+/// A camera trajectory for a scene, with per-frame composition metrics.
+pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, params: &CompositionParams) -> Result<Value> {
+    if cameras.len() != scene.frames.len() {
+        return Err(Error::length(format!(
+            "cameras: expected one camera per scene frame ({}), got {}",
+            scene.frames.len(),
+            cameras.len()
+        )));
+    }
+    let mut metrics = Vec::with_capacity(cameras.len());
+    let (mut on_third, mut full, mut rotsft_sum, mut counted) = (0usize, 0usize, 0.0f64, 0usize);
+    let tolerance = 0.03 * scene.intrinsics.width_px as f32;
+    for (t, (pose, cam)) in scene.frames.iter().zip(cameras).enumerate() {
+        let c = composition::evaluate(pose, cam, &scene.intrinsics, params);
+        let all_visible = c.visible.iter().all(|v| *v);
+        full += all_visible as usize;
+        if let Some(d) = c.rotsft_px {
+            rotsft_sum += d as f64;
+            counted += 1;
+            on_third += (d <= tolerance) as usize;
+        }
+        metrics.push(json!({
+            "frame": t,
+            "rotsft_px": c.rotsft_px.map(rounded),
+            "body_centre_px": c.body_centre.map(|b| [rounded(b.x), rounded(b.y)]),
+            "visible_joints": c.visible_count(),
+            "shot_side": c.side.name(),
+        }));
+    }
+    let n = cameras.len() as f64;
+    Ok(json!({
+        "format": TRAJECTORY_FORMAT,
+        "version": FORMAT_VERSION,
+        "scene": scene.name,
+        "source": source,
+        "fps": scene.fps,
+        "cameras": cameras.iter().map(placement_json).collect::<Vec<_>>(),
+        "metrics": metrics,
+        "summary": {
+            "frames": cameras.len(),
+            "mean_rotsft_px": if counted > 0 { Some(rotsft_sum / counted as f64) } else { None },
+            "frames_within_3pct_of_third": on_third as f64 / n,
+            "frames_actor_fully_on_frame": full as f64 / n,
+        },
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn minimal(frames: &str) -> String {
+        format!(r#"{{"format":"cinecam-scene","version":1,"camera":[0,1.5,4,180,5,0],"actor":{{"frames":{frames}}}}}"#)
+    }
+
+    fn frame_json() -> String {
+        let joint = "[0,1,0,0,0,0]";
+        format!("[{}]", vec![joint; 21].join(","))
+    }
+
+    #[test]
+    fn minimal_scene_uses_documented_defaults() {
+        let s = Scene::from_json(&minimal(&format!("[{}]", frame_json()))).unwrap();
+        assert_eq!(s.fps, 30.0);
+        assert_eq!(s.emotion, 1.0);
+        assert_eq!(s.intrinsics, Intrinsics::default());
+        assert_eq!(s.frames.len(), 1);
+    }
+
+    #[test]
+    fn errors_name_their_place() {
+        let bad_joint = frame_json().replacen("[0,1,0,0,0,0]", "[0,1,0,0,0]", 1);
+        let text = minimal(&format!("[{},{}]", frame_json(), bad_joint));
+        let e = Scene::from_json(&text).unwrap_err();
+        assert_eq!(e.message, "actor.frames[1][0]: expected 6 numbers, got 5");
+        let e = Scene::from_json(r#"{"format":"cinecam-scene","version":1,"camera":[0,0,0,0,0,"x"],"actor":{"frames":[]}}"#).unwrap_err();
+        assert_eq!(e.message, "camera[5]: expected a number, got a string");
+        let e = Scene::from_json("{\"format\": \n oops}").unwrap_err();
+        assert!(e.message.starts_with("line 2, column 2"), "{}", e.message);
+        let e = Scene::from_json(&minimal("[]")).unwrap_err();
+        assert!(e.message.contains("at least one frame"));
+    }
+
+    #[test]
+    fn round_trip() {
+        let s = Scene::from_json(&minimal(&format!("[{}]", frame_json()))).unwrap();
+        assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+    }
+
+    #[test]
+    fn bad_values_are_refused() {
+        let text = minimal(&format!("[{}]", frame_json())).replace("\"version\":1", "\"version\":1,\"emotion\":0");
+        assert!(Scene::from_json(&text).unwrap_err().message.starts_with("emotion"));
+        let text = minimal(&format!("[{}]", frame_json())).replace("\"version\":1", "\"version\":1,\"intrinsics\":{\"focal_length_mm\":-2}");
+        assert!(Scene::from_json(&text).unwrap_err().message.starts_with("intrinsics.focal_length_mm"));
+        let text = minimal(&format!("[{}]", frame_json())).replace("\"version\":1", "\"version\":2");
+        assert!(Scene::from_json(&text).unwrap_err().message.starts_with("version"));
+    }
+}

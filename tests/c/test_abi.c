@@ -1,0 +1,197 @@
+/* C11 test of the cinecam ABI: compiled with -Wall -Wextra -Werror against
+ * include/cinecam.h and linked to the cdylib by tests/c_abi.rs.
+ * Usage: test_abi EXAMPLE_SCENE.json */
+#include "cinecam.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0;
+static int checks = 0;
+
+#define CHECK(cond)                                                                \
+    do {                                                                           \
+        checks++;                                                                  \
+        if (!(cond)) {                                                             \
+            failures++;                                                            \
+            fprintf(stderr, "%s:%d: check failed: %s (last error: %s)\n", __FILE__, \
+                    __LINE__, #cond, cinecam_last_error_message());                \
+        }                                                                          \
+    } while (0)
+
+static char *read_file(const char *path, size_t *len) {
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *buf = malloc((size_t)n);
+    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    *len = (size_t)n;
+    return buf;
+}
+
+static int message_contains(const char *needle) {
+    return strstr(cinecam_last_error_message(), needle) != NULL;
+}
+
+typedef struct {
+    const cinecam_exact_adjustor *adjustor;
+    const cinecam_intrinsics *intrinsics;
+    const float *camera;
+    const float *frames;
+    size_t frame_count;
+    const float *expected; /* frame_count x 6 from the single-threaded run */
+    int mismatches;
+} thread_job;
+
+static void *adjust_all(void *arg) {
+    thread_job *job = arg;
+    for (int round = 0; round < 5; round++) {
+        for (size_t t = 0; t < job->frame_count; t += 5) {
+            float out[6];
+            cinecam_status s = cinecam_exact_adjust(job->adjustor, job->intrinsics, job->camera, 6,
+                                                    job->frames + t * CINECAM_POSE_FLOATS,
+                                                    CINECAM_POSE_FLOATS, out, 6, NULL);
+            if (s != CINECAM_STATUS_OK || memcmp(out, job->expected + t * 6, sizeof out) != 0)
+                job->mismatches++;
+        }
+    }
+    return NULL;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s SCENE.json\n", argv[0]);
+        return 2;
+    }
+    /* Version and ABI. */
+    CHECK(cinecam_abi_version() == CINECAM_ABI_VERSION);
+    CHECK(cinecam_check_abi(CINECAM_ABI_VERSION) == CINECAM_STATUS_OK);
+    CHECK(cinecam_check_abi(CINECAM_ABI_VERSION + 1) == CINECAM_STATUS_ABI_MISMATCH);
+    CHECK(message_contains("ABI"));
+    CHECK(strncmp(cinecam_version(), "0.", 2) == 0);
+
+    /* Intrinsics. */
+    cinecam_intrinsics intr;
+    CHECK(cinecam_intrinsics_default(&intr) == CINECAM_STATUS_OK);
+    CHECK(intr.width_px == 1920 && intr.height_px == 1080 && intr.focal_length_mm == 35.0f);
+    float vfov = 0, hfov = 0;
+    CHECK(cinecam_intrinsics_fov(&intr, &vfov, &hfov) == CINECAM_STATUS_OK);
+    CHECK(fabsf(vfov - 32.27f) < 0.01f && hfov > vfov);
+    cinecam_intrinsics bad = intr;
+    bad.focal_length_mm = 0.0f;
+    CHECK(cinecam_intrinsics_fov(&bad, &vfov, &hfov) == CINECAM_STATUS_INVALID_ARGUMENT);
+    CHECK(message_contains("focal_length_mm"));
+    bad = intr;
+    bad.gate_fit = 9;
+    CHECK(cinecam_intrinsics_fov(&bad, &vfov, &hfov) == CINECAM_STATUS_INVALID_ARGUMENT);
+
+    /* Scene from JSON. */
+    size_t json_len = 0;
+    char *json = read_file(argv[1], &json_len);
+    CHECK(json != NULL);
+    if (!json) return 1;
+    cinecam_scene *scene = NULL;
+    CHECK(cinecam_scene_from_json(json, json_len, &scene) == CINECAM_STATUS_OK);
+    cinecam_scene_info info;
+    CHECK(cinecam_scene_get_info(scene, &info) == CINECAM_STATUS_OK);
+    CHECK(info.frame_count == 150 && info.fps == 30.0f && info.emotion > 0.0f);
+    float *frames = malloc(info.frame_count * CINECAM_POSE_FLOATS * sizeof(float));
+    CHECK(cinecam_scene_get_frames(scene, frames, info.frame_count * CINECAM_POSE_FLOATS) == CINECAM_STATUS_OK);
+    CHECK(cinecam_scene_get_frames(scene, frames, 7) == CINECAM_STATUS_INVALID_LENGTH);
+    cinecam_scene *broken = (cinecam_scene *)0x1;
+    CHECK(cinecam_scene_from_json("{\"format\": ", 11, &broken) == CINECAM_STATUS_PARSE_ERROR);
+    CHECK(broken == NULL && message_contains("line 1"));
+    const char *short_joint = "{\"format\":\"cinecam-scene\",\"version\":1,\"camera\":[0,1,3,180,0,0],\"actor\":{\"frames\":[[[0,1,0,0,0]]]}}";
+    CHECK(cinecam_scene_from_json(short_joint, strlen(short_joint), &broken) == CINECAM_STATUS_PARSE_ERROR);
+    CHECK(message_contains("actor.frames[0]"));
+
+    /* Projection: the camera's own target lands in the centre of the frame. */
+    float uv[42];
+    uint8_t visible[21];
+    CHECK(cinecam_project_pose(&intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, uv, 42, visible, 21) == CINECAM_STATUS_OK);
+    int on = 0;
+    for (int j = 0; j < 21; j++) on += visible[j];
+    CHECK(on > 0);
+    CHECK(cinecam_project_pose(&intr, info.camera, 5, frames, CINECAM_POSE_FLOATS, uv, 42, visible, 21) == CINECAM_STATUS_INVALID_LENGTH);
+    CHECK(message_contains("camera: expected 6"));
+    CHECK(cinecam_project_pose(&intr, info.camera, 6, NULL, CINECAM_POSE_FLOATS, uv, 42, visible, 21) == CINECAM_STATUS_NULL_POINTER);
+    CHECK(message_contains("pose is NULL"));
+
+    /* Composition. */
+    cinecam_composition comp;
+    CHECK(cinecam_evaluate_composition(&intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, NULL, &comp) == CINECAM_STATUS_OK);
+    CHECK(comp.has_body_centre == 1 && comp.rotsft_px > 1.0f && comp.visible_count == (uint32_t)on);
+    float nan_pose[CINECAM_POSE_FLOATS];
+    memcpy(nan_pose, frames, sizeof nan_pose);
+    nan_pose[3 * 6 + 1] = NAN;
+    CHECK(cinecam_evaluate_composition(&intr, info.camera, 6, nan_pose, CINECAM_POSE_FLOATS, NULL, &comp) == CINECAM_STATUS_NON_FINITE);
+    CHECK(message_contains("pose[3] (Neck)[1] (y)"));
+
+    /* Exact adjustment. */
+    cinecam_adjust_options opts;
+    CHECK(cinecam_adjust_options_default(&opts) == CINECAM_STATUS_OK);
+    cinecam_exact_adjustor *adj = NULL;
+    CHECK(cinecam_exact_adjustor_new(&opts, &adj) == CINECAM_STATUS_OK && adj != NULL);
+    opts.body_sigma_m = -1.0f;
+    cinecam_exact_adjustor *bad_adj = NULL;
+    CHECK(cinecam_exact_adjustor_new(&opts, &bad_adj) == CINECAM_STATUS_INVALID_ARGUMENT && bad_adj == NULL);
+    float adjusted[6];
+    cinecam_adjust_report report;
+    CHECK(cinecam_exact_adjust(adj, &intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, adjusted, 6, &report) == CINECAM_STATUS_OK);
+    CHECK(report.solved == 1 && report.rotsft_after_px <= 1.0f && report.visacc_pct == 100.0f);
+    CHECK(report.rotsft_before_px > report.rotsft_after_px);
+    CHECK(cinecam_evaluate_composition(&intr, adjusted, 6, frames, CINECAM_POSE_FLOATS, NULL, &comp) == CINECAM_STATUS_OK);
+    CHECK(comp.rotsft_px <= 1.0f);
+    float away[6] = {0.0f, 1.0f, 50.0f, 0.0f, 0.0f, 0.0f};
+    CHECK(cinecam_exact_adjust(adj, &intr, away, 6, frames, CINECAM_POSE_FLOATS, adjusted, 6, NULL) == CINECAM_STATUS_NO_JOINT_ON_FRAME);
+    CHECK(cinecam_exact_adjust(NULL, &intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, adjusted, 6, NULL) == CINECAM_STATUS_NULL_POINTER);
+
+    /* Several threads share one adjuster and agree bit for bit with one thread. */
+    float *expected = malloc(info.frame_count * 6 * sizeof(float));
+    for (size_t t = 0; t < info.frame_count; t++)
+        CHECK(cinecam_exact_adjust(adj, &intr, info.camera, 6, frames + t * CINECAM_POSE_FLOATS, CINECAM_POSE_FLOATS,
+                                   expected + t * 6, 6, NULL) == CINECAM_STATUS_OK);
+    pthread_t threads[4];
+    thread_job jobs[4];
+    for (int k = 0; k < 4; k++) {
+        jobs[k] = (thread_job){adj, &intr, info.camera, frames, info.frame_count, expected, 0};
+        CHECK(pthread_create(&threads[k], NULL, adjust_all, &jobs[k]) == 0);
+    }
+    for (int k = 0; k < 4; k++) {
+        pthread_join(threads[k], NULL);
+        CHECK(jobs[k].mismatches == 0);
+    }
+
+    /* Trajectory to JSON: size query, then fill. */
+    float *cams = malloc(info.frame_count * 6 * sizeof(float));
+    for (size_t t = 0; t < info.frame_count; t++) memcpy(cams + t * 6, expected, 6 * sizeof(float));
+    size_t needed = 0;
+    CHECK(cinecam_trajectory_to_json(scene, cams, info.frame_count * 6, NULL, 0, &needed) == CINECAM_STATUS_BUFFER_TOO_SMALL);
+    CHECK(needed > 100);
+    char *out = malloc(needed + 1);
+    size_t written = 0;
+    CHECK(cinecam_trajectory_to_json(scene, cams, info.frame_count * 6, out, needed + 1, &written) == CINECAM_STATUS_OK);
+    CHECK(written == needed && out[written] == '\0' && strstr(out, "\"cinecam-trajectory\"") != NULL);
+    CHECK(cinecam_trajectory_to_json(scene, cams, 6, out, needed + 1, &written) == CINECAM_STATUS_INVALID_LENGTH);
+
+    cinecam_exact_adjustor_free(adj);
+    cinecam_exact_adjustor_free(NULL);
+    cinecam_scene_free(scene);
+    cinecam_scene_free(NULL);
+    free(out);
+    free(cams);
+    free(expected);
+    free(frames);
+    free(json);
+    printf("%d checks, %d failed\n", checks, failures);
+    return failures == 0 ? 0 : 1;
+}
