@@ -140,6 +140,22 @@ impl ExactAdjuster {
     }
 }
 
+impl ExactAdjuster {
+    /// The nearest-line pan/tilt solution with visibility ignored: what a
+    /// rotation-only adjuster would do. The evaluation uses it to explain
+    /// unsolved pairs (which joints that turn would reveal or cut).
+    pub fn pan_tilt_ignoring_visibility(&self, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> Result<Option<Placement>> {
+        intrinsics.validate()?;
+        let before = composition::evaluate(pose, camera, intrinsics, &self.options.composition);
+        if before.body_centre.is_none() {
+            return Err(Error::new(ErrorKind::NoJointOnFrame, "no joint of the actor is on frame from the initial camera"));
+        }
+        let problem = Problem::new(pose, &before, intrinsics, &self.options);
+        let start = Angles { yaw: camera.yaw, pitch: camera.pitch, roll: camera.roll };
+        Ok(problem.nearest_pan_tilt(camera.position, start).map(|a| Placement::new(camera.position, a.yaw, a.pitch, a.roll)))
+    }
+}
+
 /// What the solver evaluates thousands of times, precomputed once.
 struct Problem<'a> {
     positions: [Vec3; JOINT_COUNT],
@@ -353,17 +369,20 @@ impl<'a> Problem<'a> {
         best.map(|(_, p, a)| (p, a))
     }
 
-    /// Turn from C0 towards the nearest line's pan/tilt solution as far as visibility allows.
-    fn partial(&self, c0: &Placement, start: Angles) -> Placement {
-        let target = self
-            .lines_at(c0.position)
+    /// The pan/tilt solution of the nearest line, visibility ignored.
+    fn nearest_pan_tilt(&self, position: Vec3, start: Angles) -> Option<Angles> {
+        self.lines_at(position)
             .iter()
-            .filter_map(|line| self.solve_pan_tilt(c0.position, start, line).map(|s| s.0))
+            .filter_map(|line| self.solve_pan_tilt(position, start, line).map(|s| s.0))
             .min_by(|x, y| {
                 let d = |a: &Angles| (a.yaw - start.yaw).hypot(a.pitch - start.pitch);
                 d(x).total_cmp(&d(y))
-            });
-        let Some(target) = target else { return *c0 };
+            })
+    }
+
+    /// Turn from C0 towards the nearest line's pan/tilt solution as far as visibility allows.
+    fn partial(&self, c0: &Placement, start: Angles) -> Placement {
+        let Some(target) = self.nearest_pan_tilt(c0.position, start) else { return *c0 };
         let lerp = |t: f32| Angles {
             yaw: start.yaw + (target.yaw - start.yaw) * t,
             pitch: start.pitch + (target.pitch - start.pitch) * t,

@@ -4,6 +4,7 @@
 use std::time::Instant;
 
 use crate::adjust::{AdjustMethod, ExactAdjuster};
+use crate::composition;
 use crate::poses::PoseKind;
 use crate::sampling::{Situation, situations};
 
@@ -22,8 +23,32 @@ pub struct ExactReport {
     /// Unsolved pairs by posture, in `PoseKind::ALL` order.
     pub unsolved_by_kind: [usize; 6],
     pub errors: usize,
+    /// Unsolved pairs whose direct pan/tilt would bring a cut-off joint into frame,
+    /// push a visible joint out, or both; `unsolved_other` had no pan/tilt solution at all.
+    pub unsolved_reveals: usize,
+    pub unsolved_cuts: usize,
+    pub unsolved_both: usize,
+    pub unsolved_other: usize,
     pub median_solve_us: f64,
     pub p90_solve_us: f64,
+}
+
+/// Why a pair is unsolved: what the visibility-blind pan/tilt would do to the shot.
+fn diagnose(adjuster: &ExactAdjuster, s: &Situation, visible: &[bool; 21], r: &mut ExactReport) {
+    let turned = adjuster.pan_tilt_ignoring_visibility(&s.pose, &s.camera, &s.intrinsics).ok().flatten();
+    let Some(turned) = turned else {
+        r.unsolved_other += 1;
+        return;
+    };
+    let after = composition::evaluate(&s.pose, &turned, &s.intrinsics, &adjuster.options().composition);
+    let reveals = visible.iter().zip(after.visible).any(|(b, a)| !b && a);
+    let cuts = visible.iter().zip(after.visible).any(|(b, a)| *b && !a);
+    match (reveals, cuts) {
+        (true, true) => r.unsolved_both += 1,
+        (true, false) => r.unsolved_reveals += 1,
+        (false, true) => r.unsolved_cuts += 1,
+        (false, false) => r.unsolved_other += 1,
+    }
 }
 
 fn median(v: &mut [f32]) -> f32 {
@@ -56,6 +81,7 @@ pub fn evaluate_exact(adjuster: &ExactAdjuster, set: &[Situation], mut progress:
         } else {
             let k = PoseKind::ALL.iter().position(|k| *k == s.kind).unwrap_or(0);
             r.unsolved_by_kind[k] += 1;
+            diagnose(adjuster, s, &a.before.visible, &mut r);
         }
         r.methods[a.method as usize] += 1;
         visacc += a.metrics.visacc_pct as f64;
@@ -105,6 +131,12 @@ impl ExactReport {
         let kinds: Vec<String> = PoseKind::ALL.iter().enumerate().map(|(i, k)| format!("{k:?} {}", self.unsolved_by_kind[i])).collect();
         s += &kinds.join(", ");
         s += &format!(". Errors: {}.\n", self.errors);
+        s += &format!(
+            "\nWhy the unsolved pairs are unsolved — what a pan/tilt straight onto the line would do to the shot: \
+             bring a cut-off joint into frame {}, push a visible joint out {}, both {}, other {}. No roll (≤ 15°) \
+             or translation (≤ 2 m along the camera axes and their diagonals) found keeps every joint's visibility.\n",
+            self.unsolved_reveals, self.unsolved_cuts, self.unsolved_both, self.unsolved_other
+        );
         s
     }
 }

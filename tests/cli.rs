@@ -1,0 +1,136 @@
+//! The `cinecam` binary: outputs, exit codes and error messages.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn cinecam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cinecam")).args(args).current_dir(root()).output().expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cinecam-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const EXAMPLES: [&str; 4] = ["standing_talk", "sitting", "lying", "walking_past"];
+
+#[test]
+fn adjust_prints_before_and_after() {
+    let o = cinecam(&["adjust", "examples/standing_talk.json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for needle in ["RoTSft (px)", "VisAcc (%)", "AdjDis (m)", "camera after"] {
+        assert!(text.contains(needle), "missing {needle} in\n{text}");
+    }
+}
+
+#[test]
+fn adjust_json_puts_every_example_on_a_third() {
+    for name in EXAMPLES {
+        let o = cinecam(&["adjust", &format!("examples/{name}.json"), "--json"]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        for block in ["before", "after"] {
+            for key in ["rotsft_px", "visacc_pct", "adjdis_m", "camera"] {
+                assert!(v[block].get(key).is_some(), "{name}: {block}.{key} missing");
+            }
+        }
+        assert!(v["after"]["rotsft_px"].as_f64().unwrap() <= 1.0, "{name}: {v}");
+        assert!(v["before"]["rotsft_px"].as_f64().unwrap() > 10.0, "{name}: the example should need adjusting");
+        assert_eq!(v["after"]["visacc_pct"].as_f64().unwrap(), 100.0, "{name}");
+        assert_eq!(v["after"]["camera"].as_array().unwrap().len(), 6);
+    }
+}
+
+#[test]
+fn bad_input_fails_with_a_message_that_names_the_place() {
+    let o = cinecam(&["adjust", "no/such/scene.json"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("cannot read no/such/scene.json"), "{}", stderr(&o));
+
+    let dir = temp_dir("bad");
+    let broken = dir.join("broken.json");
+    std::fs::write(&broken, "{\"format\": \"cinecam-scene\",\n  \"version\": 1,,}").unwrap();
+    let o = cinecam(&["adjust", broken.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("line 2, column"), "{}", stderr(&o));
+
+    let text = std::fs::read_to_string(root().join("examples/sitting.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["actor"]["frames"][12][3] = serde_json::json!([0, 1, 2, 3, 4]);
+    let short = dir.join("short.json");
+    std::fs::write(&short, v.to_string()).unwrap();
+    let o = cinecam(&["adjust", short.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("actor.frames[12][3]: expected 6 numbers, got 5"), "{}", stderr(&o));
+
+    let o = cinecam(&["adjust", "examples/sitting.json", "--frame", "999"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("out of range"), "{}", stderr(&o));
+
+    v["actor"]["frames"][12][3] = serde_json::json!([0, 1, 2, 3, 4, 5]);
+    v["camera"] = serde_json::json!([0, 1, 50, 0, 0, 0]);
+    let away = dir.join("away.json");
+    std::fs::write(&away, v.to_string()).unwrap();
+    let o = cinecam(&["adjust", away.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("no joint of the actor is on frame"), "{}", stderr(&o));
+}
+
+#[test]
+fn help_has_examples() {
+    for args in [&["--help"][..], &["adjust", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+        let o = cinecam(args);
+        assert!(o.status.success());
+        assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");
+    }
+}
+
+/// Numbers may differ in the last printed digit between optimisation levels
+/// (constant-folded vs run-time float maths), so compare values, not bytes.
+fn same_json(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => (x.as_f64().unwrap() - y.as_f64().unwrap()).abs() <= 1e-4,
+        (Array(x), Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_json(p, q)),
+        (Object(x), Object(y)) => x.len() == y.len() && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| same_json(v, w))),
+        _ => a == b,
+    }
+}
+
+#[test]
+fn committed_examples_are_what_the_generator_writes() {
+    let dir = temp_dir("examples");
+    let o = cinecam(&["examples", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let read = |p: PathBuf| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap() };
+    for name in EXAMPLES {
+        let fresh = read(dir.join(format!("{name}.json")));
+        let committed = read(root().join(format!("examples/{name}.json")));
+        assert!(same_json(&fresh, &committed), "examples/{name}.json is stale: run `cinecam examples --out examples`");
+    }
+}
+
+#[test]
+fn examples_use_only_fields_the_schema_knows() {
+    let schema: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(root().join("docs/scene.schema.json")).unwrap()).unwrap();
+    let known = schema["properties"].as_object().unwrap();
+    for name in EXAMPLES {
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(root().join(format!("examples/{name}.json"))).unwrap()).unwrap();
+        for key in v.as_object().unwrap().keys() {
+            assert!(known.contains_key(key), "{name}: field {key} is not in the schema");
+        }
+        for key in schema["required"].as_array().unwrap() {
+            assert!(v.get(key.as_str().unwrap()).is_some(), "{name}: required {key} missing");
+        }
+    }
+}
