@@ -4,22 +4,22 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// target/<profile>, where cargo put libcinecam.so next to this test's deps/.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    exe.parent().and_then(Path::parent).unwrap().to_path_buf()
+/// The directory holding the cdylib built with this test: `cargo test` leaves it in
+/// target/<profile>/deps (only `cargo build` copies it up to target/<profile>).
+fn library_dir() -> PathBuf {
+    let deps = std::env::current_exe().unwrap().parent().unwrap().to_path_buf();
+    let candidates = [deps.clone(), deps.parent().unwrap().to_path_buf()];
+    candidates
+        .into_iter()
+        .find(|d| d.join("libcinecam.so").exists() || d.join("libcinecam.dylib").exists())
+        .unwrap_or_else(|| panic!("libcinecam.so is missing from {} and its parent", deps.display()))
 }
 
 #[test]
 fn c_program_passes() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let lib_dir = profile_dir();
-    assert!(
-        lib_dir.join("libcinecam.so").exists() || lib_dir.join("libcinecam.dylib").exists(),
-        "the cdylib is missing from {}",
-        lib_dir.display()
-    );
-    let exe = lib_dir.join("test_abi_c");
+    let lib_dir = library_dir();
+    let exe = std::env::temp_dir().join(format!("cinecam-test-abi-{}", std::process::id()));
     let status = Command::new("cc")
         .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1"])
         .arg(root.join("tests/c/test_abi.c"))
