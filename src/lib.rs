@@ -8,6 +8,7 @@ pub mod adjust;
 pub mod bvh;
 pub mod composition;
 pub mod demo;
+pub mod director;
 pub mod error;
 pub mod eval;
 pub mod ffi;

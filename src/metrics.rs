@@ -73,10 +73,54 @@ pub fn adjustment_metrics(
     }
 }
 
+/// f_amp (paper eq. 12) of one axis: the sum over consecutive peaks and
+/// valleys of |ΔC| / Δt (t in frames). Interior extrema only; a monotone or
+/// flat curve has amplitude 0.
+pub fn axis_amplitude(values: &[f32]) -> f32 {
+    let mut extrema: Vec<usize> = Vec::new();
+    let mut last_slope = 0.0f32;
+    for t in 1..values.len() {
+        let slope = values[t] - values[t - 1];
+        if slope == 0.0 {
+            continue;
+        }
+        if last_slope != 0.0 && slope.signum() != last_slope.signum() {
+            extrema.push(t - 1);
+        }
+        last_slope = slope;
+    }
+    extrema
+        .windows(2)
+        .map(|w| (values[w[1]] - values[w[0]]).abs() / (w[1] - w[0]) as f32)
+        .sum()
+}
+
+/// C_amp: f_amp of each of the six axes (metres and degrees).
+pub fn trajectory_amplitude(cameras: &[Placement]) -> [f32; 6] {
+    std::array::from_fn(|q| axis_amplitude(&cameras.iter().map(|c| c.to_array()[q]).collect::<Vec<_>>()))
+}
+
+/// The mean of C_amp over the axes: one number per trajectory, as the paper's emotion study uses.
+pub fn mean_amplitude(cameras: &[Placement]) -> f32 {
+    trajectory_amplitude(cameras).iter().sum::<f32>() / 6.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use glam::Vec3;
+
+    #[test]
+    fn amplitude_of_a_zigzag() {
+        // Extrema at frames 1 (2.0), 3 (0.0), 5 (2.0): |−2|/2 + |2|/2 = 2.
+        let v = [0.0, 2.0, 1.0, 0.0, 1.0, 2.0, 1.5];
+        assert!((axis_amplitude(&v) - 2.0).abs() < 1e-6);
+        assert_eq!(axis_amplitude(&[0.0, 1.0, 2.0, 3.0]), 0.0);
+        assert_eq!(axis_amplitude(&[]), 0.0);
+        // A bigger oscillation has a bigger amplitude.
+        let wave = |a: f32| (0..60).map(|t| a * (t as f32 * 0.5).sin()).collect::<Vec<_>>();
+        assert!(axis_amplitude(&wave(2.0)) > axis_amplitude(&wave(1.0)));
+    }
 
     #[test]
     fn losses_of_a_known_change() {

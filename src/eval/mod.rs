@@ -1,3 +1,4 @@
 //! Evaluations that print the figures recorded in docs/RESULTS.md.
 
 pub mod adjustment;
+pub mod director;

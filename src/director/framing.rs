@@ -1,0 +1,163 @@
+//! Aesthetic framing for a moving camera: which thirds line the body centre
+//! keeps to (Algorithm 1, re-chosen with hysteresis and a smooth transition
+//! when the shot side or stance changes), and the pan/tilt that puts a world
+//! point on a chosen pixel.
+
+use glam::{EulerRot, Quat, Vec2, Vec3};
+
+use crate::composition::{self, CompositionParams, LineAxis, ShotSide, ThirdsLine};
+use crate::intrinsics::Intrinsics;
+use crate::pose::Pose;
+
+/// Yaw and pitch (degrees) that make the world direction `dir` appear at pixel `pixel`,
+/// for a camera with the given roll; the pitch root nearest `pitch_hint` is chosen.
+pub fn aim(dir: Vec3, pixel: Vec2, roll_deg: f32, intrinsics: &Intrinsics, pitch_hint: f32) -> Option<(f32, f32)> {
+    let f = intrinsics.focal_length_px();
+    let half = Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32) * 0.5;
+    let ray = Vec3::new((pixel.x - half.x) / f, -(pixel.y - half.y) / f, 1.0).normalize();
+    let ray = Quat::from_euler(EulerRot::YXZ, 0.0, 0.0, roll_deg.to_radians()) * ray;
+    let d = dir.try_normalize()?;
+    // After Rx(pitch) the ray's height must equal the direction's: A cos p − B sin p = d.y.
+    let (a, b) = (ray.y, ray.z);
+    let r = (a * a + b * b).sqrt();
+    if r < 1e-6 || (d.y / r).abs() > 1.0 {
+        return None;
+    }
+    let phi = b.atan2(a);
+    let base = (d.y / r).acos();
+    let hint = pitch_hint.to_radians();
+    let pitch = [base - phi, -base - phi]
+        .into_iter()
+        .map(|p| p + std::f32::consts::TAU * ((hint - p) / std::f32::consts::TAU).round())
+        .min_by(|x, y| (x - hint).abs().total_cmp(&(y - hint).abs()))?;
+    let rotated = Quat::from_rotation_x(pitch) * ray;
+    let yaw = d.x.atan2(d.z) - rotated.x.atan2(rotated.z);
+    Some((yaw.to_degrees(), pitch.to_degrees()))
+}
+
+/// The smoothstep blend 3t² − 2t³ used for line transitions.
+fn smoothstep(t: f32) -> f32 {
+    let t = t.clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// Keeps the framing target (a pixel for the body centre) on one thirds line and
+/// moves it smoothly to another when Algorithm 1's choice changes for long enough.
+#[derive(Clone, Debug)]
+pub struct LineTracker {
+    line: ThirdsLine,
+    /// The coordinate along the line the centre keeps (v for a u-line, u for a v-line).
+    along: f32,
+    size: Vec2,
+    pending: Option<(ThirdsLine, usize)>,
+    transition: Option<(Vec2, usize)>,
+    hold_frames: usize,
+    transition_frames: usize,
+}
+
+impl LineTracker {
+    /// Starts on the line nearest the body centre at the first frame.
+    pub fn new(first: &composition::Composition, intrinsics: &Intrinsics, fps: f32) -> Self {
+        let size = Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32);
+        let centre = first.body_centre.unwrap_or(size * 0.5);
+        let line = *first.lines[..first.line_count]
+            .iter()
+            .min_by(|a, b| a.signed_distance(centre).abs().total_cmp(&b.signed_distance(centre).abs()))
+            .expect("Algorithm 1 gives at least one line");
+        let along = match line.axis {
+            LineAxis::U => centre.y.clamp(0.3 * size.y, 0.7 * size.y),
+            LineAxis::V => centre.x.clamp(0.3 * size.x, 0.7 * size.x),
+        };
+        LineTracker {
+            line,
+            along,
+            size,
+            pending: None,
+            transition: None,
+            hold_frames: (0.4 * fps).round().max(1.0) as usize,
+            transition_frames: (0.8 * fps).round().max(1.0) as usize,
+        }
+    }
+
+    fn point_on(&self, line: &ThirdsLine, along: f32) -> Vec2 {
+        match line.axis {
+            LineAxis::U => Vec2::new(line.value, along),
+            LineAxis::V => Vec2::new(along, line.value),
+        }
+    }
+
+    fn settled_target(&self) -> Vec2 {
+        self.point_on(&self.line, self.along)
+    }
+
+    /// Advances one frame given the pose and the camera position; returns the
+    /// target pixel and whether a transition is under way.
+    pub fn update(&mut self, pose: &Pose, camera_position: Vec3, params: &CompositionParams) -> (Vec2, bool) {
+        let ra = composition::relative_angle_deg(pose, camera_position);
+        let stance = composition::stance(pose, params);
+        let (lines, n) = composition::target_lines(stance, ShotSide::from_relative_angle(ra), self.size);
+        let candidates = &lines[..n];
+        if candidates.contains(&self.line) {
+            self.pending = None;
+        } else {
+            let current = self.settled_target();
+            let nearest = *candidates
+                .iter()
+                .min_by(|a, b| a.signed_distance(current).abs().total_cmp(&b.signed_distance(current).abs()))
+                .expect("at least one line");
+            let count = match self.pending {
+                Some((l, c)) if l == nearest => c + 1,
+                _ => 1,
+            };
+            self.pending = Some((nearest, count));
+            if count >= self.hold_frames {
+                let from = self.transition.map_or(current, |(from, k)| from.lerp(current, smoothstep(k as f32 / self.transition_frames as f32)));
+                if nearest.axis != self.line.axis {
+                    self.along = match nearest.axis {
+                        LineAxis::U => current.y.clamp(0.3 * self.size.y, 0.7 * self.size.y),
+                        LineAxis::V => current.x.clamp(0.3 * self.size.x, 0.7 * self.size.x),
+                    };
+                }
+                self.line = nearest;
+                self.transition = Some((from, 0));
+                self.pending = None;
+            }
+        }
+        let target = self.settled_target();
+        match self.transition {
+            Some((from, k)) if k < self.transition_frames => {
+                self.transition = Some((from, k + 1));
+                (from.lerp(target, smoothstep((k + 1) as f32 / self.transition_frames as f32)), true)
+            }
+            _ => {
+                self.transition = None;
+                (target, false)
+            }
+        }
+    }
+
+    pub fn line(&self) -> ThirdsLine {
+        self.line
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::placement::Placement;
+    use crate::projection::Camera;
+
+    #[test]
+    fn aim_puts_the_point_on_the_pixel() {
+        let i = Intrinsics::default();
+        let position = Vec3::new(2.0, 1.6, 3.0);
+        let point = Vec3::new(-0.3, 1.1, 0.2);
+        for (pixel, roll) in [(Vec2::new(640.0, 400.0), 0.0), (Vec2::new(1280.0, 700.0), 4.0), (Vec2::new(960.0, 360.0), -8.0)] {
+            let (yaw, pitch) = aim(point - position, pixel, roll, &i, 10.0).unwrap();
+            let cam = Camera::new(&Placement::new(position, yaw, pitch, roll), &i);
+            let p = cam.project(point);
+            assert!((p.uv - pixel).length() < 0.05, "{:?} vs {pixel:?}", p.uv);
+            assert!(p.depth > 0.0);
+        }
+    }
+}
