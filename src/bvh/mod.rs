@@ -1,1 +1,134 @@
-//! BVH import and retargeting onto the 21-joint skeleton (in progress).
+//! BVH import: parse a motion-capture file, solve its kinematics, retarget it
+//! onto the 21-joint skeleton in cinecam's frame, clean it up and resample it.
+//! Conventions are documented in `docs/IMPORT.md`.
+
+mod hygiene;
+mod kinematics;
+mod names;
+mod parse;
+mod resample;
+mod retarget;
+
+pub use names::{JointMap, built_in_maps, load_mapping_json};
+pub use parse::{Bvh, BvhJoint, Channel, MAX_FRAMES, MAX_JOINTS, parse_bvh};
+
+use crate::error::{Error, Result};
+use crate::pose::Pose;
+use crate::skeleton::Joint;
+
+/// How to import a clip.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImportOptions {
+    /// Output frame rate (the model's 30 fps by default).
+    pub target_fps: f32,
+    /// Refuse clips with fewer output frames than this (e.g. a 150-frame window).
+    pub min_frames: usize,
+    /// A joint map to use instead of detecting a built-in one.
+    pub mapping: Option<JointMap>,
+    /// Metres per file unit; `None` detects the unit from the leg length.
+    pub scale: Option<f32>,
+    /// Drop a leading calibration T-pose (and its blend) when one is detected.
+    pub drop_tpose: bool,
+    /// Detect and repair single-frame glitches.
+    pub repair_glitches: bool,
+}
+
+impl Default for ImportOptions {
+    fn default() -> Self {
+        ImportOptions {
+            target_fps: 30.0,
+            min_frames: 1,
+            mapping: None,
+            scale: None,
+            drop_tpose: true,
+            repair_glitches: true,
+        }
+    }
+}
+
+/// A retargeted clip and what the import did to get it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImportedClip {
+    /// One pose per output frame: world positions (metres) and rotations.
+    pub frames: Vec<Pose>,
+    pub fps: f32,
+    pub source_fps: f32,
+    /// Frames in the file, before any was dropped or resampled.
+    pub source_frames: usize,
+    /// The joint map used: a built-in name (`"mixamo"`, `"daz"`, ...) or `"custom"`.
+    pub map_name: String,
+    /// The unit detected or given (`"cm"`, `"m"`, ..., `"custom"`) and its metres per unit.
+    pub unit: String,
+    pub scale: f32,
+    /// Whether frame 0 was dropped as a calibration T-pose.
+    pub dropped_tpose: bool,
+    /// Leading frames dropped: the T-pose and the blend out of it (0 if none).
+    pub dropped_frames: usize,
+    /// File frame indices (0-based, as in the file) repaired as glitches.
+    pub repaired_glitches: Vec<usize>,
+    /// Joints the file lacks, interpolated or derived (see `docs/IMPORT.md`).
+    pub synthesised: Vec<Joint>,
+    /// Height of the lowest foot or toe joint over the clip (the clip's floor).
+    pub floor_height: f32,
+}
+
+/// Imports a BVH file given as bytes (see `docs/IMPORT.md`).
+pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> {
+    if !(options.target_fps > 0.0 && options.target_fps <= 1000.0) {
+        return Err(Error::invalid(format!("target fps must be in (0, 1000], got {}", options.target_fps)));
+    }
+    if let Some(s) = options.scale.filter(|s| !(s.is_finite() && *s > 0.0)) {
+        return Err(Error::invalid(format!("scale must be a positive number of metres per unit, got {s}")));
+    }
+    let bvh = parse_bvh(text)?;
+    let source_names: Vec<String> = bvh.joints.iter().map(|j| j.name.clone()).collect();
+    let (map_name, assignment) = names::choose(options.mapping.as_ref(), &source_names)?;
+    let retargeter = retarget::Retargeter::new(&bvh, &assignment, options.scale);
+    let mut kin = retargeter.kinematics(&bvh);
+    let mut raw: Vec<retarget::WorldPose> = (0..bvh.frame_count)
+        .map(|t| {
+            kin.frame(t);
+            retargeter.pose(&kin)
+        })
+        .collect();
+
+    let source_fps = 1.0 / bvh.frame_time;
+    let dropped_frames = if options.drop_tpose { hygiene::leading_tpose(&raw, source_fps) } else { 0 };
+    raw.drain(..dropped_frames);
+    let repaired_glitches = if options.repair_glitches {
+        hygiene::repair_glitches(&mut raw).into_iter().map(|t| t + dropped_frames).collect()
+    } else {
+        Vec::new()
+    };
+    let resampled = resample::resample(&raw, source_fps, f64::from(options.target_fps));
+    let needed = options.min_frames.max(1);
+    if resampled.len() < needed {
+        return Err(Error::invalid(format!(
+            "clip too short: {} frames at {} fps after clean-up, {needed} required",
+            resampled.len(),
+            options.target_fps
+        )));
+    }
+    let lengths = retarget::mean_bone_lengths(&raw);
+    let frames: Vec<Pose> = resampled.iter().map(|p| retarget::rigid_pose(p, &lengths)).collect();
+    let feet = [Joint::LeftFoot, Joint::LeftToes, Joint::RightFoot, Joint::RightToes];
+    let floor_height =
+        frames.iter().flat_map(|p| feet.map(|j| p.position(j).y)).fold(f32::INFINITY, f32::min);
+    Ok(ImportedClip {
+        frames,
+        fps: options.target_fps,
+        source_fps: source_fps as f32,
+        source_frames: bvh.frame_count,
+        map_name,
+        unit: retargeter.unit.to_string(),
+        scale: retargeter.scale,
+        dropped_tpose: dropped_frames > 0,
+        dropped_frames,
+        repaired_glitches,
+        synthesised: retargeter.synthesised(),
+        floor_height,
+    })
+}
+
+#[cfg(test)]
+mod tests;
