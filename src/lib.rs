@@ -5,6 +5,7 @@
 //! core functions.
 
 pub mod adjust;
+pub mod baselines;
 pub mod bvh;
 pub mod composition;
 pub mod demo;

@@ -122,6 +122,12 @@ fn clear(mut p: Vec3, pose: &Pose, settings: &DirectorSettings) -> Vec3 {
     p
 }
 
+/// The slow trend the movement gain scales around (1 s to 1 % residual).
+const TREND_OMEGA: f32 = 6.638;
+
+/// Smoothing of the actor's velocity before it is used for lead (a walk's bob would jitter it).
+const VELOCITY_OMEGA: f32 = 10.0;
+
 /// Per-axis noise generators, drawn once per shot from the seed.
 struct Noises {
     drift: [BandNoise; 3],
@@ -179,6 +185,8 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
 
     let mut tracker = LineTracker::new(&first, intrinsics, settings.fps);
     let mut aim_spring = Spring3::at(b0);
+    let mut velocity_spring = Spring3::at(Vec3::ZERO);
+    let mut trend_spring = Spring3::at(b0);
     let mut follow_spring = Spring3::at(b0);
     let mut position_spring = Spring3::at(start.position);
     let (mut yaw, mut pitch, roll0) = (start.yaw, start.pitch, start.roll);
@@ -196,10 +204,21 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
         } else {
             Vec3::ZERO
         };
-        let lead = centres[t] + velocity * style.lookahead_s;
-        let aim_omega = omega_for_damping(style.aim_damping_s * response.damping_scale);
+        // Emotion changes how snappily the camera body moves; the aim's smoothing stays put
+        // so the tracked tilt/pan is the same shape at every E and the styling layers alone
+        // decide how the amplitude grows.
+        let aim_omega = omega_for_damping(style.aim_damping_s);
         let position_omega = omega_for_damping(style.position_damping_s * response.damping_scale);
-        let aim_point = if t == 0 { b0 } else { aim_spring.update(lead, aim_omega, dt) };
+        // A critically damped spring trails a target moving at v by 2v/ω: lead the aim by
+        // exactly that, so smoothing costs no framing. (The style's anticipation moves the
+        // camera body, not the aim, which must keep the centre on its line.)
+        let velocity = if t == 0 { velocity } else { velocity_spring.update(velocity, VELOCITY_OMEGA, dt) };
+        let tracked = if t == 0 { b0 } else { aim_spring.update(centres[t] + velocity * (2.0 / aim_omega), aim_omega, dt) };
+        // The movement gain g(E): how much of the actor's small motion (a walk's bob, a
+        // gesture's sway) the aim follows, around a slower, equally lag-free trend.
+        let trend = if t == 0 { b0 } else { trend_spring.update(centres[t] + velocity * (2.0 / TREND_OMEGA), TREND_OMEGA, dt) };
+        let aim_point = trend + (tracked - trend) * response.movement_gain;
+        let lead = centres[t] + velocity * style.lookahead_s;
         let follow = if t == 0 { b0 } else { follow_spring.update(lead, position_omega, dt) };
 
         // Where the operator wants to stand: the start offset carried along with the actor.
@@ -235,6 +254,7 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
 
         // Pan/tilt so the (smoothed) body centre sits on the target pixel.
         let (target, transition) = tracker.update(&motion[t], position, &settings.composition);
+
         if let Some((y, p)) = aim(aim_point - position, target, roll0, intrinsics, pitch) {
             yaw = unwrap_near(y, yaw);
             pitch = p;

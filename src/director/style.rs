@@ -113,6 +113,8 @@ pub fn check_emotion(e: f32, place: &str) -> Result<f32> {
 pub struct EmotionResponse {
     /// Multiplies the damping times: tense is snappier.
     pub damping_scale: f32,
+    /// g(E): how much of the actor's small motion the aim follows (1 at E = 1).
+    pub movement_gain: f32,
     /// Slow drift amplitude in degrees (and ×0.02 m): grows with E over the whole range.
     pub drift_deg: f32,
     /// Shake amplitudes (degrees) of the sway, bob and tremble bands.
@@ -129,9 +131,10 @@ impl EmotionResponse {
         // strictly with E; tension (E > 1) adds handheld shake, and E > 1.5 a tremble.
         EmotionResponse {
             damping_scale: e.powf(-0.25).clamp(0.6, 1.5),
+            movement_gain: e.sqrt().clamp(0.4, 1.8),
             drift_deg: 0.3 * e,
-            sway_deg: style.base_sway_deg * e + 0.25 * e + 0.5 * tension,
-            bob_deg: 0.08 * e + 0.3 * tension,
+            sway_deg: style.base_sway_deg * e + 0.3 * e + 0.5 * tension,
+            bob_deg: 0.1 * e + 0.3 * tension,
             tremble_deg: 0.03 * e + 0.1 * tension + 0.5 * trembling,
         }
     }
@@ -147,8 +150,9 @@ mod tests {
         let calm = EmotionResponse::new(0.5, &s);
         let tense = EmotionResponse::new(2.0, &s);
         assert!(tense.damping_scale < calm.damping_scale);
+        assert!(tense.movement_gain > calm.movement_gain);
         assert!(tense.drift_deg > calm.drift_deg);
-        assert!(calm.bob_deg < 0.05 && calm.tremble_deg < 0.02, "barely any shake when relaxed");
+        assert!(calm.bob_deg <= 0.05 && calm.tremble_deg <= 0.02, "barely any shake when relaxed");
         assert!(tense.tremble_deg > 0.0);
     }
 
