@@ -59,14 +59,14 @@ pub fn random_camera(pose: &Pose, intrinsics: &Intrinsics, rng: &mut Rng) -> Pla
 
 /// A full-shot camera for a pose: `azimuth_deg` around the actor from its facing
 /// (0 = front, 90 = its right), at a distance where the body fills about
-/// 70 % of the frame height, at eye level, looking at the body. What
+/// 60 % of the frame height, at eye level, looking at the body. What
 /// `cinecam import` and `cinecam motion` put in a scene as the rough C0.
 pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) -> Placement {
     let ys = pose.positions().map(|p| p.y);
     let (lo, hi) = ys.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), y| (a.min(*y), b.max(*y)));
     let height = (hi - lo + 0.2).max(0.8);
     let half_fov = (intrinsics.vertical_fov_deg() * 0.5).to_radians();
-    let distance = (height / 0.7) * 0.5 / half_fov.tan();
+    let distance = (height / 0.6) * 0.5 / half_fov.tan();
     let centre = pose.position(Joint::Spine);
     let facing = pose.facing();
     let heading = facing.x.atan2(facing.z) + azimuth_deg.to_radians();

@@ -167,6 +167,18 @@ impl Scene {
         Ok(Scene { name, fps, intrinsics, emotion, camera, actor_name, frames })
     }
 
+    /// A scene for `frames` at `fps` with the default intrinsics and a rough three-quarter
+    /// full-shot camera (30° to the actor's right), ready to be adjusted and directed.
+    pub fn from_motion(name: &str, frames: Vec<Pose>, fps: f32, emotion: f32) -> Result<Scene> {
+        let first = frames.first().ok_or_else(|| Error::length("motion: expected at least one frame, got 0"))?;
+        if frames.len() > MAX_FRAMES {
+            return Err(Error::length(format!("motion: {} frames is more than the maximum of {MAX_FRAMES}; split the shot", frames.len())));
+        }
+        let intrinsics = Intrinsics::default();
+        let camera = crate::sampling::full_shot_camera(first, &intrinsics, 30.0);
+        Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, actor_name: name.to_string(), frames })
+    }
+
     pub fn to_value(&self) -> Value {
         let frames: Vec<Value> = self.frames.iter().map(|p| Value::Array(p.joints.iter().map(|j| placement_json(j)).collect())).collect();
         json!({

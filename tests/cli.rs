@@ -88,7 +88,7 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
 
 #[test]
 fn help_has_examples() {
-    for args in [&["--help"][..], &["adjust", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
         let o = cinecam(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");
@@ -133,4 +133,57 @@ fn examples_use_only_fields_the_schema_knows() {
             assert!(v.get(key.as_str().unwrap()).is_some(), "{name}: required {key} missing");
         }
     }
+}
+
+fn shared_mocap() -> Option<PathBuf> {
+    let p = root().join("../shared/mocap");
+    if p.is_dir() {
+        Some(p)
+    } else {
+        println!("skipping: ../shared/mocap is absent");
+        None
+    }
+}
+
+#[test]
+fn import_writes_a_scene_and_bad_files_name_the_line() {
+    let dir = temp_dir("import");
+    let bad = dir.join("bad.bvh");
+    std::fs::write(&bad, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n}\n").unwrap();
+    let o = cinecam(&["import", bad.to_str().unwrap(), "--out", dir.join("x.json").to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("line 5: expected an OFFSET number"), "{}", stderr(&o));
+    let Some(mocap) = shared_mocap() else { return };
+    let out = dir.join("walk.json");
+    let clip = mocap.join("bandai-1/data/dataset-1_walk_normal_001.bvh");
+    let o = cinecam(&["import", clip.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let scene = cinecam::Scene::from_json(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert!(scene.frames.len() > 100);
+    let lowest = scene.frames[0].positions().iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
+    assert!(lowest.abs() < 0.1, "the floor is at y = 0: lowest joint at {lowest}");
+}
+
+#[test]
+fn motion_then_direct_gives_a_framed_trajectory() {
+    let dir = temp_dir("motion");
+    let clip = dir.join("agree.json");
+    let o = cinecam(&["motion", "agree", "--seed", "3", "--out", clip.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for extra in [&["--emotion", "1.5"][..], &["--style", "handheld"], &["--baseline", "yu"], &["--baseline", "burelli"]] {
+        let mut args = vec!["direct", clip.to_str().unwrap(), "--json"];
+        args.extend_from_slice(extra);
+        let o = cinecam(&args);
+        assert!(o.status.success(), "{extra:?}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["cameras"].as_array().unwrap().len(), 150);
+        assert_eq!(v["metrics"].as_array().unwrap().len(), 150);
+        assert!(v["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.5, "{extra:?}");
+    }
+    let o = cinecam(&["direct", clip.to_str().unwrap(), "--json", "--style", "wobbly"]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown style 'wobbly'"));
+    let o = cinecam(&["direct", clip.to_str().unwrap(), "--json", "--emotion=-1"]);
+    assert!(!o.status.success() && stderr(&o).contains("--emotion"), "{}", stderr(&o));
+    let o = cinecam(&["motion", "moonwalk", "--out", clip.to_str().unwrap()]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown action family 'moonwalk'"));
 }

@@ -72,6 +72,17 @@ pub struct ImportedClip {
     pub floor_height: f32,
 }
 
+impl ImportedClip {
+    /// The frames with the clip's floor moved to y = 0, as scenes expect.
+    pub fn grounded_frames(&self) -> Vec<Pose> {
+        let lift = glam::Vec3::new(0.0, -self.floor_height, 0.0);
+        self.frames
+            .iter()
+            .map(|p| Pose { joints: p.joints.map(|j| crate::placement::Placement { position: j.position + lift, ..j }) })
+            .collect()
+    }
+}
+
 /// Imports a BVH file given as bytes (see `docs/IMPORT.md`).
 pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> {
     if !(options.target_fps > 0.0 && options.target_fps <= 1000.0) {

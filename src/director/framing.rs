@@ -35,6 +35,10 @@ pub fn aim(dir: Vec3, pixel: Vec2, roll_deg: f32, intrinsics: &Intrinsics, pitch
     Some((yaw.to_degrees(), pitch.to_degrees()))
 }
 
+/// How close (degrees of `ra`) to a shot-side boundary the tracker starts preferring a line
+/// that both sides share.
+const BOUNDARY_MARGIN_DEG: f32 = 12.0;
+
 /// The smoothstep blend 3t² − 2t³ used for line transitions.
 fn smoothstep(t: f32) -> f32 {
     let t = t.clamp(0.0, 1.0);
@@ -95,9 +99,22 @@ impl LineTracker {
     pub fn update(&mut self, pose: &Pose, camera_position: Vec3, params: &CompositionParams) -> (Vec2, bool) {
         let ra = composition::relative_angle_deg(pose, camera_position);
         let stance = composition::stance(pose, params);
-        let (lines, n) = composition::target_lines(stance, ShotSide::from_relative_angle(ra), self.size);
+        let lines_at = |ra: f32| composition::target_lines(stance, ShotSide::from_relative_angle(ra.rem_euclid(360.0)), self.size);
+        let (lines, n) = lines_at(ra);
         let candidates = &lines[..n];
-        if candidates.contains(&self.line) {
+        // Near a sector boundary the side can flicker; prefer a line valid on both sides of it
+        // (a front shot's left third is also the right shot's line), so flicker costs nothing.
+        let safe: Vec<ThirdsLine> = candidates
+            .iter()
+            .copied()
+            .filter(|l| [ra - BOUNDARY_MARGIN_DEG, ra + BOUNDARY_MARGIN_DEG].iter().all(|r| {
+                let (near, m) = lines_at(*r);
+                near[..m].contains(l)
+            }))
+            .collect();
+        let settled = if safe.is_empty() { candidates.contains(&self.line) } else { safe.contains(&self.line) };
+        let candidates: &[ThirdsLine] = if safe.is_empty() { candidates } else { &safe };
+        if settled {
             self.pending = None;
         } else {
             let current = self.settled_target();

@@ -72,20 +72,6 @@ pub struct Clip {
     pub body: Body,
 }
 
-impl Clip {
-    /// `{family, fps, emotion, seed, joints, frames: [[126 floats]], contacts}`.
-    pub fn to_json(&self) -> serde_json::Value {
-        serde_json::json!({
-            "family": self.family.name(),
-            "fps": self.fps,
-            "emotion": self.emotion,
-            "seed": self.seed,
-            "joints": crate::skeleton::JOINT_NAMES,
-            "frames": self.frames.iter().map(|p| p.to_flat()).collect::<Vec<_>>(),
-            "contacts": self.contacts,
-        })
-    }
-}
 
 fn perform(family: ActionFamily, st: Stage, rng: &mut Rng) -> Performance {
     use ActionFamily::*;

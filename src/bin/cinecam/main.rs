@@ -3,8 +3,11 @@
 mod adjust;
 mod bench;
 mod common;
+mod direct;
 mod eval;
 mod examples;
+mod import;
+mod motion;
 
 use clap::{Parser, Subcommand};
 
@@ -13,7 +16,7 @@ use clap::{Parser, Subcommand};
     name = "cinecam",
     version,
     about = "An automatic virtual cinematographer: rule-of-thirds camera adjustment and camera trajectories for an actor's motion.",
-    after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
+    after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam import ../shared/mocap/bandai-1/data/dataset-1_walk_normal_001.bvh --out walk.json\n  cinecam motion agree --seed 3 --out agree.json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -23,6 +26,9 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     Adjust(adjust::Args),
+    Direct(direct::Args),
+    Import(import::Args),
+    Motion(motion::Args),
     Eval(eval::Args),
     Bench(bench::Args),
     Examples(examples::Args),
@@ -32,6 +38,9 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Adjust(a) => adjust::run(a),
+        Command::Direct(a) => direct::run(a),
+        Command::Import(a) => import::run(a),
+        Command::Motion(a) => motion::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Examples(a) => examples::run(a),
