@@ -1,0 +1,89 @@
+// Tests of cinecam.hpp against the real library. Usage: test_cinecam EXAMPLE_SCENE.json
+#include "cinecam.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+static int passed = 0, failed = 0;
+
+#define CHECK(cond)                                                              \
+    do {                                                                         \
+        if (cond) {                                                              \
+            passed++;                                                            \
+        } else {                                                                 \
+            failed++;                                                            \
+            std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+        }                                                                        \
+    } while (0)
+
+template <class F>
+static cinecam_status status_of(F&& f) {
+    try {
+        f();
+    } catch (const cinecam::error& e) {
+        return e.status();
+    }
+    return CINECAM_STATUS_OK;
+}
+
+int main(int argc, char** argv) {
+    if (argc != 2) return 2;
+    std::ifstream in(argv[1], std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+
+    cinecam::check_abi();
+    CHECK(cinecam::version().substr(0, 2) == "0.");
+    CHECK(cinecam::abi_version() == CINECAM_ABI_VERSION);
+    const cinecam_intrinsics intr = cinecam::default_intrinsics();
+    CHECK(std::fabs(cinecam::field_of_view(intr)[0] - 32.27f) < 0.01f);
+    cinecam_intrinsics bad = intr;
+    bad.focal_length_mm = 0;
+    try {
+        cinecam::field_of_view(bad);
+        CHECK(false);
+    } catch (const cinecam::error& e) {
+        CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "focal_length_mm") != nullptr);
+    }
+
+    const cinecam::scene scene(text.str());
+    CHECK(scene.frame_count() == 150 && scene.fps() == 30.0f);
+    const std::vector<float> frames = scene.frames();
+    CHECK(frames.size() == 150u * CINECAM_POSE_FLOATS);
+    CHECK(status_of([] { cinecam::scene s("{\"format\": "); }) == CINECAM_STATUS_PARSE_ERROR);
+
+    float uv[42];
+    std::uint8_t visible[21];
+    cinecam::project_pose(intr, scene.camera(), frames.data(), CINECAM_POSE_FLOATS, uv, 42, visible, 21);
+    const cinecam_composition before = cinecam::evaluate_composition(intr, scene.camera(), frames.data(), CINECAM_POSE_FLOATS);
+    unsigned on = 0;
+    for (auto v : visible) on += v;
+    CHECK(before.visible_count == on && before.has_body_centre == 1);
+
+    cinecam_adjust_options options = cinecam::default_adjust_options();
+    cinecam::exact_adjustor first(&options);
+    cinecam::exact_adjustor adjustor(std::move(first));  // move-only handle
+    CHECK(first.get() == nullptr && adjustor.get() != nullptr);
+    cinecam_adjust_report report;
+    const std::vector<float> pose(frames.begin(), frames.begin() + CINECAM_POSE_FLOATS);
+    const cinecam::placement after = adjustor.adjust(scene.intrinsics(), scene.camera(), pose, &report);
+    CHECK(report.solved == 1 && report.rotsft_after_px < before.rotsft_px);
+    CHECK(cinecam::evaluate_composition(intr, after, pose.data(), pose.size()).rotsft_px <= 1.0f);
+    CHECK(status_of([&] { adjustor.adjust(intr, {0, 1, 50, 0, 0, 0}, pose); }) == CINECAM_STATUS_NO_JOINT_ON_FRAME);
+    CHECK(status_of([&] { adjustor.adjust(intr, scene.camera(), pose.data(), 125); }) == CINECAM_STATUS_INVALID_LENGTH);
+    options.body_sigma_m = -1;
+    CHECK(status_of([&] { cinecam::exact_adjustor a(&options); }) == CINECAM_STATUS_INVALID_ARGUMENT);
+
+    std::vector<float> cameras;
+    for (std::size_t t = 0; t < scene.frame_count(); t++) cameras.insert(cameras.end(), after.begin(), after.end());
+    const std::string json = scene.trajectory_json(cameras);
+    CHECK(json.front() == '{' && json.back() == '}' && json.find("\"cinecam-trajectory\"") != std::string::npos);
+    CHECK(status_of([&] { scene.trajectory_json(after.data(), after.size()); }) == CINECAM_STATUS_INVALID_LENGTH);
+
+    std::printf("%d passed, %d failed\n", passed, failed);
+    return failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,206 @@
+// Raw layer: a verbatim, hand-written mirror of include/cinecam.h. Names, field order and
+// values are the header's so that tests/DriftTest.cs can check them mechanically; use the
+// idiomatic layer (Cinecam.cs) unless you need the exact C call.
+//
+// Rules (keep them when adding a function):
+// - Cdecl, ExactSpelling, blittable types only: float/uint/byte/UIntPtr, pointers, and
+//   SafeHandle subclasses for opaque handles (the marshaller keeps a handle alive for the call).
+// - `const struct H *` -> H handle; `struct H **` -> `out H`; `struct H *` (free) -> IntPtr.
+// - Other pointers stay pointers (`float *` -> float*), fixed C arrays become fixed buffers.
+// - No delegates or function pointers, so IL2CPP and old Mono compile it unchanged.
+using System;
+using System.Runtime.InteropServices;
+using Microsoft.Win32.SafeHandles;
+
+namespace Cinecam.Native
+{
+    public enum cinecam_status : int
+    {
+        CINECAM_STATUS_OK = 0,
+        CINECAM_STATUS_NULL_POINTER = 1,
+        CINECAM_STATUS_INVALID_LENGTH = 2,
+        CINECAM_STATUS_INVALID_ARGUMENT = 3,
+        CINECAM_STATUS_NON_FINITE = 4,
+        CINECAM_STATUS_PARSE_ERROR = 5,
+        CINECAM_STATUS_NO_JOINT_ON_FRAME = 6,
+        CINECAM_STATUS_BUFFER_TOO_SMALL = 7,
+        CINECAM_STATUS_ABI_MISMATCH = 8,
+        CINECAM_STATUS_NOT_AVAILABLE = 9,
+        CINECAM_STATUS_INTERNAL_ERROR = 10,
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_intrinsics
+    {
+        public float focal_length_mm;
+        public float sensor_width_mm;
+        public float sensor_height_mm;
+        public uint width_px;
+        public uint height_px;
+        public uint gate_fit;
+        public float near_clip_m;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_adjust_options
+    {
+        public float body_sigma_m;
+        public float lie_threshold_m;
+        public float max_translation_m;
+        public float tolerance_px;
+        public float clearance_m;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public unsafe struct cinecam_composition
+    {
+        public fixed float body_centre_px[2];
+        public fixed float candidates_px[4];
+        public float rotsft_px;
+        public float relative_angle_deg;
+        public float head_pelvis_height_m;
+        public uint visible_count;
+        public fixed byte visible[21];
+        public byte has_body_centre;
+        public byte standing;
+        public byte shot_side;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_adjust_report
+    {
+        public float rotsft_before_px;
+        public float rotsft_after_px;
+        public float adjdis_m;
+        public float visacc_pct;
+        public float aesthetic_loss;
+        public uint method;
+        public byte solved;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public unsafe struct cinecam_scene_info
+    {
+        public UIntPtr frame_count;
+        public float fps;
+        public float emotion;
+        public fixed float camera[6];
+        public cinecam_intrinsics intrinsics;
+    }
+
+    /// <summary>Owns a `cinecam_exact_adjustor *`; freed by Dispose or, failing that, the finalizer.</summary>
+    public sealed class cinecam_exact_adjustor : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_exact_adjustor() : base(true) { }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_exact_adjustor_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Owns a `cinecam_scene *`; freed by Dispose or, failing that, the finalizer.</summary>
+    public sealed class cinecam_scene : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_scene() : base(true) { }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_scene_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Counts native handles that are alive, so hosts and tests can spot leaks.</summary>
+    public static class HandleCounter
+    {
+        static long live;
+
+        public static long Live { get { return System.Threading.Interlocked.Read(ref live); } }
+
+        internal static void Created() { System.Threading.Interlocked.Increment(ref live); }
+
+        internal static void Released() { System.Threading.Interlocked.Decrement(ref live); }
+    }
+
+    public static unsafe class NativeMethods
+    {
+#if UNITY_IOS && !UNITY_EDITOR
+        public const string Library = "__Internal";
+#else
+        public const string Library = "cinecam";
+#endif
+
+        public const uint CINECAM_VERSION_MAJOR = 0;
+        public const uint CINECAM_VERSION_MINOR = 1;
+        public const uint CINECAM_VERSION_PATCH = 0;
+        public const uint CINECAM_ABI_VERSION = 1;
+        public const uint CINECAM_JOINT_COUNT = 21;
+        public const uint CINECAM_POSE_FLOATS = 126;
+        public const uint CINECAM_PLACEMENT_FLOATS = 6;
+
+        // Version and errors
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern IntPtr cinecam_version();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern uint cinecam_abi_version();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_check_abi(uint expected);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern IntPtr cinecam_last_error_message();
+
+        // Intrinsics and options
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_intrinsics_default(cinecam_intrinsics* @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_intrinsics_fov(cinecam_intrinsics* intrinsics, float* out_vertical_deg, float* out_horizontal_deg);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjust_options_default(cinecam_adjust_options* @out);
+
+        // Projection and composition
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_project_pose(cinecam_intrinsics* intrinsics, float* camera, UIntPtr camera_len,
+            float* pose, UIntPtr pose_len, float* out_uv, UIntPtr out_uv_len, byte* out_visible, UIntPtr out_visible_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_evaluate_composition(cinecam_intrinsics* intrinsics, float* camera, UIntPtr camera_len,
+            float* pose, UIntPtr pose_len, cinecam_adjust_options* options, cinecam_composition* @out);
+
+        // Exact adjustment
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_exact_adjustor_new(cinecam_adjust_options* options, out cinecam_exact_adjustor @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_exact_adjustor_free(IntPtr adjustor);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_exact_adjust(cinecam_exact_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            float* camera, UIntPtr camera_len, float* pose, UIntPtr pose_len, float* out_camera, UIntPtr out_camera_len,
+            cinecam_adjust_report* out_report);
+
+        // Scenes and trajectories as JSON
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_from_json(byte* json, UIntPtr json_len, out cinecam_scene @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_scene_free(IntPtr scene);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_get_info(cinecam_scene scene, cinecam_scene_info* @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_get_frames(cinecam_scene scene, float* @out, UIntPtr out_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_trajectory_to_json(cinecam_scene scene, float* cameras, UIntPtr cameras_len,
+            byte* buffer, UIntPtr buffer_len, UIntPtr* out_len);
+    }
+}

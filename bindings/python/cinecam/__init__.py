@@ -1,0 +1,348 @@
+"""cinecam: an automatic virtual cinematographer (ctypes bindings over the C ABI).
+
+Conventions are Unity's (docs/CONVENTIONS.md): left-handed, +Y up, metres, degrees; a placement
+is ``[x, y, z, yaw, pitch, roll]``; a pose is 21 joints x 6 floats in HumanBodyBones order.
+Arrays of any dtype and layout are accepted and converted to contiguous float32; shapes are
+checked before the library is called. Failures raise :class:`CinecamError`.
+"""
+from __future__ import annotations
+
+import ctypes
+import enum
+import os
+from ctypes import POINTER, byref, c_char, c_float, c_size_t, c_uint8
+from dataclasses import dataclass
+from typing import Any, Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import _native as _n
+
+__all__ = [
+    "AdjustMethod", "AdjustOptions", "AdjustReport", "CinecamError", "Composition", "ExactAdjustor", "GateFit",
+    "Intrinsics", "Scene", "ShotSide", "Status", "abi_version", "check_abi", "evaluate_composition",
+    "project_pose", "version", "JOINT_COUNT", "POSE_FLOATS", "PLACEMENT_FLOATS",
+]
+
+JOINT_COUNT = _n.CINECAM_JOINT_COUNT
+POSE_FLOATS = _n.CINECAM_POSE_FLOATS
+PLACEMENT_FLOATS = _n.CINECAM_PLACEMENT_FLOATS
+
+ArrayLike = npt.ArrayLike
+
+
+class Status(enum.IntEnum):
+    """Mirrors ``cinecam_status`` (checked against the header by the drift test)."""
+
+    OK = 0
+    NULL_POINTER = 1
+    INVALID_LENGTH = 2
+    INVALID_ARGUMENT = 3
+    NON_FINITE = 4
+    PARSE_ERROR = 5
+    NO_JOINT_ON_FRAME = 6
+    BUFFER_TOO_SMALL = 7
+    ABI_MISMATCH = 8
+    NOT_AVAILABLE = 9
+    INTERNAL_ERROR = 10
+
+
+class CinecamError(Exception):
+    """A failed library call: ``status`` (:class:`Status`) and the library's ``native_message``."""
+
+    def __init__(self, status: Status, native_message: str) -> None:
+        super().__init__(f"{status.name}: {native_message}")
+        self.status = status
+        self.native_message = native_message
+
+
+def _errcheck(result: int, func: Any, args: Tuple[Any, ...]) -> int:
+    if result != Status.OK:
+        message = _lib.cinecam_last_error_message().decode("utf-8", "replace")
+        raise CinecamError(Status(result), message)
+    return result
+
+
+_lib = _n.load(_errcheck)
+
+
+class GateFit(enum.IntEnum):
+    VERTICAL = 0
+    HORIZONTAL = 1
+    FILL = 2
+    OVERSCAN = 3
+
+
+class ShotSide(enum.IntEnum):
+    FRONT = 0
+    RIGHT = 1
+    BACK = 2
+    LEFT = 3
+
+
+class AdjustMethod(enum.IntEnum):
+    UNCHANGED = 0
+    PAN_TILT = 1
+    PAN_TILT_ROLL = 2
+    MOVE_AND_PAN_TILT = 3
+    PARTIAL = 4
+
+
+def version() -> str:
+    """The library version, e.g. ``"0.1.0"``."""
+    return _lib.cinecam_version().decode()
+
+
+def abi_version() -> int:
+    """The ABI version of the loaded library."""
+    return int(_lib.cinecam_abi_version())
+
+
+def check_abi() -> None:
+    """Raises ``CinecamError(ABI_MISMATCH)`` unless the library has the ABI these bindings were written for."""
+    _lib.cinecam_check_abi(_n.CINECAM_ABI_VERSION)
+
+
+def _floats(value: ArrayLike, shapes: Tuple[Tuple[int, ...], ...], name: str) -> np.ndarray:
+    """Contiguous float32 copy (or view) of ``value``, which must have one of ``shapes`` (-1: any length ≥ 1)."""
+    a = np.ascontiguousarray(np.asarray(value, dtype=np.float32))
+    for shape in shapes:
+        if a.ndim == len(shape) and all(s in (-1, d) for s, d in zip(shape, a.shape)) and a.size > 0:
+            return a
+    want = " or ".join("(" + ", ".join("T" if s == -1 else str(s) for s in sh) + ")" for sh in shapes)
+    raise ValueError(f"{name}: expected shape {want}, got {a.shape}")
+
+
+def _ptr(a: np.ndarray) -> Any:
+    return a.ctypes.data_as(POINTER(c_float))
+
+
+_CAMERA = ((PLACEMENT_FLOATS,),)
+_POSE = ((JOINT_COUNT, 6), (POSE_FLOATS,))
+
+
+_DEFAULT = _n.cinecam_intrinsics()
+_lib.cinecam_intrinsics_default(byref(_DEFAULT))  # field defaults come from the library, not a copy
+
+
+@dataclass
+class Intrinsics:
+    """Like Unity's physical camera; the defaults are the library's (35 mm, 36x24 mm, 1920x1080, horizontal)."""
+
+    focal_length_mm: float = _DEFAULT.focal_length_mm
+    sensor_width_mm: float = _DEFAULT.sensor_width_mm
+    sensor_height_mm: float = _DEFAULT.sensor_height_mm
+    width_px: int = _DEFAULT.width_px
+    height_px: int = _DEFAULT.height_px
+    gate_fit: GateFit = GateFit(_DEFAULT.gate_fit)
+    near_clip_m: float = _DEFAULT.near_clip_m
+
+    @classmethod
+    def default(cls) -> "Intrinsics":
+        n = _n.cinecam_intrinsics()
+        _lib.cinecam_intrinsics_default(byref(n))
+        return cls._from_native(n)
+
+    @classmethod
+    def _from_native(cls, n: _n.cinecam_intrinsics) -> "Intrinsics":
+        return cls(n.focal_length_mm, n.sensor_width_mm, n.sensor_height_mm, n.width_px, n.height_px,
+                   GateFit(n.gate_fit), n.near_clip_m)
+
+    def _native(self) -> _n.cinecam_intrinsics:
+        return _n.cinecam_intrinsics(self.focal_length_mm, self.sensor_width_mm, self.sensor_height_mm,
+                                     self.width_px, self.height_px, int(self.gate_fit), self.near_clip_m)
+
+    def fov(self) -> Tuple[float, float]:
+        """(vertical, horizontal) field of view in degrees; Unity's ``Camera.fieldOfView`` is the vertical one."""
+        v, h = c_float(), c_float()
+        _lib.cinecam_intrinsics_fov(byref(self._native()), byref(v), byref(h))
+        return v.value, h.value
+
+
+@dataclass
+class AdjustOptions:
+    """Options of the composition analysis and the exact adjuster (see the C header for each)."""
+
+    body_sigma_m: float
+    lie_threshold_m: float
+    max_translation_m: float
+    tolerance_px: float
+    clearance_m: float
+
+    @classmethod
+    def default(cls) -> "AdjustOptions":
+        n = _n.cinecam_adjust_options()
+        _lib.cinecam_adjust_options_default(byref(n))
+        return cls(n.body_sigma_m, n.lie_threshold_m, n.max_translation_m, n.tolerance_px, n.clearance_m)
+
+    def _native(self) -> _n.cinecam_adjust_options:
+        return _n.cinecam_adjust_options(self.body_sigma_m, self.lie_threshold_m, self.max_translation_m,
+                                         self.tolerance_px, self.clearance_m)
+
+
+def _options_ptr(options: Optional[AdjustOptions]) -> Any:
+    return None if options is None else byref(options._native())
+
+
+@dataclass
+class Composition:
+    """The composition of one pose from one camera; ``body_centre_px``/``rotsft_px`` are None off frame."""
+
+    body_centre_px: Optional[np.ndarray]
+    candidates_px: np.ndarray
+    rotsft_px: Optional[float]
+    relative_angle_deg: float
+    head_pelvis_height_m: float
+    visible: np.ndarray
+    standing: bool
+    shot_side: ShotSide
+
+
+@dataclass
+class AdjustReport:
+    """What an adjustment achieved (the paper's Table I metrics); RoTSft is -1 with no joint on frame."""
+
+    rotsft_before_px: float
+    rotsft_after_px: float
+    adjdis_m: float
+    visacc_pct: float
+    aesthetic_loss: float
+    method: AdjustMethod
+    solved: bool
+
+
+def project_pose(intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
+    """Projects a pose: returns ``uv`` (21, 2) pixels (u right, v down) and ``visible`` (21,) bool."""
+    c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+    uv = np.zeros((JOINT_COUNT, 2), np.float32)
+    vis = np.zeros(JOINT_COUNT, np.uint8)
+    _lib.cinecam_project_pose(byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size, _ptr(uv), uv.size,
+                              vis.ctypes.data_as(POINTER(c_uint8)), vis.size)
+    return uv, vis.astype(bool)
+
+
+def evaluate_composition(intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike,
+                         options: Optional[AdjustOptions] = None) -> Composition:
+    """Body centre, visibility, shot side and Algorithm 1's candidates for one pose and camera."""
+    c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+    out = _n.cinecam_composition()
+    _lib.cinecam_evaluate_composition(byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
+                                      _options_ptr(options), byref(out))
+    has_centre = bool(out.has_body_centre)
+    return Composition(
+        body_centre_px=np.array(out.body_centre_px, np.float32) if has_centre else None,
+        candidates_px=np.array(out.candidates_px, np.float32),
+        rotsft_px=out.rotsft_px if has_centre else None,
+        relative_angle_deg=out.relative_angle_deg,
+        head_pelvis_height_m=out.head_pelvis_height_m,
+        visible=np.array(out.visible, bool),
+        standing=bool(out.standing),
+        shot_side=ShotSide(out.shot_side),
+    )
+
+
+class _Handle:
+    """Owns one native pointer; closed by ``close()``, ``with`` or, failing those, the garbage collector.
+    Do not close a handle while another thread is using it."""
+
+    _free: Any = None
+
+    def __init__(self, ptr: Any) -> None:
+        self._ptr = ptr
+
+    @property
+    def closed(self) -> bool:
+        return self._ptr is None
+
+    def _live(self) -> Any:
+        if self._ptr is None:
+            raise ValueError(f"{type(self).__name__} is closed")
+        return self._ptr
+
+    def close(self) -> None:
+        ptr, self._ptr = getattr(self, "_ptr", None), None
+        if ptr:
+            type(self)._free(ptr)
+
+    def __enter__(self) -> Any:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        self.close()
+
+
+class ExactAdjustor(_Handle):
+    """The exact rule-of-thirds adjuster. Immutable once made, so one may be shared by many threads."""
+
+    _free = _lib.cinecam_exact_adjustor_free
+
+    def __init__(self, options: Optional[AdjustOptions] = None) -> None:
+        ptr = POINTER(_n.cinecam_exact_adjustor)()
+        _lib.cinecam_exact_adjustor_new(_options_ptr(options), byref(ptr))
+        super().__init__(ptr)
+
+    def adjust(self, intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike) -> Tuple[np.ndarray, AdjustReport]:
+        """Moves ``camera`` (6,) as little as possible so the actor's body centre in ``pose`` ((21, 6) or
+        (126,)) lies on its rule-of-thirds line with every joint's visibility kept.
+        Returns the adjusted camera (6,) float32 and the report."""
+        c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        r = _n.cinecam_adjust_report()
+        _lib.cinecam_exact_adjust(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
+                                  _ptr(out), out.size, byref(r))
+        return out, AdjustReport(r.rotsft_before_px, r.rotsft_after_px, r.adjdis_m, r.visacc_pct,
+                                 r.aesthetic_loss, AdjustMethod(r.method), bool(r.solved))
+
+
+class Scene(_Handle):
+    """A parsed scene (docs/SCENE_FORMAT.md). Use :meth:`from_json` or :meth:`load`."""
+
+    _free = _lib.cinecam_scene_free
+
+    def __init__(self, json: Union[str, bytes]) -> None:
+        data = json.encode("utf-8") if isinstance(json, str) else bytes(json)
+        ptr = POINTER(_n.cinecam_scene)()
+        _lib.cinecam_scene_from_json(data, len(data), byref(ptr))
+        super().__init__(ptr)
+        info = _n.cinecam_scene_info()
+        _lib.cinecam_scene_get_info(ptr, byref(info))
+        self.frame_count: int = int(info.frame_count)
+        self.fps: float = info.fps
+        self.emotion: float = info.emotion
+        #: The rough initial camera C0, (6,) float32.
+        self.camera: np.ndarray = np.array(info.camera, np.float32)
+        self.intrinsics: Intrinsics = Intrinsics._from_native(info.intrinsics)
+
+    @classmethod
+    def from_json(cls, json: Union[str, bytes]) -> "Scene":
+        """Parses scene JSON; raises ``CinecamError(PARSE_ERROR)`` naming the place and the reason."""
+        return cls(json)
+
+    @classmethod
+    def load(cls, path: Union[str, "os.PathLike[str]"]) -> "Scene":
+        with open(path, "rb") as f:
+            return cls(f.read())
+
+    def frames(self) -> np.ndarray:
+        """The actor's motion, (frame_count, 21, 6) float32."""
+        out = np.zeros((self.frame_count, JOINT_COUNT, 6), np.float32)
+        _lib.cinecam_scene_get_frames(self._live(), _ptr(out), out.size)
+        return out
+
+    def trajectory_json(self, cameras: ArrayLike) -> str:
+        """Trajectory JSON for ``cameras`` (frame_count, 6), with per-frame composition metrics."""
+        c = _floats(cameras, ((self.frame_count, PLACEMENT_FLOATS),), "cameras")
+        needed = c_size_t()
+        try:
+            _lib.cinecam_trajectory_to_json(self._live(), _ptr(c), c.size, None, 0, byref(needed))
+        except CinecamError as e:
+            if e.status != Status.BUFFER_TOO_SMALL:
+                raise
+        buffer = ctypes.create_string_buffer(needed.value + 1)
+        _lib.cinecam_trajectory_to_json(self._live(), _ptr(c), c.size, ctypes.cast(buffer, POINTER(c_char)),
+                                        len(buffer), byref(needed))
+        return buffer.raw[: needed.value].decode("utf-8")

@@ -1,0 +1,149 @@
+"""The Python API against the real cdylib and the CLI."""
+from __future__ import annotations
+
+import gc
+import json
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import cinecam
+from cinecam import CinecamError, ExactAdjustor, Intrinsics, Scene, Status
+
+from conftest import EXAMPLES
+
+
+def test_version_and_abi():
+    assert cinecam.version().startswith("0.")
+    assert cinecam.abi_version() == cinecam._native.CINECAM_ABI_VERSION
+    cinecam.check_abi()
+
+
+def test_intrinsics_defaults_match_the_library():
+    assert Intrinsics.default() == Intrinsics()
+    v, h = Intrinsics().fov()
+    assert v == pytest.approx(32.27, abs=0.01) and h > v
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
+def test_adjust_matches_the_cli(name, repo, target):
+    cli = json.loads(subprocess.run([str(target / "cinecam"), "adjust", str(repo / "examples" / f"{name}.json"), "--json"],
+                                    check=True, capture_output=True, text=True).stdout)
+    with Scene.load(repo / "examples" / f"{name}.json") as scene, ExactAdjustor() as adjustor:
+        camera, report = adjustor.adjust(scene.intrinsics, scene.camera, scene.frames()[0])
+    np.testing.assert_allclose(camera, cli["after"]["camera"], atol=1e-4)
+    assert report.solved == cli["solved"]
+    assert report.rotsft_before_px == pytest.approx(cli["before"]["rotsft_px"], abs=1e-3)
+    assert report.rotsft_after_px == pytest.approx(cli["after"]["rotsft_px"], abs=1e-3)
+    assert report.visacc_pct == pytest.approx(cli["after"]["visacc_pct"])
+    assert report.adjdis_m == pytest.approx(cli["after"]["adjdis_m"], abs=1e-5)
+    assert report.aesthetic_loss == pytest.approx(cli["aesthetic_loss_after"]["l_aes"], abs=1e-5)
+
+
+def test_any_dtype_and_layout_is_converted(repo):
+    with Scene.load(repo / "examples" / "sitting.json") as scene, ExactAdjustor() as adjustor:
+        pose = scene.frames()[3]
+        expected, _ = adjustor.adjust(scene.intrinsics, scene.camera, pose)
+        fortran = np.asfortranarray(pose.astype(np.float64))
+        strided = np.repeat(pose.reshape(-1), 2)[::2]  # a non-contiguous (126,) view
+        for camera, p in [(scene.camera.tolist(), fortran), (scene.camera.astype(np.float64), strided)]:
+            got, _ = adjustor.adjust(scene.intrinsics, camera, p)
+            np.testing.assert_array_equal(got, expected)
+
+
+@pytest.mark.parametrize("camera, pose, what", [
+    (np.zeros(5), np.zeros((21, 6)), "camera: expected shape (6)"),
+    (np.zeros(6), np.zeros((20, 6)), "pose: expected shape (21, 6) or (126)"),
+    (np.zeros((1, 6)), np.zeros(126), "camera"),
+])
+def test_shapes_are_checked_before_the_call(camera, pose, what):
+    with ExactAdjustor() as adjustor, pytest.raises(ValueError, match=what.replace("(", r"\(").replace(")", r"\)")):
+        adjustor.adjust(Intrinsics(), camera, pose)
+
+
+def test_native_errors_carry_status_and_message(repo):
+    with pytest.raises(CinecamError) as e:
+        Scene.from_json('{"format": ')
+    assert e.value.status == Status.PARSE_ERROR and "line 1" in e.value.native_message
+    with pytest.raises(CinecamError) as e:
+        Intrinsics(focal_length_mm=0).fov()
+    assert e.value.status == Status.INVALID_ARGUMENT and "focal_length_mm" in str(e.value)
+    with pytest.raises(CinecamError) as e:
+        ExactAdjustor(cinecam.AdjustOptions(-1, 0.35, 2, 0.05, 0.25))
+    assert e.value.status == Status.INVALID_ARGUMENT
+    with Scene.load(repo / "examples" / "standing_talk.json") as scene, ExactAdjustor() as adjustor:
+        pose = scene.frames()[0]
+        with pytest.raises(CinecamError) as e:
+            adjustor.adjust(scene.intrinsics, [0, 1, 50, 0, 0, 0], pose)
+        assert e.value.status == Status.NO_JOINT_ON_FRAME
+        pose[3, 1] = np.nan
+        with pytest.raises(CinecamError) as e:
+            cinecam.evaluate_composition(scene.intrinsics, scene.camera, pose)
+        assert e.value.status == Status.NON_FINITE and "pose[3] (Neck)[1] (y)" in e.value.native_message
+        with pytest.raises(ValueError, match="cameras"):
+            scene.trajectory_json(np.zeros((3, 6)))
+
+
+def test_projection_agrees_with_composition(repo):
+    with Scene.load(repo / "examples" / "walking_past.json") as scene:
+        pose = scene.frames()[0]
+        uv, visible = cinecam.project_pose(scene.intrinsics, scene.camera, pose)
+        comp = cinecam.evaluate_composition(scene.intrinsics, scene.camera, pose, cinecam.AdjustOptions.default())
+    assert uv.shape == (21, 2) and visible.dtype == bool
+    np.testing.assert_array_equal(visible, comp.visible)
+
+
+def test_trajectory_json_round_trips_the_cameras(repo):
+    with Scene.load(repo / "examples" / "standing_talk.json") as scene, ExactAdjustor() as adjustor:
+        camera, _ = adjustor.adjust(scene.intrinsics, scene.camera, scene.frames()[0])
+        traj = json.loads(scene.trajectory_json(np.tile(camera, (scene.frame_count, 1))))
+    assert traj["format"] == "cinecam-trajectory" and len(traj["cameras"]) == 150
+    np.testing.assert_allclose(traj["cameras"][0], camera, atol=1e-4)
+    assert traj["summary"]["frames"] == 150 and traj["metrics"][0]["rotsft_px"] < 1.0
+
+
+def test_threads_share_one_adjustor_bit_for_bit(repo):
+    with Scene.load(repo / "examples" / "standing_talk.json") as scene, ExactAdjustor() as adjustor:
+        frames = scene.frames()
+        expected = [adjustor.adjust(scene.intrinsics, scene.camera, f)[0] for f in frames]
+        failures = []
+
+        def work(k: int) -> None:
+            for t in range(k % 3, len(frames), 3):
+                got, _ = adjustor.adjust(scene.intrinsics, scene.camera, frames[t])
+                if got.tobytes() != expected[t].tobytes():
+                    failures.append(("mismatch", t))
+                try:  # each thread sees its own error message
+                    adjustor.adjust(scene.intrinsics, scene.camera, np.full((21, 6), np.inf))
+                except CinecamError as e:
+                    if e.status != Status.NON_FINITE:
+                        failures.append(("status", e.status))
+
+        threads = [threading.Thread(target=work, args=(k,)) for k in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    assert not failures
+
+
+def test_handles_close_once_and_refuse_use_after(repo):
+    adjustor = ExactAdjustor()
+    with adjustor:
+        assert not adjustor.closed
+    assert adjustor.closed
+    adjustor.close()
+    with pytest.raises(ValueError, match="closed"):
+        adjustor.adjust(Intrinsics(), np.zeros(6), np.zeros(126))
+
+
+def test_garbage_collection_frees_handles(monkeypatch):
+    freed = []
+    original = ExactAdjustor._free
+    monkeypatch.setattr(ExactAdjustor, "_free", lambda ptr: (freed.append(1), original(ptr)))
+    for _ in range(10):
+        ExactAdjustor()
+    gc.collect()
+    assert len(freed) == 10

@@ -1,0 +1,164 @@
+#!/usr/bin/env bash
+# Tests the C#, Unity (compile against stand-ins + Mono unit tests), Python and C++ bindings
+# against the real library. Installs what it needs (Debian: mono-mcs mono-runtime cmake;
+# PyPI: numpy pytest), skipping what is present. Prints a summary; exits non-zero on any failure.
+# CINECAM_TARGET_DIR: where `cargo build` put the library and CLI (default target/debug;
+# with CARGO_TARGET_DIR set, $CARGO_TARGET_DIR/debug).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+target=${CINECAM_TARGET_DIR:-${CARGO_TARGET_DIR:-target}/debug}
+target=$(cd "$(dirname "$target")" && pwd)/$(basename "$target")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+results=()
+failed=0
+
+step() {  # step NAME COMMAND...: runs a suite, records its outcome
+  local name=$1; shift
+  echo "== $name"
+  if "$@"; then results+=("ok    $name"); else results+=("FAIL  $name"); failed=1; fi
+}
+
+# ---- dependencies ---------------------------------------------------------------------------
+need_apt=()
+command -v mcs >/dev/null || need_apt+=(mono-mcs)
+command -v mono >/dev/null || need_apt+=(mono-runtime)
+command -v cmake >/dev/null || need_apt+=(cmake)
+command -v g++ >/dev/null || need_apt+=(g++)
+command -v pkg-config >/dev/null || need_apt+=(pkg-config)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  echo "== installing ${need_apt[*]}"
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need_apt[@]}" >/dev/null || exit 1
+fi
+python3 -c "import numpy, pytest" 2>/dev/null || { echo "== installing numpy pytest"; python3 -m pip install -q numpy pytest || exit 1; }
+
+echo "== cargo build (library and CLI into $target)"
+if [ -z "${CINECAM_TARGET_DIR:-}" ]; then cargo build --locked || exit 1; fi
+[ -f "$target/libcinecam.so" ] || { echo "no $target/libcinecam.so; run cargo build or set CINECAM_TARGET_DIR" >&2; exit 1; }
+export LD_LIBRARY_PATH="$target${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export CINECAM_REPO=$repo CINECAM_TARGET_DIR=$target
+
+# ---- C# ---------------------------------------------------------------------------------------
+MCS=(mcs -langversion:7.2 -nowarn:1591 -warnaserror)
+csharp() {
+  "${MCS[@]}" -unsafe -target:library -out:"$work/Cinecam.dll" bindings/csharp/src/*.cs &&
+  "${MCS[@]}" -unsafe -r:"$work/Cinecam.dll" -r:System.Core.dll -out:"$work/CinecamTests.exe" bindings/csharp/tests/*.cs &&
+  mono "$work/CinecamTests.exe" 2>"$work/csharp.log" || { cat "$work/csharp.log"; return 1; }
+}
+step "C# bindings (drift + API, mono)" csharp
+
+# The drift tests must fail on a header that disagrees with the bindings.
+drift_catches() {
+  mkdir -p "$work/mutant/include" &&
+  sed -e 's/uint32_t gate_fit;/float gate_fit;/' \
+      -e 's/^void cinecam_scene_free(struct cinecam_scene \*scene);/&\nenum cinecam_status cinecam_new_function(float *out, size_t out_len);/' \
+      include/cinecam.h > "$work/mutant/include/cinecam.h" &&
+  cp -r bindings "$work/mutant/" || return 1
+  local ok=0
+  if CINECAM_REPO="$work/mutant" mono "$work/CinecamTests.exe" Drift >"$work/mutant.log" 2>&1; then
+    echo "C# drift test passed on a mutated header"; ok=1
+  fi
+  grep -q "cinecam_new_function: not declared" "$work/mutant.log" && grep -q "gate_fit" "$work/mutant.log" || { echo "C# drift test missed a mutation"; ok=1; }
+  if (cd bindings/python && CINECAM_HEADER="$work/mutant/include/cinecam.h" python3 -m pytest -q -p no:cacheprovider tests/test_drift.py >"$work/mutant-py.log" 2>&1); then
+    echo "Python drift test passed on a mutated header"; ok=1
+  fi
+  grep -q "cinecam_new_function" "$work/mutant-py.log" && grep -q "gate_fit" "$work/mutant-py.log" || { echo "Python drift test missed a mutation"; ok=1; }
+  [ $ok = 0 ] && echo "both drift tests reject a mutated header"
+}
+step "drift tests reject a mutated header" drift_catches
+
+# ---- Unity ------------------------------------------------------------------------------------
+pkg=unity-sample/Packages/com.cinecam.camera
+unity_compile() {
+  local runtime=(bindings/csharp/src/*.cs)
+  if [ -d "$pkg/Runtime/Bindings" ]; then  # copied by build-unity-plugin.sh: must be current
+    for f in bindings/csharp/src/*.cs; do
+      cmp -s "$f" "$pkg/Runtime/Bindings/$(basename "$f")" || { echo "$pkg/Runtime/Bindings is stale; rerun scripts/build-unity-plugin.sh"; return 1; }
+    done
+  fi
+  "${MCS[@]}" -target:library -out:"$work/UnityEngine.dll" tests/unity_stub/UnityEngine.cs &&
+  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -out:"$work/UnityEditor.dll" tests/unity_stub/UnityEditor.cs &&
+  "${MCS[@]}" -unsafe -target:library -r:"$work/UnityEngine.dll" -r:System.Core.dll -out:"$work/Cinecam.Runtime.dll" \
+    "${runtime[@]}" $(find "$pkg/Runtime" -name '*.cs' -not -path '*/Bindings/*') &&
+  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -r:"$work/UnityEditor.dll" -r:"$work/Cinecam.Runtime.dll" -r:System.Core.dll \
+    -out:"$work/Cinecam.Editor.dll" "$pkg"/Editor/*.cs &&
+  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -r:"$work/UnityEditor.dll" -r:"$work/Cinecam.Runtime.dll" \
+    -out:"$work/Assembly-CSharp-Editor.dll" $(find unity-sample/Assets -name '*.cs') &&
+  echo "Runtime, Editor and sample scripts compile against tests/unity_stub"
+}
+step "Unity scripts compile (mcs + tests/unity_stub)" unity_compile
+unity_core() {
+  "${MCS[@]}" -unsafe -r:System.Core.dll -out:"$work/CoreTests.exe" bindings/csharp/src/*.cs "$pkg"/Runtime/Core/*.cs \
+    "$pkg"/Tests~/*.cs bindings/csharp/tests/TestRunner.cs bindings/csharp/tests/Paths.cs &&
+  mono "$work/CoreTests.exe" 2>"$work/core.log" || { cat "$work/core.log"; return 1; }
+}
+step "Unity Runtime/Core logic (mono)" unity_core
+step "Unity .meta files" python3 "$pkg/Tests~/check_meta.py"
+
+# ---- Python -----------------------------------------------------------------------------------
+step "Python (pytest)" bash -c 'cd bindings/python && python3 -m pytest -q -p no:cacheprovider'
+python_wheel() {
+  CINECAM_LIBRARY="$target/libcinecam.so" python3 -m pip wheel -q --no-deps -w "$work/wheel" bindings/python &&
+  rm -rf bindings/python/build bindings/python/*.egg-info &&
+  local whl=("$work"/wheel/cinecam-*-py3-none-linux_*.whl) &&
+  python3 -m zipfile -e "${whl[0]}" "$work/wheel/unpacked" &&
+  [ -f "$work/wheel/unpacked/cinecam/libcinecam.so" ] &&
+  (cd "$work" && env -u CINECAM_LIBRARY -u LD_LIBRARY_PATH PYTHONPATH="$work/wheel/unpacked" \
+     python3 -c "import cinecam; assert cinecam._native.find_library().startswith('$work'); cinecam.check_abi(); print('wheel', '$(basename "${whl[0]}")', 'loads its bundled', cinecam.version())")
+}
+step "Python wheel bundles the library" python_wheel
+
+# ---- docs/BINDINGS.md quick-starts (the blocks marked <!-- tested LANG -->) ---------------------
+quickstart() {  # quickstart LANG FILE: writes the block to FILE
+  python3 - "$1" "$2" <<'PY'
+import re, sys
+lang, out = sys.argv[1], sys.argv[2]
+m = re.search(r"<!-- tested " + lang + r" -->\n```" + lang + r"\n(.*?)```", open("docs/BINDINGS.md").read(), re.S)
+if not m:
+    sys.exit(f"docs/BINDINGS.md has no tested {lang} block")
+open(out, "w").write(m.group(1))
+PY
+}
+quickstarts() {
+  quickstart csharp "$work/QuickStart.cs" && quickstart python "$work/quickstart.py" && quickstart cpp "$work/quickstart.cpp" &&
+  "${MCS[@]}" -r:"$work/Cinecam.dll" -r:System.Core.dll -out:"$work/QuickStart.exe" "$work/QuickStart.cs" &&
+  mono "$work/QuickStart.exe" &&
+  CINECAM_LIBRARY="$target/libcinecam.so" PYTHONPATH=bindings/python python3 "$work/quickstart.py" &&
+  g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -Ibindings/cpp "$work/quickstart.cpp" -L"$target" -lcinecam -o "$work/quickstart" &&
+  "$work/quickstart"
+}
+step "docs/BINDINGS.md quick-starts (C#, Python, C++)" quickstarts
+
+# ---- C++ --------------------------------------------------------------------------------------
+CXX=(g++ -std=c++17 -Wall -Wextra -Werror -Wpedantic)
+cpp_tests() {
+  local missing=0
+  for f in $(grep -o '^[a-z].* \**\(cinecam_[a-z_]*\)(' include/cinecam.h | grep -o 'cinecam_[a-z_]*(' | tr -d '('); do
+    grep -q "\b$f(" bindings/cpp/cinecam.hpp || { echo "cinecam.hpp does not wrap $f"; missing=1; }
+  done
+  [ $missing = 0 ] &&
+  "${CXX[@]}" -Iinclude -Ibindings/cpp bindings/cpp/tests/test_cinecam.cpp -L"$target" -lcinecam -o "$work/test_cpp" &&
+  "$work/test_cpp" examples/standing_talk.json &&
+  "${CXX[@]}" -Iinclude -Ibindings/cpp examples/cpp/shoot.cpp -L"$target" -lcinecam -o "$work/shoot" &&
+  "$work/shoot" examples/walking_past.json "$work/walking_past.trajectory.json" &&
+  python3 -c "import json,sys; t=json.load(open(sys.argv[1])); assert t['format']=='cinecam-trajectory' and len(t['cameras'])==150" "$work/walking_past.trajectory.json" &&
+  ! "$work/shoot" /dev/null "$work/x.json" 2>/dev/null
+}
+step "C++ wrapper and shoot (g++)" cpp_tests
+cpp_packages() {
+  bindings/cpp/install.sh "$work/prefix" "$target" &&
+  "${CXX[@]}" examples/cpp/shoot.cpp $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --cflags --libs cinecam) -o "$work/shoot-pc" &&
+  "$work/shoot-pc" examples/sitting.json "$work/sitting.json" &&
+  cmake -S examples/cpp -B "$work/cmake" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/cmake.log" &&
+  cmake --build "$work/cmake" >>"$work/cmake.log" &&
+  "$work/cmake/shoot" examples/lying.json "$work/lying.json" || { cat "$work/cmake.log" 2>/dev/null; return 1; }
+}
+step "C++ pkg-config and find_package(cinecam)" cpp_packages
+
+echo
+echo "== bindings summary"
+printf '%s\n' "${results[@]}"
+n_fail=$(printf '%s\n' "${results[@]}" | grep -c '^FAIL' || true)
+echo "$(( ${#results[@]} - n_fail )) passed, $n_fail failed"
+exit $failed

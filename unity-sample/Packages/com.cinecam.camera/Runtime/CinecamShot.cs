@@ -1,0 +1,85 @@
+// The shot on an actor: settings (emotion, seed, flags, initial camera), the source motion
+// (the Animator's clip or an imported take) and the generated trajectory.
+using System;
+using Cinecam.Shots;
+using UnityEngine;
+
+namespace Cinecam.Unity
+{
+    [AddComponentMenu("Cinecam/Cinecam Shot")]
+    [DisallowMultipleComponent]
+    public sealed class CinecamShot : MonoBehaviour
+    {
+        [Tooltip("The actor's humanoid Animator (defaults to the one on this object).")]
+        public Animator animator;
+        [Tooltip("The clip to sample; its length is the default range.")]
+        public AnimationClip clip;
+        public float startTime;
+        [Tooltip("End of the range in seconds; 0 means the clip's end.")]
+        public float endTime;
+        public float fps = 30f;
+
+        public ShotSettings settings = new ShotSettings();
+        [Tooltip("The user's camera, used when the initial camera is Manual; its lens is used in both modes.")]
+        public Camera manualCamera;
+        [Tooltip("The camera that plays the result (gets a TrajectoryPlayer).")]
+        public Camera targetCamera;
+
+        [Tooltip("Use the imported take instead of sampling the Animator.")]
+        public bool useImportedTake;
+        [HideInInspector] public Take importedTake;
+        [HideInInspector] public CameraTrajectory trajectory;
+
+        /// <summary>The motion to shoot: the imported take, or the Animator sampled over the clip range.</summary>
+        public Take CurrentTake()
+        {
+            if (useImportedTake)
+            {
+                if (importedTake == null || importedTake.FrameCount == 0) throw new InvalidOperationException("no take has been imported");
+                return importedTake;
+            }
+            var a = animator != null ? animator : GetComponent<Animator>();
+            if (a == null || clip == null) throw new InvalidOperationException(name + ": set an Animator and a clip, or import a take");
+            Camera lens = manualCamera != null ? manualCamera : targetCamera;
+            return new Take
+            {
+                Name = name,
+                Fps = fps,
+                Emotion = settings.Emotion,
+                Frames = AnimatorSampler.Sample(a, clip, startTime, endTime > 0 ? endTime : clip.length, fps),
+                Camera = manualCamera != null ? UnityConvert.ToPlacement(manualCamera.transform) : new float[6],
+                Intrinsics = lens != null ? UnityConvert.Intrinsics(lens) : Intrinsics.Default,
+            };
+        }
+
+        /// <summary>"Moving Camera Generation": runs the shot pipeline and hands the result to the target camera.</summary>
+        [ContextMenu("Moving Camera Generation")]
+        public ShotResult Generate()
+        {
+            Take take = CurrentTake();
+            if (settings.InitialCamera == InitialCamera.Manual)
+            {
+                if (manualCamera == null) throw new InvalidOperationException("the initial camera is Manual but no manual camera is set");
+                settings.ManualCamera = UnityConvert.ToPlacement(manualCamera.transform);
+            }
+            take.Emotion = settings.Emotion;
+            ShotResult result;
+            using (var adjustor = new ExactAdjustor())
+                result = ShotPipeline.Run(take, settings, adjustor);
+            trajectory = result.Trajectory;
+            if (targetCamera != null)
+            {
+                // Not `??`: a destroyed Unity object compares equal to null only through its == operator.
+                var player = targetCamera.GetComponent<TrajectoryPlayer>();
+                if (player == null) player = targetCamera.gameObject.AddComponent<TrajectoryPlayer>();
+                player.trajectory = trajectory;
+                UnityConvert.Apply(take.Intrinsics, targetCamera);
+                player.Seek(0f);
+            }
+            Debug.Log(result.Report.HasValue
+                ? string.Format("cinecam: {0}: RoTSft {1:F1} px -> {2:F2} px, moved {3:F2} m", name, result.Report.Value.RotsftBeforePx, result.Report.Value.RotsftAfterPx, result.Report.Value.AdjDisM)
+                : "cinecam: " + name + ": initial camera kept (aesthetic adjustment off)");
+            return result;
+        }
+    }
+}
