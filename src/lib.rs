@@ -14,6 +14,7 @@ pub mod error;
 pub mod eval;
 pub mod ffi;
 pub mod intrinsics;
+pub mod kernels;
 pub mod metrics;
 pub mod motion;
 pub mod placement;

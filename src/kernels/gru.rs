@@ -1,0 +1,410 @@
+//! One `torch.nn.GRU` layer (batch_first = False, gate order r, z, n):
+//!
+//! r = σ(W_ir x + b_ir + W_hr h + b_hr)
+//! z = σ(W_iz x + b_iz + W_hz h + b_hz)
+//! n = tanh(W_in x + b_in + r ⊙ (W_hn h + b_hn))
+//! h' = (1 − z) ⊙ n + z ⊙ h
+//!
+//! The input projections of all T steps and B sequences are one
+//! [`linear`] call (sgemm); b_hr and b_hz are folded into that bias on the
+//! SIMD paths. Each step then runs one fused kernel over the packed W_hh
+//! (see `pack.rs`): for a block of 16 hidden units it accumulates the three
+//! gates of up to 8 sequences in registers and applies the gates before
+//! storing h'. The scalar path is the unfused textbook reference.
+
+use super::activation::{sigmoid_approx, tanh_approx};
+use super::dense::linear;
+use super::pack::{BLOCK, STRIDE, pack_hh};
+use super::{Isa, Path};
+
+/// Weights of one GRU layer, in torch layout and packed.
+#[derive(Clone, Debug)]
+pub struct Gru {
+    input: usize,
+    hidden: usize,
+    w_ih: Vec<f32>,
+    b_ih: Vec<f32>,
+    w_hh: Vec<f32>,
+    b_hh: Vec<f32>,
+    /// b_ih + [b_hr, b_hz, 0]: the input-projection bias of the fused paths.
+    b_gi: Vec<f32>,
+    /// b_hn padded with zeros to whole blocks.
+    b_hn: Vec<f32>,
+    packed: Vec<f32>,
+}
+
+/// Caller-owned scratch for [`Gru::forward`] and [`Gru::step`], so the hot
+/// path never allocates. Sized by [`GruWorkspace::new`] for `steps`·`batch`
+/// rows: 3H·steps·batch floats of input projections, H·batch for the next
+/// state of a step, 3H for the scalar path's recurrent projection. A call
+/// that needs more grows it once (an allocation), then it fits again.
+#[derive(Clone, Debug, Default)]
+pub struct GruWorkspace {
+    gi: Vec<f32>,
+    next: Vec<f32>,
+    gh: Vec<f32>,
+}
+
+impl GruWorkspace {
+    /// Scratch for sequences of up to `steps` steps of `batch` sequences.
+    pub fn new(gru: &Gru, steps: usize, batch: usize) -> Self {
+        let mut ws = Self::default();
+        ws.fit(gru, steps, batch);
+        ws
+    }
+
+    fn fit(&mut self, gru: &Gru, steps: usize, batch: usize) {
+        let h = gru.hidden;
+        grow(&mut self.gi, 3 * h * steps * batch);
+        grow(&mut self.next, h * batch);
+        grow(&mut self.gh, 3 * h);
+    }
+}
+
+fn grow(v: &mut Vec<f32>, len: usize) {
+    if v.len() < len {
+        v.resize(len, 0.0);
+    }
+}
+
+impl Gru {
+    /// Takes torch's `weight_ih_l0` (3H×I), `weight_hh_l0` (3H×H),
+    /// `bias_ih_l0` and `bias_hh_l0` (3H) as flat row-major slices.
+    ///
+    /// # Panics
+    /// If a size is 0 or a slice length disagrees with (input, hidden).
+    pub fn new(input: usize, hidden: usize, weight_ih: &[f32], weight_hh: &[f32], bias_ih: &[f32], bias_hh: &[f32]) -> Self {
+        assert!(input > 0 && hidden > 0, "Gru: sizes must be positive");
+        assert_eq!(weight_ih.len(), 3 * hidden * input, "Gru: weight_ih is not 3H×I");
+        assert_eq!(weight_hh.len(), 3 * hidden * hidden, "Gru: weight_hh is not 3H×H");
+        assert_eq!(bias_ih.len(), 3 * hidden, "Gru: bias_ih is not 3H");
+        assert_eq!(bias_hh.len(), 3 * hidden, "Gru: bias_hh is not 3H");
+        let mut b_gi = bias_ih.to_vec();
+        b_gi[..2 * hidden].iter_mut().zip(bias_hh).for_each(|(a, b)| *a += b);
+        let mut b_hn = bias_hh[2 * hidden..].to_vec();
+        b_hn.resize(hidden.div_ceil(BLOCK) * BLOCK, 0.0);
+        Gru {
+            input,
+            hidden,
+            w_ih: weight_ih.to_vec(),
+            b_ih: bias_ih.to_vec(),
+            w_hh: weight_hh.to_vec(),
+            b_hh: bias_hh.to_vec(),
+            b_gi,
+            b_hn,
+            packed: pack_hh(weight_hh, hidden),
+        }
+    }
+
+    /// I.
+    pub fn input_size(&self) -> usize {
+        self.input
+    }
+
+    /// H.
+    pub fn hidden_size(&self) -> usize {
+        self.hidden
+    }
+
+    /// Runs the layer over `x` (T×B×I, time-major), writing every step's state
+    /// to `out` (T×B×H). `h` (B×H) is the initial state and receives the last.
+    ///
+    /// # Panics
+    /// If the slice lengths disagree with `batch` and the layer's sizes.
+    pub fn forward(&self, isa: Isa, x: &[f32], batch: usize, h: &mut [f32], out: &mut [f32], ws: &mut GruWorkspace) {
+        let (i, hd) = (self.input, self.hidden);
+        assert!(batch > 0 && x.len().is_multiple_of(batch * i), "Gru::forward: x is not T×B×I");
+        let steps = x.len() / (batch * i);
+        assert_eq!(h.len(), batch * hd, "Gru::forward: h is not B×H");
+        assert_eq!(out.len(), steps * batch * hd, "Gru::forward: out is not T×B×H");
+        ws.fit(self, steps, batch);
+        let gi = &mut ws.gi[..3 * hd * steps * batch];
+        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), i, gi);
+        let bh = batch * hd;
+        for t in 0..steps {
+            let (done, rest) = out.split_at_mut(t * bh);
+            let prev = if t == 0 { &*h } else { &done[(t - 1) * bh..] };
+            self.recur(isa, &gi[t * 3 * bh..][..3 * bh], prev, &mut rest[..bh], &mut ws.gh);
+        }
+        if steps > 0 {
+            h.copy_from_slice(&out[(steps - 1) * bh..]);
+        }
+    }
+
+    /// One step for B = `h.len() / H` sequences (streaming): `x` is B×I, `h`
+    /// (B×H) is updated in place. Allocation-free once `ws` fits B.
+    ///
+    /// # Panics
+    /// If the slice lengths disagree with the layer's sizes.
+    pub fn step(&self, isa: Isa, x: &[f32], h: &mut [f32], ws: &mut GruWorkspace) {
+        let hd = self.hidden;
+        assert!(!h.is_empty() && h.len().is_multiple_of(hd), "Gru::step: h is not B×H");
+        let batch = h.len() / hd;
+        assert_eq!(x.len(), batch * self.input, "Gru::step: x is not B×I");
+        ws.fit(self, 1, batch);
+        let gi = &mut ws.gi[..3 * hd * batch];
+        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), self.input, gi);
+        let next = &mut ws.next[..hd * batch];
+        self.recur(isa, gi, h, next, &mut ws.gh);
+        h.copy_from_slice(next);
+    }
+
+    fn gi_bias(&self, isa: Isa) -> &[f32] {
+        if isa.path() == Path::Scalar { &self.b_ih } else { &self.b_gi }
+    }
+
+    /// h_next = GRU cell(gi, prev) for every sequence of the batch.
+    fn recur(&self, isa: Isa, gi: &[f32], prev: &[f32], next: &mut [f32], gh: &mut [f32]) {
+        match isa.path() {
+            Path::Scalar => self.recur_scalar(gi, prev, next, gh),
+            Path::Portable => self.recur_portable(gi, prev, next),
+            // SAFETY: the token proves the CPU has AVX2+FMA.
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx2 => unsafe { x86::recur_avx2(self, gi, prev, next) },
+            // SAFETY: the token proves the CPU has AVX-512F.
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx512 => unsafe { x86::recur_avx512(self, gi, prev, next) },
+            #[cfg(not(target_arch = "x86_64"))]
+            _ => self.recur_portable(gi, prev, next),
+        }
+    }
+
+    /// Textbook reference on torch's layout and biases.
+    fn recur_scalar(&self, gi: &[f32], prev: &[f32], next: &mut [f32], gh: &mut [f32]) {
+        let hd = self.hidden;
+        for ((g, p), n) in gi.chunks_exact(3 * hd).zip(prev.chunks_exact(hd)).zip(next.chunks_exact_mut(hd)) {
+            for (j, ghj) in gh.iter_mut().enumerate().take(3 * hd) {
+                let w = &self.w_hh[j * hd..][..hd];
+                *ghj = self.b_hh[j] + w.iter().zip(p).map(|(a, b)| a * b).sum::<f32>();
+            }
+            for j in 0..hd {
+                let r = sigmoid_approx(g[j] + gh[j]);
+                let z = sigmoid_approx(g[hd + j] + gh[hd + j]);
+                let c = tanh_approx(g[2 * hd + j] + r * gh[2 * hd + j]);
+                n[j] = (1.0 - z) * c + z * p[j];
+            }
+        }
+    }
+
+    /// Lane-structured fused kernel: one sequence at a time, a block at a time.
+    fn recur_portable(&self, gi: &[f32], prev: &[f32], next: &mut [f32]) {
+        let hd = self.hidden;
+        for ((g, p), n) in gi.chunks_exact(3 * hd).zip(prev.chunks_exact(hd)).zip(next.chunks_exact_mut(hd)) {
+            for (blk, wb) in self.packed.chunks_exact(hd * STRIDE).enumerate() {
+                let mut acc = [[0.0f32; BLOCK]; 3];
+                for (w, hk) in wb.chunks_exact(STRIDE).zip(p) {
+                    let w: &[f32; STRIDE] = w.try_into().expect("chunks_exact");
+                    for l in 0..BLOCK {
+                        acc[0][l] += w[l] * hk;
+                        acc[1][l] += w[BLOCK + l] * hk;
+                        acc[2][l] += w[2 * BLOCK + l] * hk;
+                    }
+                }
+                let u0 = blk * BLOCK;
+                let valid = BLOCK.min(hd - u0);
+                let mut out = [0.0f32; BLOCK];
+                for l in 0..valid {
+                    let u = u0 + l;
+                    let r = sigmoid_approx(g[u] + acc[0][l]);
+                    let z = sigmoid_approx(g[hd + u] + acc[1][l]);
+                    let c = tanh_approx(g[2 * hd + u] + r * (acc[2][l] + self.b_hn[u]));
+                    out[l] = c + z * (p[u] - c);
+                }
+                n[u0..u0 + valid].copy_from_slice(&out[..valid]);
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::super::activation::x86::{sigmoid8, sigmoid16, tanh8, tanh16};
+    use super::*;
+    use std::arch::x86_64::*;
+
+    /// Sequences 8 at a time (24 accumulators), then 4, then 1. Each group
+    /// streams the packed weights from L2 (16 B a cycle at full FMA rate)
+    /// while its 8 state rows stay in L1.
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn recur_avx512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32]) {
+        let batch = prev.len() / g.hidden;
+        let mut b0 = 0;
+        while b0 + 8 <= batch {
+            tile512::<8>(g, gi, prev, next, b0);
+            b0 += 8;
+        }
+        while b0 + 4 <= batch {
+            tile512::<4>(g, gi, prev, next, b0);
+            b0 += 4;
+        }
+        for b in b0..batch {
+            row512(g, gi, prev, next, b);
+        }
+    }
+
+    /// R sequences × one block × three gates in registers, one pass over k.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn tile512<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize) {
+        let hd = g.hidden;
+        let rows = &prev[b0 * hd..(b0 + R) * hd];
+        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
+            let mut acc = [[_mm512_setzero_ps(); 3]; R];
+            for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
+                // SAFETY: `w` holds STRIDE = 48 floats; k < hd and `rows` holds R rows of hd.
+                unsafe {
+                    let wr = _mm512_loadu_ps(w.as_ptr());
+                    let wz = _mm512_loadu_ps(w.as_ptr().add(BLOCK));
+                    let wn = _mm512_loadu_ps(w.as_ptr().add(2 * BLOCK));
+                    for (i, a) in acc.iter_mut().enumerate() {
+                        let hk = _mm512_set1_ps(*rows.get_unchecked(i * hd + k));
+                        a[0] = _mm512_fmadd_ps(wr, hk, a[0]);
+                        a[1] = _mm512_fmadd_ps(wz, hk, a[1]);
+                        a[2] = _mm512_fmadd_ps(wn, hk, a[2]);
+                    }
+                }
+            }
+            for (i, a) in acc.into_iter().enumerate() {
+                gates512(g, gi, prev, next, b0 + i, blk * BLOCK, a);
+            }
+        }
+    }
+
+    /// One sequence (B = 1 and leftovers): k unrolled by 4 so twelve
+    /// independent FMA chains hide the latency while weights stream from L2.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn row512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize) {
+        let hd = g.hidden;
+        let p = &prev[b * hd..][..hd];
+        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
+            let mut acc = [[_mm512_setzero_ps(); 3]; 4];
+            let mut w4 = wb.chunks_exact(4 * STRIDE);
+            let mut h4 = p.chunks_exact(4);
+            for (w, hk) in (&mut w4).zip(&mut h4) {
+                for (j, a) in acc.iter_mut().enumerate() {
+                    let hv = _mm512_set1_ps(hk[j]);
+                    for (q, ag) in a.iter_mut().enumerate() {
+                        // SAFETY: (3j + q)·16 + 16 ≤ 4·STRIDE = w.len().
+                        let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add((3 * j + q) * BLOCK)) };
+                        *ag = _mm512_fmadd_ps(wv, hv, *ag);
+                    }
+                }
+            }
+            for (w, hk) in w4.remainder().chunks_exact(STRIDE).zip(h4.remainder()) {
+                let hv = _mm512_set1_ps(*hk);
+                for (q, ag) in acc[0].iter_mut().enumerate() {
+                    // SAFETY: q·16 + 16 ≤ STRIDE = w.len().
+                    let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add(q * BLOCK)) };
+                    *ag = _mm512_fmadd_ps(wv, hv, *ag);
+                }
+            }
+            let sum = |q: usize| {
+                _mm512_add_ps(_mm512_add_ps(acc[0][q], acc[1][q]), _mm512_add_ps(acc[2][q], acc[3][q]))
+            };
+            gates512(g, gi, prev, next, b, blk * BLOCK, [sum(0), sum(1), sum(2)]);
+        }
+    }
+
+    /// Applies the gates to units u0.. of sequence b and stores h'.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn gates512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, u0: usize, acc: [__m512; 3]) {
+        let hd = g.hidden;
+        let m = ((1u32 << BLOCK.min(hd - u0)) - 1) as u16;
+        let gr = &gi[b * 3 * hd..][..3 * hd];
+        let hp = &prev[b * hd..][..hd];
+        let hn = &mut next[b * hd..][..hd];
+        // SAFETY: u0 < hd; the mask limits every access to units u0..hd of a
+        // row of hd (state) or of each gate's hd (gi); b_hn is padded to blocks.
+        unsafe {
+            let xr = _mm512_maskz_loadu_ps(m, gr.as_ptr().add(u0));
+            let xz = _mm512_maskz_loadu_ps(m, gr.as_ptr().add(hd + u0));
+            let xn = _mm512_maskz_loadu_ps(m, gr.as_ptr().add(2 * hd + u0));
+            let h = _mm512_maskz_loadu_ps(m, hp.as_ptr().add(u0));
+            let bn = _mm512_loadu_ps(g.b_hn.as_ptr().add(u0));
+            let r = sigmoid16(_mm512_add_ps(xr, acc[0]));
+            let z = sigmoid16(_mm512_add_ps(xz, acc[1]));
+            let c = tanh16(_mm512_fmadd_ps(r, _mm512_add_ps(acc[2], bn), xn));
+            let out = _mm512_fmadd_ps(z, _mm512_sub_ps(h, c), c);
+            _mm512_mask_storeu_ps(hn.as_mut_ptr().add(u0), m, out);
+        }
+    }
+
+    /// Each block as two 8-unit halves; sequences 4 at a time (12
+    /// accumulators + 3 weights + 1 broadcast = the 16 ymm registers).
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn recur_avx2(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32]) {
+        let batch = prev.len() / g.hidden;
+        let mut b0 = 0;
+        while b0 + 4 <= batch {
+            tile256::<4>(g, gi, prev, next, b0);
+            b0 += 4;
+        }
+        for b in b0..batch {
+            tile256::<1>(g, gi, prev, next, b);
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn tile256<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize) {
+        let hd = g.hidden;
+        let rows = &prev[b0 * hd..(b0 + R) * hd];
+        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
+            for half in 0..2 {
+                let u0 = blk * BLOCK + half * 8;
+                if u0 >= hd {
+                    break;
+                }
+                let mut acc = [[_mm256_setzero_ps(); 3]; R];
+                for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
+                    // SAFETY: `w` holds 48 floats (offsets ≤ 40 + 8); k < hd and
+                    // `rows` holds R rows of hd.
+                    unsafe {
+                        let wp = w.as_ptr().add(half * 8);
+                        let wr = _mm256_loadu_ps(wp);
+                        let wz = _mm256_loadu_ps(wp.add(BLOCK));
+                        let wn = _mm256_loadu_ps(wp.add(2 * BLOCK));
+                        for (i, a) in acc.iter_mut().enumerate() {
+                            let hk = _mm256_set1_ps(*rows.get_unchecked(i * hd + k));
+                            a[0] = _mm256_fmadd_ps(wr, hk, a[0]);
+                            a[1] = _mm256_fmadd_ps(wz, hk, a[1]);
+                            a[2] = _mm256_fmadd_ps(wn, hk, a[2]);
+                        }
+                    }
+                }
+                for (i, a) in acc.into_iter().enumerate() {
+                    gates256(g, gi, prev, next, b0 + i, u0, a);
+                }
+            }
+        }
+    }
+
+    /// Applies the gates to units u0..u0+8 (fewer at the end) of sequence b.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn gates256(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, u0: usize, acc: [__m256; 3]) {
+        let hd = g.hidden;
+        let valid = 8.min(hd - u0);
+        let gr = &gi[b * 3 * hd..][..3 * hd];
+        let load = |s: &[f32]| {
+            let mut buf = [0.0f32; 8];
+            buf[..valid].copy_from_slice(&s[..valid]);
+            // SAFETY: `buf` holds 8 floats.
+            unsafe { _mm256_loadu_ps(buf.as_ptr()) }
+        };
+        let xr = load(&gr[u0..]);
+        let xz = load(&gr[hd + u0..]);
+        let xn = load(&gr[2 * hd + u0..]);
+        let h = load(&prev[b * hd + u0..]);
+        let bn = load(&g.b_hn[u0..]);
+        let r = sigmoid8(_mm256_add_ps(xr, acc[0]));
+        let z = sigmoid8(_mm256_add_ps(xz, acc[1]));
+        let c = tanh8(_mm256_fmadd_ps(r, _mm256_add_ps(acc[2], bn), xn));
+        let mut buf = [0.0f32; 8];
+        // SAFETY: `buf` holds 8 floats.
+        unsafe { _mm256_storeu_ps(buf.as_mut_ptr(), _mm256_fmadd_ps(z, _mm256_sub_ps(h, c), c)) };
+        next[b * hd + u0..][..valid].copy_from_slice(&buf[..valid]);
+    }
+}

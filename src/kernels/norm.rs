@@ -1,0 +1,59 @@
+//! LayerNorm over the last dimension, with `torch.nn.LayerNorm` semantics:
+//! y = (x − mean) / sqrt(var + eps) · gamma + beta, var biased (divides by n).
+
+use super::LANES;
+
+/// Σ x with `LANES` independent partial sums, so LLVM vectorises it.
+#[inline(always)]
+pub(crate) fn sum_lanes(x: &[f32], f: impl Fn(f32) -> f32) -> f32 {
+    let mut acc = [0.0f32; LANES];
+    let mut chunks = x.chunks_exact(LANES);
+    for c in &mut chunks {
+        for (a, v) in acc.iter_mut().zip(c) {
+            *a += f(*v);
+        }
+    }
+    let tail: f32 = chunks.remainder().iter().map(|v| f(*v)).sum();
+    acc.iter().sum::<f32>() + tail
+}
+
+#[inline(always)]
+fn layer_norm_lanes(x: &mut [f32], gamma: &[f32], beta: &[f32], eps: f32) {
+    let n = gamma.len();
+    for row in x.chunks_exact_mut(n) {
+        let mean = sum_lanes(row, |v| v) / n as f32;
+        let var = sum_lanes(row, |v| (v - mean) * (v - mean)) / n as f32;
+        let inv = 1.0 / (var + eps).sqrt();
+        for ((v, g), b) in row.iter_mut().zip(gamma).zip(beta) {
+            *v = (*v - mean) * inv * g + b;
+        }
+    }
+}
+
+fn layer_norm_scalar(x: &mut [f32], gamma: &[f32], beta: &[f32], eps: f32) {
+    let n = gamma.len();
+    for row in x.chunks_exact_mut(n) {
+        let mean = row.iter().sum::<f32>() / n as f32;
+        let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / n as f32;
+        let inv = 1.0 / (var + eps).sqrt();
+        for ((v, g), b) in row.iter_mut().zip(gamma).zip(beta) {
+            *v = (*v - mean) * inv * g + b;
+        }
+    }
+}
+
+multiversion! {
+    fn layer_norm_dispatch(x: &mut [f32], gamma: &[f32], beta: &[f32], eps: f32) {
+        scalar: layer_norm_scalar, simd: layer_norm_lanes,
+    }
+}
+
+/// In place over each row of `x` (rows of `gamma.len()` features).
+///
+/// # Panics
+/// If `gamma` and `beta` differ in length, are empty, or `x` is not whole rows.
+pub fn layer_norm(isa: super::Isa, x: &mut [f32], gamma: &[f32], beta: &[f32], eps: f32) {
+    assert!(!gamma.is_empty() && gamma.len() == beta.len(), "layer_norm: gamma/beta lengths");
+    assert_eq!(x.len() % gamma.len(), 0, "layer_norm: x is not whole rows");
+    layer_norm_dispatch(isa, x, gamma, beta, eps);
+}
