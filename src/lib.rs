@@ -20,6 +20,7 @@ pub mod motion;
 pub mod placement;
 pub mod pose;
 pub mod poses;
+pub mod preview;
 pub mod projection;
 pub mod rng;
 pub mod scene;

@@ -217,6 +217,25 @@ pub fn intrinsics_json(i: &Intrinsics) -> Value {
     })
 }
 
+/// Reads a trajectory file's `source` name and cameras (the rest is informative).
+pub fn trajectory_from_json(text: &str) -> Result<(String, Vec<Placement>)> {
+    let value: Value = serde_json::from_str(text).map_err(|e| Error::parse(format!("line {}, column {}: {e}", e.line(), e.column())))?;
+    let root = object(&value, "trajectory")?;
+    let format = field(root, "format", "trajectory")?;
+    if format.as_str() != Some(TRAJECTORY_FORMAT) {
+        return Err(Error::parse(format!("format: expected \"{TRAJECTORY_FORMAT}\", got {format}")));
+    }
+    let source = optional(root, "source").and_then(Value::as_str).unwrap_or("trajectory").to_string();
+    let cameras = field(root, "cameras", "trajectory")?
+        .as_array()
+        .ok_or_else(|| Error::parse("cameras: expected an array of cameras"))?
+        .iter()
+        .enumerate()
+        .map(|(t, c)| numbers::<6>(c, &format!("cameras[{t}]")).map(Placement::from_array))
+        .collect::<Result<Vec<_>>>()?;
+    Ok((source, cameras))
+}
+
 /// A camera trajectory for a scene, with per-frame composition metrics.
 pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, params: &CompositionParams) -> Result<Value> {
     if cameras.len() != scene.frames.len() {

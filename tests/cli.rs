@@ -88,7 +88,7 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
 
 #[test]
 fn help_has_examples() {
-    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
         let o = cinecam(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");
@@ -186,4 +186,22 @@ fn motion_then_direct_gives_a_framed_trajectory() {
     assert!(!o.status.success() && stderr(&o).contains("--emotion"), "{}", stderr(&o));
     let o = cinecam(&["motion", "moonwalk", "--out", clip.to_str().unwrap()]);
     assert!(!o.status.success() && stderr(&o).contains("unknown action family 'moonwalk'"));
+}
+
+#[test]
+fn preview_writes_pictures_for_a_directed_shot() {
+    let dir = temp_dir("preview");
+    let shot = dir.join("shot.json");
+    let o = cinecam(&["direct", "examples/sitting.json", "--out", shot.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = dir.join("pictures");
+    let o = cinecam(&["preview", "examples/sitting.json", "--trajectory", shot.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in ["sheet.png", "shot.gif", "topdown.png"] {
+        assert!(std::fs::metadata(out.join(name)).unwrap().len() > 1000, "{name}");
+    }
+    let broken = dir.join("broken.json");
+    std::fs::write(&broken, r#"{"format": "cinecam-trajectory", "cameras": [[0, 1, 2, 3, 4]]}"#).unwrap();
+    let o = cinecam(&["preview", "examples/lying.json", "--trajectory", broken.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(!o.status.success() && stderr(&o).contains("cameras[0]: expected 6 numbers, got 5"), "{}", stderr(&o));
 }

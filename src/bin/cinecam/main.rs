@@ -8,6 +8,7 @@ mod eval;
 mod examples;
 mod import;
 mod motion;
+mod preview;
 
 use clap::{Parser, Subcommand};
 
@@ -29,6 +30,7 @@ enum Command {
     Direct(direct::Args),
     Import(import::Args),
     Motion(motion::Args),
+    Preview(preview::Args),
     Eval(eval::Args),
     Bench(bench::Args),
     Examples(examples::Args),
@@ -41,6 +43,7 @@ fn main() {
         Command::Direct(a) => direct::run(a),
         Command::Import(a) => import::run(a),
         Command::Motion(a) => motion::run(a),
+        Command::Preview(a) => preview::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Examples(a) => examples::run(a),
