@@ -88,7 +88,7 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
 
 #[test]
 fn help_has_examples() {
-    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["dataset", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
         let o = cinecam(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");

@@ -3,6 +3,7 @@
 mod adjust;
 mod bench;
 mod common;
+mod dataset;
 mod direct;
 mod eval;
 mod examples;
@@ -28,6 +29,7 @@ struct Cli {
 enum Command {
     Adjust(adjust::Args),
     Direct(direct::Args),
+    Dataset(dataset::Args),
     Import(import::Args),
     Motion(motion::Args),
     Preview(preview::Args),
@@ -41,6 +43,7 @@ fn main() {
     let result = match cli.command {
         Command::Adjust(a) => adjust::run(a),
         Command::Direct(a) => direct::run(a),
+        Command::Dataset(a) => dataset::run(a),
         Command::Import(a) => import::run(a),
         Command::Motion(a) => motion::run(a),
         Command::Preview(a) => preview::run(a),
