@@ -31,6 +31,17 @@
 
 #define CINECAM_PLACEMENT_FLOATS 6
 
+/**
+ * `flags` bit for `cinecam_generate`: adjust the start camera onto a third first (the paper's
+ * flag 2), with the given ψ or, when it is NULL, the exact adjuster.
+ */
+#define CINECAM_GENERATE_ADJUST 1
+
+/**
+ * `method` of a report from `cinecam_adjust`: the network ψ.
+ */
+#define CINECAM_ADJUST_METHOD_NETWORK 5
+
 typedef enum cinecam_status {
   CINECAM_STATUS_OK = 0,
   /**
@@ -76,14 +87,29 @@ typedef enum cinecam_status {
 } cinecam_status;
 
 /**
+ * Opaque: the aesthetic adjustor network ψ.
+ */
+typedef struct cinecam_adjustor cinecam_adjustor;
+
+/**
  * Opaque: the exact rule-of-thirds adjuster.
  */
 typedef struct cinecam_exact_adjustor cinecam_exact_adjustor;
 
 /**
+ * Opaque: the trajectory generator network G.
+ */
+typedef struct cinecam_generator cinecam_generator;
+
+/**
  * Opaque: a parsed scene.
  */
 typedef struct cinecam_scene cinecam_scene;
+
+/**
+ * Opaque: G one frame at a time, for a live game (one stream per thread).
+ */
+typedef struct cinecam_stream cinecam_stream;
 
 /**
  * Like Unity's physical camera. Get the defaults from `cinecam_intrinsics_default`.
@@ -380,6 +406,221 @@ enum cinecam_status cinecam_trajectory_to_json(const struct cinecam_scene *scene
                                                char *buffer,
                                                size_t buffer_len,
                                                size_t *out_len);
+
+/**
+ * The trained ψ compiled into the library; `CINECAM_STATUS_NOT_AVAILABLE` if this build has none.
+ *
+ * # Safety
+ * `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_adjustor_new_default(struct cinecam_adjustor **out);
+
+/**
+ * ψ from a weight file in memory (safetensors, docs/MODELS.md).
+ *
+ * # Safety
+ * `bytes` must be valid for `len` bytes; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_adjustor_new_from_bytes(const uint8_t *bytes,
+                                                    size_t len,
+                                                    struct cinecam_adjustor **out);
+
+/**
+ * ψ from a weight file on disk (`path` is NUL-terminated UTF-8).
+ *
+ * # Safety
+ * `path` must be a NUL-terminated string; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_adjustor_new_from_file(const char *path, struct cinecam_adjustor **out);
+
+/**
+ * Frees ψ; NULL is ignored.
+ *
+ * # Safety
+ * `adjustor` must come from a `cinecam_adjustor_new_*` function and not be used afterwards.
+ */
+void cinecam_adjustor_free(struct cinecam_adjustor *adjustor);
+
+/**
+ * ψ's metadata (architecture, provenance) as JSON, with the size-query convention.
+ *
+ * # Safety
+ * `adjustor` must be live; `buffer` NULL or valid for `buffer_len` bytes; `out_len` writable.
+ */
+enum cinecam_status cinecam_adjustor_metadata_json(const struct cinecam_adjustor *adjustor,
+                                                   char *buffer,
+                                                   size_t buffer_len,
+                                                   size_t *out_len);
+
+/**
+ * C0* = ψ(M0, C0): the network's rule-of-thirds adjustment of `camera` (6 floats) for `pose`
+ * (126 floats). `out_report` may be NULL; its `method` is `CINECAM_ADJUST_METHOD_NETWORK`.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_adjust(const struct cinecam_adjustor *adjustor,
+                                   const struct cinecam_intrinsics *intrinsics,
+                                   const float *camera,
+                                   size_t camera_len,
+                                   const float *pose,
+                                   size_t pose_len,
+                                   float *out_camera,
+                                   size_t out_camera_len,
+                                   struct cinecam_adjust_report *out_report);
+
+/**
+ * ψ over `count` (pose, camera) pairs: `cameras` count × 6, `poses` count × 126, `out_cameras` count × 6.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_adjust_batch(const struct cinecam_adjustor *adjustor,
+                                         const struct cinecam_intrinsics *intrinsics,
+                                         size_t count,
+                                         const float *cameras,
+                                         size_t cameras_len,
+                                         const float *poses,
+                                         size_t poses_len,
+                                         float *out_cameras,
+                                         size_t out_cameras_len);
+
+/**
+ * The trained G compiled into the library; `CINECAM_STATUS_NOT_AVAILABLE` if this build has none.
+ *
+ * # Safety
+ * `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_generator_new_default(struct cinecam_generator **out);
+
+/**
+ * G from a weight file in memory.
+ *
+ * # Safety
+ * `bytes` must be valid for `len` bytes; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_generator_new_from_bytes(const uint8_t *bytes,
+                                                     size_t len,
+                                                     struct cinecam_generator **out);
+
+/**
+ * G from a weight file on disk (`path` is NUL-terminated UTF-8).
+ *
+ * # Safety
+ * `path` must be a NUL-terminated string; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_generator_new_from_file(const char *path,
+                                                    struct cinecam_generator **out);
+
+/**
+ * Frees G; NULL is ignored. Streams made from it stay valid (they share the weights).
+ *
+ * # Safety
+ * `generator` must come from a `cinecam_generator_new_*` function and not be used afterwards.
+ */
+void cinecam_generator_free(struct cinecam_generator *generator);
+
+/**
+ * G's metadata as JSON, with the size-query convention.
+ *
+ * # Safety
+ * `generator` must be live; `buffer` NULL or valid for `buffer_len` bytes; `out_len` writable.
+ */
+enum cinecam_status cinecam_generator_metadata_json(const struct cinecam_generator *generator,
+                                                    char *buffer,
+                                                    size_t buffer_len,
+                                                    size_t *out_len);
+
+/**
+ * C' = G(M, E, C0*): a camera per frame of `motion` (T × 126 floats) into `out_cameras` (T × 6).
+ * `emotion` holds 1 value or T values. With `CINECAM_GENERATE_ADJUST` in `flags` the start camera
+ * is first adjusted onto a third by `adjustor` (ψ), or by the exact adjuster when it is NULL.
+ * The same inputs and seed give bit-identical output.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length; `adjustor` may be NULL.
+ */
+enum cinecam_status cinecam_generate(const struct cinecam_generator *generator,
+                                     const struct cinecam_adjustor *adjustor,
+                                     const struct cinecam_intrinsics *intrinsics,
+                                     const float *motion,
+                                     size_t motion_len,
+                                     const float *emotion,
+                                     size_t emotion_len,
+                                     const float *camera,
+                                     size_t camera_len,
+                                     uint64_t seed,
+                                     uint32_t flags,
+                                     float *out_cameras,
+                                     size_t out_cameras_len);
+
+/**
+ * `batch` shots of `frames` frames each: `motion` batch × frames × 126, `emotions` batch values,
+ * `cameras` batch × 6, `out_cameras` batch × frames × 6; shot k uses seed `seed + k`. `threads`
+ * (0 or 1: the calling thread only) splits the batch over that many threads.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length; `adjustor` may be NULL.
+ */
+enum cinecam_status cinecam_generate_batch(const struct cinecam_generator *generator,
+                                           const struct cinecam_adjustor *adjustor,
+                                           const struct cinecam_intrinsics *intrinsics,
+                                           size_t batch,
+                                           size_t frames,
+                                           const float *motion,
+                                           size_t motion_len,
+                                           const float *emotions,
+                                           size_t emotions_len,
+                                           const float *cameras,
+                                           size_t cameras_len,
+                                           uint64_t seed,
+                                           uint32_t flags,
+                                           uint32_t threads,
+                                           float *out_cameras,
+                                           size_t out_cameras_len);
+
+/**
+ * A stream of G from the start camera `camera` (6 floats, already adjusted), emotion E and seed:
+ * push one pose per model frame (30 fps), get one camera back, equal to `cinecam_generate` on the
+ * same frames and seed.
+ *
+ * # Safety
+ * `generator` must be live; `camera` valid for `camera_len` floats; `out` a writable pointer.
+ */
+enum cinecam_status cinecam_stream_new(const struct cinecam_generator *generator,
+                                       const float *camera,
+                                       size_t camera_len,
+                                       float emotion,
+                                       uint64_t seed,
+                                       struct cinecam_stream **out);
+
+/**
+ * The camera (6 floats) for the next pose (126 floats).
+ *
+ * # Safety
+ * `stream` must be live and used by one thread at a time; the buffers valid for their lengths.
+ */
+enum cinecam_status cinecam_stream_push(struct cinecam_stream *stream,
+                                        const float *pose,
+                                        size_t pose_len,
+                                        float *out_camera,
+                                        size_t out_camera_len);
+
+/**
+ * Starts the stream over (the next pose is frame 0 of a new shot).
+ *
+ * # Safety
+ * `stream` must be live.
+ */
+enum cinecam_status cinecam_stream_reset(struct cinecam_stream *stream);
+
+/**
+ * Frees a stream; NULL is ignored.
+ *
+ * # Safety
+ * `stream` must come from `cinecam_stream_new` and not be used afterwards.
+ */
+void cinecam_stream_free(struct cinecam_stream *stream);
 
 #ifdef __cplusplus
 }  // extern "C"

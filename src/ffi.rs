@@ -58,6 +58,9 @@ pub enum cinecam_status {
 }
 use cinecam_status::*;
 
+pub mod models;
+pub use models::*;
+
 impl From<ErrorKind> for cinecam_status {
     fn from(kind: ErrorKind) -> Self {
         match kind {

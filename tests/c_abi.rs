@@ -1,6 +1,8 @@
 //! Compiles tests/c/test_abi.c with `cc -std=c11 -Wall -Wextra -Werror`
 //! against include/cinecam.h, links it to the cdylib and runs it.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -32,8 +34,14 @@ fn c_program_passes() {
         .status()
         .expect("cc runs");
     assert!(status.success(), "the C test program must compile cleanly");
+    let weights = std::env::temp_dir().join(format!("cinecam-c-abi-weights-{}", std::process::id()));
+    std::fs::create_dir_all(&weights).unwrap();
+    std::fs::write(weights.join("g.safetensors"), common::random_g(0.05, 11)).unwrap();
+    std::fs::write(weights.join("psi.safetensors"), common::random_psi(12)).unwrap();
     let output = Command::new(&exe)
         .arg(root.join("examples/standing_talk.json"))
+        .arg(weights.join("g.safetensors"))
+        .arg(weights.join("psi.safetensors"))
         .env("LD_LIBRARY_PATH", &lib_dir)
         .output()
         .unwrap();

@@ -11,6 +11,7 @@ fn header_is_fresh() {
     cbindgen::Builder::new()
         .with_config(config)
         .with_src(root.join("src/ffi.rs"))
+        .with_src(root.join("src/ffi/models.rs"))
         .generate()
         .expect("cbindgen parses src/ffi.rs")
         .write(&mut generated);

@@ -3,6 +3,8 @@
 //! connection that adds the start camera so the network learns only the
 //! evolution. Batch and streaming run the same layers; the GRU makes G causal.
 
+use std::sync::Arc;
+
 use crate::director::Emotion;
 use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa};
@@ -251,8 +253,8 @@ impl Generator {
 
 /// G one frame at a time: the same layers and the same seeded noise as
 /// [`Generator::generate`], so a live game gets the batch result frame by frame.
-pub struct GeneratorStream<'g> {
-    generator: &'g Generator,
+pub struct GeneratorStream {
+    generator: Arc<Generator>,
     isa: Isa,
     start: Placement,
     seed: u64,
@@ -265,9 +267,12 @@ pub struct GeneratorStream<'g> {
     t: usize,
 }
 
-impl<'g> GeneratorStream<'g> {
-    pub fn new(generator: &'g Generator, isa: Isa, start: Placement, emotion: f32, seed: u64) -> Result<Self> {
+impl GeneratorStream {
+    pub fn new(generator: Arc<Generator>, isa: Isa, start: Placement, emotion: f32, seed: u64) -> Result<Self> {
         generator.check_emotion(emotion, "emotion")?;
+        let rng = generator.noise(seed);
+        let ws = GruWorkspace::new(&generator.gru, 1, 1);
+        let state = vec![0.0; generator.gru.hidden_size()];
         Ok(GeneratorStream {
             generator,
             isa,
@@ -276,16 +281,16 @@ impl<'g> GeneratorStream<'g> {
             emotion,
             frame: None,
             previous: Vec::new(),
-            state: vec![0.0; generator.gru.hidden_size()],
-            rng: generator.noise(seed),
-            ws: GruWorkspace::new(&generator.gru, 1, 1),
+            state,
+            rng,
+            ws,
             t: 0,
         })
     }
 
     /// The camera for the next pose.
     pub fn push(&mut self, pose: &Pose) -> Result<Placement> {
-        let g = self.generator;
+        let g = &*self.generator;
         let frame = *self.frame.get_or_insert_with(|| CanonicalFrame::of(pose));
         let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, self.t, &mut self.rng)?;
         let gx = g.gru_inputs(self.isa, &x, &mut None);

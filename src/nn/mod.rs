@@ -2,6 +2,7 @@
 //! adjustor) and G (the trajectory generator), their inputs, their weight
 //! files. docs/MODELS.md is the contract with the PyTorch definitions.
 
+pub mod defaults;
 pub mod features;
 pub mod generator;
 pub mod layers;

@@ -25,7 +25,7 @@ fn weights_error(message: impl Into<String>) -> Error {
 impl WeightFile {
     /// Parses `bytes` and checks the metadata says `model`.
     pub fn parse(bytes: &[u8], model: &str) -> Result<WeightFile> {
-        let (_, header) = SafeTensors::read_metadata(bytes).map_err(|e| weights_error(format!("weights: not a valid safetensors file ({e})")))?;
+        let (_, header) = SafeTensors::read_metadata(bytes).map_err(|e| weights_error(format!("weights: not a valid safetensors file, or truncated ({e})")))?;
         let raw = header
             .metadata()
             .as_ref()

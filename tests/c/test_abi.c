@@ -1,6 +1,7 @@
 /* C11 test of the cinecam ABI: compiled with -Wall -Wextra -Werror against
  * include/cinecam.h and linked to the cdylib by tests/c_abi.rs.
- * Usage: test_abi EXAMPLE_SCENE.json */
+ * Usage: test_abi EXAMPLE_SCENE.json G_WEIGHTS.safetensors PSI_WEIGHTS.safetensors
+ * (the weights may be untrained: this tests the ABI, not the models) */
 #include "cinecam.h"
 
 #include <math.h>
@@ -68,8 +69,8 @@ static void *adjust_all(void *arg) {
 }
 
 int main(int argc, char **argv) {
-    if (argc < 2) {
-        fprintf(stderr, "usage: %s SCENE.json\n", argv[0]);
+    if (argc < 4) {
+        fprintf(stderr, "usage: %s SCENE.json G.safetensors PSI.safetensors\n", argv[0]);
         return 2;
     }
     /* Version and ABI. */
@@ -182,6 +183,85 @@ int main(int argc, char **argv) {
     CHECK(cinecam_trajectory_to_json(scene, cams, info.frame_count * 6, out, needed + 1, &written) == CINECAM_STATUS_OK);
     CHECK(written == needed && out[written] == '\0' && strstr(out, "\"cinecam-trajectory\"") != NULL);
     CHECK(cinecam_trajectory_to_json(scene, cams, 6, out, needed + 1, &written) == CINECAM_STATUS_INVALID_LENGTH);
+
+    /* Networks: no trained default may be embedded, and files load through the explicit path. */
+    cinecam_generator *gen = NULL;
+    cinecam_status dflt = cinecam_generator_new_default(&gen);
+    CHECK(dflt == CINECAM_STATUS_OK || dflt == CINECAM_STATUS_NOT_AVAILABLE);
+    if (dflt == CINECAM_STATUS_NOT_AVAILABLE) CHECK(message_contains("no trained"));
+    cinecam_generator_free(gen);
+    gen = NULL;
+    CHECK(cinecam_generator_new_from_file(argv[2], &gen) == CINECAM_STATUS_OK && gen != NULL);
+    cinecam_adjustor *psi = NULL;
+    CHECK(cinecam_adjustor_new_from_file(argv[3], &psi) == CINECAM_STATUS_OK && psi != NULL);
+    cinecam_generator *wrong = NULL;
+    CHECK(cinecam_generator_new_from_file(argv[3], &wrong) == CINECAM_STATUS_PARSE_ERROR && wrong == NULL);
+    CHECK(message_contains("expected \"g\""));
+    CHECK(cinecam_generator_new_from_file("/no/such/file", &wrong) == CINECAM_STATUS_INVALID_ARGUMENT);
+    CHECK(cinecam_generator_new_from_bytes((const uint8_t *)"xx", 2, &wrong) == CINECAM_STATUS_PARSE_ERROR);
+    size_t meta_len = 0;
+    CHECK(cinecam_generator_metadata_json(gen, NULL, 0, &meta_len) == CINECAM_STATUS_BUFFER_TOO_SMALL && meta_len > 10);
+
+    float psi_cam[6];
+    cinecam_adjust_report psi_report;
+    CHECK(cinecam_adjust(psi, &intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, psi_cam, 6, &psi_report) == CINECAM_STATUS_OK);
+    CHECK(psi_report.method == CINECAM_ADJUST_METHOD_NETWORK);
+    float batch_cams[12], batch_out[12];
+    memcpy(batch_cams, info.camera, sizeof(float) * 6);
+    memcpy(batch_cams + 6, info.camera, sizeof(float) * 6);
+    CHECK(cinecam_adjust_batch(psi, &intr, 2, batch_cams, 12, frames, 2 * CINECAM_POSE_FLOATS, batch_out, 12) == CINECAM_STATUS_OK);
+    CHECK(memcmp(batch_out, psi_cam, sizeof psi_cam) == 0);
+
+    size_t T = info.frame_count;
+    float *traj = malloc(T * 6 * sizeof(float));
+    float *traj2 = malloc(T * 6 * sizeof(float));
+    float e = 1.5f;
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 42, CINECAM_GENERATE_ADJUST, traj, T * 6) == CINECAM_STATUS_OK);
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 42, CINECAM_GENERATE_ADJUST, traj2, T * 6) == CINECAM_STATUS_OK);
+    CHECK(memcmp(traj, traj2, T * 6 * sizeof(float)) == 0);
+    CHECK(cinecam_generate(gen, psi, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 42, CINECAM_GENERATE_ADJUST, traj2, T * 6) == CINECAM_STATUS_OK);
+    float bad_e = 0.0f;
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &bad_e, 1, info.camera, 6, 42, 0, traj2, T * 6) == CINECAM_STATUS_INVALID_ARGUMENT);
+    CHECK(message_contains("emotion[0]"));
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, 0, &e, 1, info.camera, 6, 42, 0, traj2, 0) == CINECAM_STATUS_INVALID_LENGTH);
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 42, 0x80, traj2, T * 6) == CINECAM_STATUS_INVALID_ARGUMENT);
+    CHECK(cinecam_generate(NULL, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 42, 0, traj2, T * 6) == CINECAM_STATUS_NULL_POINTER);
+
+    /* Batch over two threads equals shot-by-shot generation (seed + k). */
+    float *two = malloc(2 * T * CINECAM_POSE_FLOATS * sizeof(float));
+    memcpy(two, frames, T * CINECAM_POSE_FLOATS * sizeof(float));
+    memcpy(two + T * CINECAM_POSE_FLOATS, frames, T * CINECAM_POSE_FLOATS * sizeof(float));
+    float es[2] = {1.5f, 1.5f};
+    float *batched = malloc(2 * T * 6 * sizeof(float));
+    CHECK(cinecam_generate_batch(gen, NULL, &intr, 2, T, two, 2 * T * CINECAM_POSE_FLOATS, es, 2, batch_cams, 12, 42, CINECAM_GENERATE_ADJUST, 2, batched, 2 * T * 6) == CINECAM_STATUS_OK);
+    CHECK(memcmp(batched, traj, T * 6 * sizeof(float)) == 0);
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, info.camera, 6, 43, CINECAM_GENERATE_ADJUST, traj2, T * 6) == CINECAM_STATUS_OK);
+    CHECK(memcmp(batched + T * 6, traj2, T * 6 * sizeof(float)) == 0);
+
+    /* Streaming equals batch on the same frames and seed (start camera already adjusted). */
+    float start[6];
+    CHECK(cinecam_exact_adjust(adj, &intr, info.camera, 6, frames, CINECAM_POSE_FLOATS, start, 6, NULL) == CINECAM_STATUS_OK);
+    CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, start, 6, 42, 0, traj, T * 6) == CINECAM_STATUS_OK);
+    cinecam_stream *stream = NULL;
+    CHECK(cinecam_stream_new(gen, start, 6, e, 42, &stream) == CINECAM_STATUS_OK);
+    cinecam_generator_free(gen); /* streams share the weights: still valid */
+    float worst = 0.0f;
+    for (size_t t = 0; t < T; t++) {
+        float cam[6];
+        CHECK(cinecam_stream_push(stream, frames + t * CINECAM_POSE_FLOATS, CINECAM_POSE_FLOATS, cam, 6) == CINECAM_STATUS_OK);
+        for (int q = 0; q < 6; q++) worst = fmaxf(worst, fabsf(cam[q] - traj[t * 6 + q]));
+    }
+    CHECK(worst <= 1e-4f);
+    CHECK(cinecam_stream_push(stream, nan_pose, CINECAM_POSE_FLOATS, start, 6) == CINECAM_STATUS_NON_FINITE);
+    CHECK(cinecam_stream_reset(stream) == CINECAM_STATUS_OK);
+    cinecam_stream_free(stream);
+    cinecam_stream_free(NULL);
+    cinecam_adjustor_free(psi);
+    cinecam_adjustor_free(NULL);
+    free(two);
+    free(batched);
+    free(traj);
+    free(traj2);
 
     cinecam_exact_adjustor_free(adj);
     cinecam_exact_adjustor_free(NULL);
