@@ -5,101 +5,27 @@
 
 use std::time::Instant;
 
-use cinecam::motion::constraints::{
-    bone_length_drift, lowest_joint, planted_foot_error, torso_overlap, worst_limit,
-};
+use cinecam::motion::constraints::{ClipReport, check_set};
 use cinecam::motion::{ActionFamily, Clip, ClipParams, generate_clip};
-use cinecam::rng::Rng;
 
 const CLIPS: usize = 1_000;
 const FRAMES: usize = 90;
 
-/// Tolerances (metres, degrees).
-const BONE_DRIFT: f32 = 1e-3;
-const LIMIT_EXCESS_DEG: f32 = 1.0;
-const FOOT_DRIFT: f32 = 0.005;
-const FOOT_HEIGHT: f32 = 0.02;
-const TORSO_OVERLAP: f32 = 0.02;
-const BELOW_FLOOR: f32 = 0.01;
-
-#[derive(Default, Debug, Clone, Copy)]
-struct Worst {
-    bone: f32,
-    limit: f32,
-    drift: f32,
-    height: f32,
-    overlap: f32,
-    below: f32,
-    unsupported: usize,
-}
-
-fn measure(clip: &Clip) -> (Worst, String) {
-    let scale = clip.body.scale;
-    let mut w = Worst {
-        bone: bone_length_drift(&clip.frames),
-        ..Worst::default()
-    };
-    let mut joint = String::new();
-    for (pose, c) in clip.frames.iter().zip(&clip.contacts) {
-        let (j, e) = worst_limit(pose);
-        if e > w.limit {
-            w.limit = e;
-            joint = j.name().to_string();
-        }
-        w.overlap = w.overlap.max(torso_overlap(pose, scale));
-        w.below = w.below.max(-lowest_joint(pose));
-        if clip.family.always_supported() && !c[0] && !c[1] {
-            w.unsupported += 1;
-        }
-    }
-    let (drift, height) = planted_foot_error(&clip.frames, &clip.contacts, scale);
-    w.drift = drift;
-    w.height = height;
-    (w, joint)
-}
-
 #[test]
 fn a_thousand_random_clips_are_plausible() {
     let started = Instant::now();
-    let mut rng = Rng::new(2024);
-    let families = ActionFamily::ALL;
     let mut failures = Vec::new();
-    for i in 0..CLIPS {
-        let family = families[i % families.len()];
-        let emotion = (rng.range(-1.2, 1.2)).exp();
-        let params = ClipParams {
-            family,
-            frames: FRAMES,
-            emotion,
-            seed: rng.next_u64(),
-        };
+    for params in check_set(CLIPS, FRAMES, 2024) {
         let clip = generate_clip(&params).expect("valid parameters");
         assert_eq!(clip.frames.len(), FRAMES);
-        let (w, joint) = measure(&clip);
-        let bad = w.bone > BONE_DRIFT
-            || w.limit > LIMIT_EXCESS_DEG
-            || w.drift > FOOT_DRIFT
-            || w.height > FOOT_HEIGHT
-            || w.overlap > TORSO_OVERLAP
-            || w.below > BELOW_FLOOR
-            || w.unsupported > 0;
-        if bad {
-            failures.push(format!(
-                "{} seed {} E {:.2}: {w:?} (limit at {joint})",
-                family.name(),
-                params.seed,
-                emotion
-            ));
+        let r = ClipReport::measure(&clip);
+        if !r.within_tolerance() {
+            failures.push(format!("{} seed {} E {:.2}: {r:?}", params.family.name(), params.seed, params.emotion));
         }
     }
     let secs = started.elapsed().as_secs_f32();
     println!("{CLIPS} clips of {FRAMES} frames checked in {secs:.1} s");
-    assert!(
-        failures.is_empty(),
-        "{} of {CLIPS} clips fail:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    assert!(failures.is_empty(), "{} of {CLIPS} clips fail:\n{}", failures.len(), failures.join("\n"));
 }
 
 fn mean_joint_speed(clip: &Clip) -> f32 {

@@ -298,3 +298,83 @@ mod tests {
         assert!((d - 0.5).abs() < 1e-6);
     }
 }
+
+/// Tolerances the action library is held to (metres, degrees); tests/motion_constraints.rs
+/// and `cinecam eval motion` use the same numbers.
+pub mod tolerance {
+    pub const BONE_DRIFT_M: f32 = 1e-3;
+    pub const LIMIT_EXCESS_DEG: f32 = 1.0;
+    pub const FOOT_DRIFT_M: f32 = 0.005;
+    pub const FOOT_HEIGHT_M: f32 = 0.02;
+    pub const TORSO_OVERLAP_M: f32 = 0.02;
+    pub const BELOW_FLOOR_M: f32 = 0.01;
+}
+
+/// The worst value of every constraint over one clip.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ClipReport {
+    pub bone_drift_m: f32,
+    pub limit_excess_deg: f32,
+    pub limit_joint: Option<Joint>,
+    pub foot_drift_m: f32,
+    pub foot_height_m: f32,
+    pub torso_overlap_m: f32,
+    pub below_floor_m: f32,
+    /// Frames of a family that always stands with neither foot planted.
+    pub unsupported_frames: usize,
+}
+
+impl ClipReport {
+    pub fn measure(clip: &crate::motion::Clip) -> ClipReport {
+        let scale = clip.body.scale;
+        let mut r = ClipReport { bone_drift_m: bone_length_drift(&clip.frames), ..ClipReport::default() };
+        for (pose, c) in clip.frames.iter().zip(&clip.contacts) {
+            let (j, e) = worst_limit(pose);
+            if e > r.limit_excess_deg {
+                r.limit_excess_deg = e;
+                r.limit_joint = Some(j);
+            }
+            r.torso_overlap_m = r.torso_overlap_m.max(torso_overlap(pose, scale));
+            r.below_floor_m = r.below_floor_m.max(-lowest_joint(pose));
+            if clip.family.always_supported() && !c[0] && !c[1] {
+                r.unsupported_frames += 1;
+            }
+        }
+        (r.foot_drift_m, r.foot_height_m) = planted_foot_error(&clip.frames, &clip.contacts, scale);
+        r
+    }
+
+    pub fn within_tolerance(&self) -> bool {
+        use tolerance::*;
+        self.bone_drift_m <= BONE_DRIFT_M
+            && self.limit_excess_deg <= LIMIT_EXCESS_DEG
+            && self.foot_drift_m <= FOOT_DRIFT_M
+            && self.foot_height_m <= FOOT_HEIGHT_M
+            && self.torso_overlap_m <= TORSO_OVERLAP_M
+            && self.below_floor_m <= BELOW_FLOOR_M
+            && self.unsupported_frames == 0
+    }
+
+    /// The elementwise worst of two reports.
+    pub fn worst(self, o: ClipReport) -> ClipReport {
+        ClipReport {
+            bone_drift_m: self.bone_drift_m.max(o.bone_drift_m),
+            limit_excess_deg: self.limit_excess_deg.max(o.limit_excess_deg),
+            limit_joint: if o.limit_excess_deg > self.limit_excess_deg { o.limit_joint } else { self.limit_joint },
+            foot_drift_m: self.foot_drift_m.max(o.foot_drift_m),
+            foot_height_m: self.foot_height_m.max(o.foot_height_m),
+            torso_overlap_m: self.torso_overlap_m.max(o.torso_overlap_m),
+            below_floor_m: self.below_floor_m.max(o.below_floor_m),
+            unsupported_frames: self.unsupported_frames + o.unsupported_frames,
+        }
+    }
+}
+
+/// The clip parameters of the 1,000-clip check: every family in turn, random seeds and E.
+pub fn check_set(clips: usize, frames: usize, seed: u64) -> Vec<crate::motion::ClipParams> {
+    let mut rng = crate::rng::Rng::new(seed);
+    let families = crate::motion::ActionFamily::ALL;
+    (0..clips)
+        .map(|i| crate::motion::ClipParams { family: families[i % families.len()], frames, emotion: rng.range(-1.2, 1.2).exp(), seed: rng.next_u64() })
+        .collect()
+}
