@@ -7,6 +7,7 @@ mod dataset;
 mod direct;
 mod eval;
 mod examples;
+mod generate;
 mod import;
 mod motion;
 mod preview;
@@ -18,7 +19,7 @@ use clap::{Parser, Subcommand};
     name = "cinecam",
     version,
     about = "An automatic virtual cinematographer: rule-of-thirds camera adjustment and camera trajectories for an actor's motion.",
-    after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam import ../shared/mocap/bandai-1/data/dataset-1_walk_normal_001.bvh --out walk.json\n  cinecam motion agree --seed 3 --out agree.json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
+    after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam generate examples/walking_past.json --emotion 1.5 --out traj.json\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam import ../shared/mocap/bandai-1/data/dataset-1_walk_normal_001.bvh --out walk.json\n  cinecam motion agree --seed 3 --out agree.json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -27,6 +28,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    Shoot(generate::ShootArgs),
+    Generate(generate::GenerateArgs),
     Adjust(adjust::Args),
     Direct(direct::Args),
     Dataset(dataset::Args),
@@ -41,6 +44,8 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Shoot(a) => generate::run_shoot(a),
+        Command::Generate(a) => generate::run_generate(a),
         Command::Adjust(a) => adjust::run(a),
         Command::Direct(a) => direct::run(a),
         Command::Dataset(a) => dataset::run(a),

@@ -1,0 +1,153 @@
+//! `cinecam generate` and `cinecam shoot`: the paper's system, ψ then G, on a scene.
+
+use std::path::{Path, PathBuf};
+
+use cinecam::director::{DirectorSettings, Emotion, check_emotion, direct};
+use cinecam::kernels::Isa;
+use cinecam::nn::defaults::{default_generator, default_psi};
+use cinecam::nn::{Generator, Psi};
+use cinecam::scene::trajectory_value;
+use cinecam::{CompositionParams, ExactAdjuster, Placement, Scene};
+
+use crate::common::{CliResult, load_scene, write_text};
+
+/// Generate a camera trajectory with the generator network G (after the aesthetic adjustment).
+#[derive(clap::Args)]
+#[command(after_help = "Examples:\n  cinecam generate examples/walking_past.json --emotion 1.5 --out traj.json\n  cinecam generate examples/sitting.json --seed 3 --no-adjust --json\n  cinecam generate examples/lying.json --model models/variants/g_pretrain.safetensors --out pre.json")]
+pub struct GenerateArgs {
+    scene: PathBuf,
+    #[command(flatten)]
+    common: Common,
+    /// Use the scene's camera as the start instead of adjusting it onto a third.
+    #[arg(long)]
+    no_adjust: bool,
+    /// Print the trajectory JSON to stdout.
+    #[arg(long, conflicts_with = "out")]
+    json: bool,
+    /// Write the trajectory JSON here.
+    #[arg(long, required_unless_present = "json")]
+    out: Option<PathBuf>,
+}
+
+/// The main job: adjust the camera (ψ), generate the trajectory (G), write it with per-frame
+/// composition metrics and preview pictures.
+#[derive(clap::Args)]
+#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/sitting.json --exact --director --out rule_based/\n  cinecam shoot examples/lying.json --json")]
+pub struct ShootArgs {
+    scene: PathBuf,
+    #[command(flatten)]
+    common: Common,
+    /// Adjust with the exact solver instead of ψ.
+    #[arg(long)]
+    exact: bool,
+    /// Move the camera with the rule-based reference director instead of G.
+    #[arg(long)]
+    director: bool,
+    /// Print the trajectory JSON (with metrics) to stdout instead of writing files.
+    #[arg(long, conflicts_with = "out")]
+    json: bool,
+    /// Output directory: trajectory.json and the preview pictures.
+    #[arg(long, required_unless_present = "json")]
+    out: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct Common {
+    /// Override the scene's emotion E (> 0; below 1 relaxed, above 1 tense).
+    #[arg(long)]
+    emotion: Option<f32>,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// A G weight file instead of the embedded default.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// A ψ weight file instead of the embedded default.
+    #[arg(long)]
+    adjustor: Option<PathBuf>,
+}
+
+fn load<T>(path: &Option<PathBuf>, from_bytes: fn(&[u8]) -> cinecam::Result<T>, default: fn() -> cinecam::Result<T>) -> Result<T, String> {
+    match path {
+        Some(p) => {
+            let bytes = std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            from_bytes(&bytes).map_err(|e| format!("{}: {e}", p.display()))
+        }
+        None => default().map_err(|e| e.to_string()),
+    }
+}
+
+fn scene_with_emotion(path: &Path, emotion: Option<f32>) -> Result<Scene, String> {
+    let mut scene = load_scene(path)?;
+    if let Some(e) = emotion {
+        scene.emotion = check_emotion(e, "--emotion").map_err(|e| e.to_string())?;
+    }
+    Ok(scene)
+}
+
+fn emit(scene: &Scene, cameras: &[Placement], source: &str, json: bool, out: Option<&Path>) -> Result<serde_json::Value, String> {
+    let value = trajectory_value(scene, cameras, source, &CompositionParams::default()).map_err(|e| e.to_string())?;
+    if json {
+        println!("{value}");
+    } else if let Some(path) = out {
+        write_text(path, &(value.to_string() + "\n"))?;
+    }
+    Ok(value)
+}
+
+fn summary(value: &serde_json::Value) -> String {
+    let s = &value["summary"];
+    format!(
+        "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame",
+        s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
+        100.0 * s["frames_within_3pct_of_third"].as_f64().unwrap_or(0.0),
+        100.0 * s["frames_actor_fully_on_frame"].as_f64().unwrap_or(0.0)
+    )
+}
+
+pub fn run_generate(args: GenerateArgs) -> CliResult {
+    let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
+    let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
+    let start = if args.no_adjust {
+        scene.camera
+    } else {
+        let psi = load(&args.common.adjustor, Psi::from_bytes, default_psi)?;
+        psi.adjust(Isa::active(), &scene.frames[0], &scene.camera, &scene.intrinsics)
+    };
+    let cameras = g.generate(Isa::active(), &scene.frames, &Emotion::Constant(scene.emotion), &start, args.common.seed).map_err(|e| format!("{}: {e}", args.scene.display()))?;
+    let value = emit(&scene, &cameras, "generator", args.json, args.out.as_deref())?;
+    if let Some(out) = &args.out {
+        println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, summary(&value));
+    }
+    Ok(())
+}
+
+pub fn run_shoot(args: ShootArgs) -> CliResult {
+    let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
+    let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
+    let (start, adjusted_by) = if args.exact {
+        (ExactAdjuster::default().adjust(&scene.frames[0], &scene.camera, &scene.intrinsics).map_err(place)?.placement, "exact")
+    } else {
+        let psi = load(&args.common.adjustor, Psi::from_bytes, default_psi)?;
+        (psi.adjust(Isa::active(), &scene.frames[0], &scene.camera, &scene.intrinsics), "psi")
+    };
+    let (cameras, moved_by) = if args.director {
+        let settings = DirectorSettings { seed: args.common.seed, fps: scene.fps, ..Default::default() };
+        (direct(&scene.frames, &Emotion::Constant(scene.emotion), &start, &scene.intrinsics, &settings).map_err(place)?.cameras, "director")
+    } else {
+        let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
+        (g.generate(Isa::active(), &scene.frames, &Emotion::Constant(scene.emotion), &start, args.common.seed).map_err(place)?, "generator")
+    };
+    let source = format!("{adjusted_by}+{moved_by}");
+    let Some(dir) = args.out.as_deref() else {
+        emit(&scene, &cameras, &source, true, None)?;
+        return Ok(());
+    };
+    let value = emit(&scene, &cameras, &source, false, Some(&dir.join("trajectory.json")))?;
+    let pictures = cinecam::preview::write_previews(&scene, &[(moved_by, &cameras)], dir).map_err(|e| e.to_string())?;
+    println!("shot {} ({} frames, E = {}): {source}; {}", scene.name, cameras.len(), scene.emotion, summary(&value));
+    println!("wrote {}", dir.join("trajectory.json").display());
+    for p in pictures {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
