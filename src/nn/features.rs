@@ -64,22 +64,29 @@ impl CanonicalFrame {
     }
 }
 
-/// `M_t`: each joint's canonical position and rot6.
-pub fn pose_features(frame: &CanonicalFrame, pose: &Pose, out: &mut [f32]) {
+/// A placement's canonical position and rot6, computed in f64: G's velocity
+/// input differences consecutive frames and scales by the frame rate, which
+/// would amplify f32 rounding past the 1e-5 parity budget.
+fn placement_features(frame: &CanonicalFrame, p: &Placement) -> [f64; JOINT_FEATURES] {
+    let h = -(frame.heading_deg as f64).to_radians();
+    let (sh, ch) = h.sin_cos();
+    let d = [(p.position.x - frame.origin.x) as f64, (p.position.y - frame.origin.y) as f64, (p.position.z - frame.origin.z) as f64];
+    let q = glam::DQuat::from_rotation_y(h)
+        * glam::DQuat::from_euler(glam::EulerRot::YXZ, (p.yaw as f64).to_radians(), (p.pitch as f64).to_radians(), (p.roll as f64).to_radians());
+    let m = glam::DMat3::from_quat(q);
+    [ch * d[0] + sh * d[2], d[1], -sh * d[0] + ch * d[2], m.x_axis.x, m.x_axis.y, m.x_axis.z, m.y_axis.x, m.y_axis.y, m.y_axis.z]
+}
+
+/// `M_t`: each joint's canonical position and rot6 (f64, see `placement_features`).
+pub fn pose_features(frame: &CanonicalFrame, pose: &Pose, out: &mut [f64]) {
     for (j, chunk) in out.chunks_exact_mut(JOINT_FEATURES).enumerate().take(JOINT_COUNT) {
-        let joint = &pose.joints[j];
-        let p = frame.point(joint.position);
-        chunk[..3].copy_from_slice(&p.to_array());
-        chunk[3..].copy_from_slice(&rot6(frame.rotation(joint.rotation())));
+        chunk.copy_from_slice(&placement_features(frame, &pose.joints[j]));
     }
 }
 
 /// `Cf`: the start camera's canonical position and rot6.
 pub fn camera_features(frame: &CanonicalFrame, camera: &Placement) -> [f32; CAMERA_FEATURES] {
-    let mut out = [0.0; CAMERA_FEATURES];
-    out[..3].copy_from_slice(&frame.point(camera.position).to_array());
-    out[3..].copy_from_slice(&rot6(frame.rotation(camera.rotation())));
-    out
+    placement_features(frame, camera).map(|x| x as f32)
 }
 
 /// ψ's inputs: 21 actor tokens, 6 camera-axis tokens and the global features.
@@ -103,7 +110,8 @@ pub fn psi_inputs(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, para
     let actor = std::array::from_fn(|j| {
         let p = cam.to_camera_space(pose.joints[j].position);
         let front = p.z > 0.0;
-        let (u, v) = if front { (normalised(c.projected[j].uv.x, w), normalised(c.projected[j].uv.y, h)) } else { (0.0, 0.0) };
+        // f_p puts points behind the camera at pixel (0, 0), so they read as (−1, −1) here.
+        let (u, v) = (normalised(c.projected[j].uv.x, w), normalised(c.projected[j].uv.y, h));
         [p.x / 5.0, p.y / 5.0, p.z / 5.0, u, v, f32::from(c.visible[j]), weights[j], f32::from(front)]
     });
     let frame = CanonicalFrame::of(pose);
@@ -160,7 +168,7 @@ mod tests {
         let (mut a, mut b) = (vec![0.0; POSE_FEATURES], vec![0.0; POSE_FEATURES]);
         pose_features(&frame, &pose, &mut a);
         pose_features(&frame, &wrapped, &mut b);
-        assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-5));
+        assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-6));
         let cam = Placement::looking_at(Vec3::new(2.0, 1.5, 3.0), Vec3::Y);
         let cam_wrapped = Placement { yaw: cam.yaw + 360.0, pitch: cam.pitch - 360.0, ..cam };
         let (x, y) = (camera_features(&frame, &cam), camera_features(&frame, &cam_wrapped));

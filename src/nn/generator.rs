@@ -47,6 +47,23 @@ pub struct Generator {
     pub metadata: serde_json::Value,
 }
 
+/// Where the noise on the start-camera features comes from (frame-major, feature-minor).
+enum Noise<'a> {
+    None,
+    Seeded(Rng),
+    Given(std::slice::Iter<'a, f32>),
+}
+
+impl Noise<'_> {
+    fn next(&mut self, std: f32) -> f32 {
+        match self {
+            Noise::None => 0.0,
+            Noise::Seeded(rng) => rng.normal() * std,
+            Noise::Given(values) => values.next().copied().unwrap_or(0.0),
+        }
+    }
+}
+
 /// Everything one frame needs before the recurrence, for T rows at once.
 struct FrameInputs {
     rows: usize,
@@ -110,33 +127,32 @@ impl Generator {
         }
     }
 
-    /// The start camera's normalised features with the seeded noise of frame `t`.
-    fn camera_inputs(&self, cf: &[f32; CAMERA_FEATURES], rng: &mut Option<Rng>, out: &mut [f32]) {
+    /// The start camera's normalised features plus the next noise values.
+    fn camera_inputs(&self, cf: &[f32; CAMERA_FEATURES], noise: &mut Noise, out: &mut [f32]) {
         for i in 0..CAMERA_FEATURES {
-            let noise = rng.as_mut().map_or(0.0, |r| r.normal() * self.noise_std);
-            out[i] = (cf[i] - self.norm.c_mean[i]) / self.norm.c_std[i] + noise;
+            out[i] = (cf[i] - self.norm.c_mean[i]) / self.norm.c_std[i] + noise.next(self.noise_std);
         }
     }
 
     /// Normalised inputs for `motion`, whose first frame is frame `t0` of the shot; `prev` holds
     /// the previous frame's M (empty at the start).
-    fn inputs(&self, frame: &CanonicalFrame, motion: &[Pose], emotion: &Emotion, start: &Placement, prev: &mut Vec<f32>, t0: usize, rng: &mut Option<Rng>) -> Result<FrameInputs> {
+    fn inputs(&self, frame: &CanonicalFrame, motion: &[Pose], emotion: &Emotion, start: &Placement, prev: &mut Vec<f64>, t0: usize, noise: &mut Noise) -> Result<FrameInputs> {
         let rows = motion.len();
         let cf = camera_features(frame, start);
         let (mut d, mut dec, mut e) = (vec![0.0; rows * POSE_FEATURES], vec![0.0; rows * DECODER_INPUT], vec![0.0; rows]);
-        let mut m = vec![0.0; POSE_FEATURES];
+        let mut m = vec![0.0f64; POSE_FEATURES];
         for (r, pose) in motion.iter().enumerate() {
             pose_features(frame, pose, &mut m);
             let row = &mut dec[r * DECODER_INPUT..(r + 1) * DECODER_INPUT];
             let (v_part, rest) = row.split_at_mut(POSE_FEATURES);
             let (m_part, c_part) = rest.split_at_mut(POSE_FEATURES);
             for i in 0..POSE_FEATURES {
-                let velocity = if prev.is_empty() { 0.0 } else { (m[i] - prev[i]) * self.fps };
-                v_part[i] = velocity / self.norm.v_std[i];
+                let velocity = if prev.is_empty() { 0.0 } else { (m[i] - prev[i]) * self.fps as f64 };
+                v_part[i] = (velocity / self.norm.v_std[i] as f64) as f32;
                 d[r * POSE_FEATURES + i] = v_part[i].abs();
-                m_part[i] = (m[i] - self.norm.m_mean[i]) / self.norm.m_std[i];
+                m_part[i] = (m[i] as f32 - self.norm.m_mean[i]) / self.norm.m_std[i];
             }
-            self.camera_inputs(&cf, rng, c_part);
+            self.camera_inputs(&cf, noise, c_part);
             e[r] = self.check_emotion(emotion.at(t0 + r), &format!("emotion[{}]", t0 + r))?;
             prev.clone_from(&m);
         }
@@ -210,8 +226,8 @@ impl Generator {
         out
     }
 
-    fn noise(&self, seed: u64) -> Option<Rng> {
-        (self.noise_std > 0.0).then(|| Rng::new(seed))
+    fn noise(&self, seed: u64) -> Noise<'static> {
+        if self.noise_std > 0.0 { Noise::Seeded(Rng::new(seed)) } else { Noise::None }
     }
 
     /// A camera per frame of `motion`, starting from the (adjusted) camera `start`.
@@ -225,7 +241,22 @@ impl Generator {
         Ok((out, trace))
     }
 
-    fn run(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64, mut trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
+    /// As [`Generator::generate_traced`] with the noise given (T × 9 values, already scaled):
+    /// what the parity tests against PyTorch use, and hosts that bring their own noise.
+    pub fn generate_with_noise(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, noise: &[f32]) -> Result<(Vec<Placement>, Trace)> {
+        if noise.len() != motion.len() * CAMERA_FEATURES {
+            return Err(Error::length(format!("noise: expected T x {CAMERA_FEATURES} = {} values, got {}", motion.len() * CAMERA_FEATURES, noise.len())));
+        }
+        let mut trace = Trace::new();
+        let out = self.run_with(isa, motion, emotion, start, Noise::Given(noise.iter()), Some(&mut trace))?;
+        Ok((out, trace))
+    }
+
+    fn run(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64, trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
+        self.run_with(isa, motion, emotion, start, self.noise(seed), trace)
+    }
+
+    fn run_with(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, mut noise: Noise, mut trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
         let first = motion.first().ok_or_else(|| Error::length("motion: expected at least one frame, got 0"))?;
         if motion.len() > crate::scene::MAX_FRAMES {
             return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::scene::MAX_FRAMES)));
@@ -236,8 +267,7 @@ impl Generator {
             }
         }
         let frame = CanonicalFrame::of(first);
-        let mut rng = self.noise(seed);
-        let x = self.inputs(&frame, motion, emotion, start, &mut Vec::new(), 0, &mut rng)?;
+        let x = self.inputs(&frame, motion, emotion, start, &mut Vec::new(), 0, &mut noise)?;
         let gx = self.gru_inputs(isa, &x, &mut trace);
         let h = self.gru.hidden_size();
         let mut state = vec![0.0; h];
@@ -260,9 +290,9 @@ pub struct GeneratorStream {
     seed: u64,
     emotion: f32,
     frame: Option<CanonicalFrame>,
-    previous: Vec<f32>,
+    previous: Vec<f64>,
     state: Vec<f32>,
-    rng: Option<Rng>,
+    noise: Noise<'static>,
     ws: GruWorkspace,
     t: usize,
 }
@@ -270,7 +300,7 @@ pub struct GeneratorStream {
 impl GeneratorStream {
     pub fn new(generator: Arc<Generator>, isa: Isa, start: Placement, emotion: f32, seed: u64) -> Result<Self> {
         generator.check_emotion(emotion, "emotion")?;
-        let rng = generator.noise(seed);
+        let noise = generator.noise(seed);
         let ws = GruWorkspace::new(&generator.gru, 1, 1);
         let state = vec![0.0; generator.gru.hidden_size()];
         Ok(GeneratorStream {
@@ -282,7 +312,7 @@ impl GeneratorStream {
             frame: None,
             previous: Vec::new(),
             state,
-            rng,
+            noise,
             ws,
             t: 0,
         })
@@ -292,7 +322,7 @@ impl GeneratorStream {
     pub fn push(&mut self, pose: &Pose) -> Result<Placement> {
         let g = &*self.generator;
         let frame = *self.frame.get_or_insert_with(|| CanonicalFrame::of(pose));
-        let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, self.t, &mut self.rng)?;
+        let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, self.t, &mut self.noise)?;
         let gx = g.gru_inputs(self.isa, &x, &mut None);
         g.gru.step(self.isa, &gx, &mut self.state, &mut self.ws);
         self.t += 1;
@@ -304,7 +334,7 @@ impl GeneratorStream {
         self.frame = None;
         self.previous.clear();
         self.state.fill(0.0);
-        self.rng = self.generator.noise(self.seed);
+        self.noise = self.generator.noise(self.seed);
         self.t = 0;
     }
 

@@ -1,0 +1,234 @@
+"""Training of G (paper §C and "Training details"): L_mse + TV pretraining, the trajectory
+autoencoder that replaces VGG, then adversarial training with the Siamese D plus L_feat and L_shp
+(λ_mse = 10, λ_feat = 0.5, λ_shp = 1, λ_adv = 0.2; both learning rates 1e-4).
+
+Everything is compared in normalised canonical units y = Δ / out_std (what G outputs before the
+skip connection), so the six axes carry equal weight.
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Dict, Optional, Tuple
+
+import torch
+from torch import Tensor
+from tqdm import tqdm
+
+from . import data, export, features as ft, losses
+from .models import G, Discriminator, TrajectoryAE
+from .runs import Run, seed_everything
+
+# Which trajectory terms each adversarial variant keeps (L_mse and L_adv always).
+ADV_VARIANTS: Dict[str, Dict[str, bool]] = {
+    "g_no_feat_shp": {"feat": False, "shp": False},
+    "g_no_shp": {"feat": True, "shp": False},
+    "g": {"feat": True, "shp": True},
+}
+
+
+@dataclass
+class GConfig:
+    pretrain_steps: int = 1500
+    adv_steps: int = 600
+    ae_steps: int = 800
+    batch: int = 16
+    pretrain_lr: float = 0.005
+    adv_lr: float = 1e-4
+    noise_std: float = 0.05
+    train_limit: int = 4096
+    test_limit: int = 1024
+    seed: int = 0
+
+
+def start_still(model: G) -> None:
+    """Zero output layer: training starts from the still camera C' = C^f (the skip connection)."""
+    torch.nn.init.zeros_(model.dec.head2.weight)
+    torch.nn.init.zeros_(model.dec.head2.bias)
+
+
+def fit_norm(model: G, train: Dict[str, Tensor]) -> None:
+    """Normalisation statistics over the training windows (stds clamped below at 1e-3)."""
+    m = train["m"]
+    m_mean, m_std = ft.stats(m, (0, 1))
+    v = (m[:, 1:] - m[:, :-1]) * ft.FPS
+    _, v_std = ft.stats(torch.cat([torch.zeros_like(v[:, :1]), v], 1), (0, 1))
+    c_mean, c_std = ft.stats(train["cf"], (0,))
+    _, out_std = ft.stats(train["delta"], (0, 1))
+    for name, value in (("m_mean", m_mean), ("m_std", m_std), ("v_std", v_std), ("c_mean", c_mean),
+                        ("c_std", c_std), ("out_std", out_std)):
+        getattr(model.norm, name).copy_(value)
+
+
+def batch_inputs(model: G, d: Dict[str, Tensor], idx: Tensor, noise_std: float,
+                 gen: Optional[torch.Generator]) -> Tuple[Dict[str, Tensor], Tensor]:
+    """Normalised inputs (with noise on c when `gen` is given) and the normalised target y."""
+    raw = data.g_batch_raw(d, idx)
+    b, t = raw.m.shape[:2]
+    noise = torch.randn(b, t, 9, generator=gen) * noise_std if gen is not None else torch.zeros(b, t, 9)
+    x = ft.g_normalise(raw, d["emotion"][idx], model.norm_dict(), noise)
+    return x, d["delta"][idx] / model.norm.out_std
+
+
+class Batches:
+    """Seeded shuffled minibatches over the windows, epoch after epoch."""
+
+    def __init__(self, n: int, batch: int, seed: int) -> None:
+        self.n, self.batch = n, batch
+        self.gen = torch.Generator().manual_seed(seed)
+        self.perm, self.at = torch.randperm(n, generator=self.gen), 0
+
+    def next(self) -> Tensor:
+        if self.at + self.batch > self.n:
+            self.perm, self.at = torch.randperm(self.n, generator=self.gen), 0
+        self.at += self.batch
+        return self.perm[self.at - self.batch:self.at]
+
+
+@torch.no_grad()
+def predict(model: G, d: Dict[str, Tensor]) -> Tuple[Tensor, Tensor]:
+    """Noise-free predictions and targets (normalised) for every window of `d`."""
+    model.eval()
+    outs, targets = [], []
+    for idx in torch.arange(d["m"].shape[0]).split(128):
+        x, y = batch_inputs(model, d, idx, 0.0, None)
+        outs.append(model(x))
+        targets.append(y)
+    model.train()
+    return torch.cat(outs), torch.cat(targets)
+
+
+def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: str) -> None:
+    """L_mse + TV, Adam lr 0.005 ÷10 every quarter of the run (the paper: every 25 of 100 epochs)."""
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.pretrain_lr)
+    sched = torch.optim.lr_scheduler.StepLR(opt, step_size=max(1, cfg.pretrain_steps // 4), gamma=0.1)
+    batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed), torch.Generator().manual_seed(cfg.seed + 1)
+    bar = tqdm(range(cfg.pretrain_steps), desc=f"pretrain {name}", unit="step")
+    for step in bar:
+        x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
+        y_hat = model(x)
+        loss = losses.point_loss(y_hat, y)
+        opt.zero_grad()
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        opt.step()
+        sched.step()
+        if step % 50 == 0 or step == cfg.pretrain_steps - 1:
+            bar.set_postfix(loss=f"{loss.item():.4f}")
+            run.info(f"pretrain {name} step {step} loss {loss.item():.5f} mse {losses.mse(y_hat, y).item():.5f}")
+
+
+def train_ae(cfg: GConfig, train: Dict[str, Tensor], out_std: Tensor, run: Run) -> TrajectoryAE:
+    """The trajectory autoencoder on ground-truth trajectories; returned frozen."""
+    frames = train["delta"].shape[1]
+    ae = TrajectoryAE(frames)
+    opt = torch.optim.Adam(ae.parameters(), lr=1e-3)
+    y_all = train["delta"] / out_std
+    batches = Batches(y_all.shape[0], 64, cfg.seed + 2)
+    bar = tqdm(range(cfg.ae_steps), desc="trajectory AE", unit="step")
+    for step in bar:
+        y = y_all[batches.next()]
+        loss = losses.mse(ae(y), y)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 100 == 0 or step == cfg.ae_steps - 1:
+            bar.set_postfix(loss=f"{loss.item():.4f}")
+            run.info(f"ae step {step} reconstruction mse {loss.item():.5f}")
+    ae.eval()
+    for p in ae.parameters():
+        p.requires_grad_(False)
+    return ae
+
+
+def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tensor], uses: Dict[str, bool],
+                run: Run, name: str) -> None:
+    """G against the Siamese D with L_g = 10·L_mse + 0.5·L_feat + 1·L_shp + 0.2·L_adv (terms per variant)."""
+    disc = Discriminator(train["delta"].shape[1])
+    opt_g = torch.optim.Adam(model.parameters(), lr=cfg.adv_lr)
+    opt_d = torch.optim.Adam(disc.parameters(), lr=cfg.adv_lr)
+    batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed + 3), torch.Generator().manual_seed(cfg.seed + 4)
+    lam = losses.G_LAMBDA
+    bar = tqdm(range(cfg.adv_steps), desc=f"adversarial {name}", unit="step")
+    for step in bar:
+        x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
+        y_hat = model(x)
+        loss_d = losses.adversarial_d(disc, y_hat, y)
+        opt_d.zero_grad()
+        loss_d.backward()
+        opt_d.step()
+        terms = {"mse": losses.point_loss(y_hat, y), "adv": losses.adversarial_g(disc, y_hat, y)}
+        if uses["feat"]:
+            terms["feat"] = losses.feature_loss(ae, y_hat, y)
+        if uses["shp"]:
+            terms["shp"] = losses.shape_loss(y_hat, y)
+        loss = sum(lam[k] * v for k, v in terms.items())
+        opt_g.zero_grad()
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        opt_g.step()
+        if step % 50 == 0 or step == cfg.adv_steps - 1:
+            bar.set_postfix(g=f"{loss.item():.4f}", d=f"{loss_d.item():.3f}")
+            run.info(f"adv {name} step {step} d {loss_d.item():.4f} " + " ".join(f"{k} {v.item():.5f}" for k, v in terms.items()))
+
+
+def plain(d: Dict[str, Tensor]) -> Dict[str, Tensor]:
+    """PlainCam's data: only windows the director shot with E = 1, so the emotion variance is gone."""
+    keep = d["emotion"] == 1.0
+    return {k: v[keep] for k, v in d.items()}
+
+
+def save(model: G, path: Path, cfg: GConfig, dataset: Path, name: str, steps: int, metrics: Dict) -> None:
+    provenance = {"data": f"g set sha256:{data.manifest_hash(dataset)}", "commit": export.git_commit(),
+                  "seed": cfg.seed, "steps": steps, "variant": name, "metrics": metrics}
+    export.save(model, path, trained=True, noise_std=cfg.noise_std, provenance=provenance)
+
+
+def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], variants: Tuple[str, ...]) -> Dict[str, Dict]:
+    """Pretrain once, train the AE, branch the adversarial variants (and PlainCam) from it.
+
+    Writes `<out>/<variant>.safetensors` and `<out>/metrics.json`; EmoCam is G w/o L_shp by the
+    paper's definition, so `emocam` is that same model saved under its own name."""
+    run = Run(out, dict(asdict(cfg), dataset=str(dataset), variants=list(variants)))
+    seed_everything(cfg.seed)
+    train = data.load_g(dataset, "train", cfg.train_limit, cache)
+    test = data.load_g(dataset, "test", cfg.test_limit, cache)
+    run.info(f"train windows {train['m'].shape[0]}, test windows {test['m'].shape[0]}")
+    results: Dict[str, Dict] = {}
+    base = G()
+    fit_norm(base, train)
+    start_still(base)
+    pretrain(cfg, base, train, run, "pretrain")
+    ae = train_ae(cfg, train, base.norm.out_std, run)
+    torch.save(ae.state_dict(), out / "trajectory_ae.pt")
+
+    def finish(model: G, name: str, steps: int, eval_set: Dict[str, Tensor]) -> None:
+        y_hat, y = predict(model, eval_set)
+        results[name] = dict(losses.g_metrics(ae, y_hat, y), steps=steps, test_windows=int(y.shape[0]))
+        run.info(f"{name}: {results[name]}")
+        save(model, out / f"{name}.safetensors", cfg, dataset, name, steps, results[name])
+
+    if "pretrain" in variants:
+        finish(base, "pretrain", cfg.pretrain_steps, test)
+    for name, uses in ADV_VARIANTS.items():
+        if name in variants:
+            model = copy.deepcopy(base)
+            adversarial(cfg, model, ae, train, uses, run, name)
+            finish(model, name, cfg.pretrain_steps + cfg.adv_steps, test)
+            if name == "g_no_shp" and "emocam" in variants:
+                results["emocam"] = dict(results[name], same_as="g_no_shp")
+                save(model, out / "emocam.safetensors", cfg, dataset, "emocam", cfg.pretrain_steps + cfg.adv_steps,
+                     results["emocam"])
+    if "plaincam" in variants:
+        model = G()
+        start_still(model)
+        plain_train = plain(train)
+        fit_norm(model, plain_train)
+        model.norm.out_std.copy_(base.norm.out_std)
+        run.info(f"plaincam: {plain_train['m'].shape[0]} windows with E = 1")
+        pretrain(cfg, model, plain_train, run, "plaincam")
+        adversarial(cfg, model, ae, plain_train, ADV_VARIANTS["g"], run, "plaincam")
+        finish(model, "plaincam", cfg.pretrain_steps + cfg.adv_steps, test)
+    run.finish({"variants": results})
+    return results
