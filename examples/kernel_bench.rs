@@ -6,14 +6,9 @@
 //! B = 1 and 64) and a few dense layers on every path, printing medians and
 //! ratios to those physical limits. Single thread.
 
-use cinecam::kernels::{self, Gru, GruWorkspace, Isa, Path};
+use cinecam::kernels::{self, Gru, GruWorkspace, Isa};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-
-/// Fastest seconds per call over `reps` calls: the physical limits are best cases.
-fn best(reps: usize, mut f: impl FnMut()) -> f64 {
-    (0..reps).map(|_| { let t = Instant::now(); f(); t.elapsed().as_secs_f64() }).fold(f64::INFINITY, f64::min)
-}
 
 /// (median, fastest) seconds per call: at least `min_reps` calls and
 /// `min_time` of calls. On a shared machine the fastest shows the kernel,
@@ -40,55 +35,11 @@ fn rng_vec(seed: &mut u64, n: usize, scale: f32) -> Vec<f32> {
         .collect()
 }
 
-#[cfg(target_arch = "x86_64")]
-mod peak {
-    use std::arch::x86_64::*;
-
-    /// 16 independent FMA chains (more than latency × ports), registers only.
-    #[target_feature(enable = "avx512f")]
-    pub fn fma512(iters: usize) -> f32 {
-        let mut acc = [_mm512_set1_ps(1.0); 16];
-        let (a, b) = (_mm512_set1_ps(0.999_999), _mm512_set1_ps(1e-7));
-        for _ in 0..iters {
-            for v in acc.iter_mut() {
-                *v = _mm512_fmadd_ps(*v, a, b);
-            }
-        }
-        acc.iter().map(|v| _mm512_reduce_add_ps(*v)).sum()
-    }
-
-    /// Streaming 64-byte reads, sixteen accumulators.
-    #[target_feature(enable = "avx512f")]
-    pub fn read512(buf: &[f32]) -> f32 {
-        let mut acc = [_mm512_setzero_ps(); 16];
-        for c in buf.chunks_exact(256) {
-            for (j, a) in acc.iter_mut().enumerate() {
-                // SAFETY: c holds 256 floats = 16 × 16.
-                *a = _mm512_add_ps(*a, unsafe { _mm512_loadu_ps(c.as_ptr().add(16 * j)) });
-            }
-        }
-        acc.iter().map(|v| _mm512_reduce_add_ps(*v)).sum()
-    }
-}
-
 fn main() {
-    let have512 = Isa::new(Path::Avx512).is_some();
     println!("cinecam kernel benchmark, 1 thread, paths: {:?}", Isa::available().iter().map(|i| i.path().name()).collect::<Vec<_>>());
 
     // Physical limits.
-    let (peak, l2) = if have512 {
-        let iters = 2_000_000;
-        // SAFETY: AVX-512F is present (checked above).
-        let s = best(20, || { black_box(unsafe { peak::fma512(black_box(iters)) }); });
-        let peak = (iters * 16 * 16 * 2) as f64 / s;
-        let buf = vec![1.0f32; 3 * 256 * 256];
-        let reps = 200;
-        // SAFETY: as above.
-        let s = best(20, || for _ in 0..reps { black_box(unsafe { peak::read512(black_box(&buf)) }); });
-        (peak, (buf.len() * 4 * reps) as f64 / s)
-    } else {
-        (f64::NAN, f64::NAN)
-    };
+    let (peak, l2) = kernels::roofline::measure().unwrap_or((f64::NAN, f64::NAN));
     println!("FMA peak (AVX-512, register-only): {:.1} GFLOP/s", peak / 1e9);
     println!("L2 read bandwidth (768 KiB buffer): {:.1} GB/s\n", l2 / 1e9);
 

@@ -9,6 +9,7 @@ use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::projection::Camera;
+use crate::nn::trig;
 use crate::skeleton::{JOINT_COUNT, Joint};
 
 /// Features per joint in G's inputs: position (3) and rot6 (6).
@@ -64,29 +65,52 @@ impl CanonicalFrame {
     }
 }
 
-/// A placement's canonical position and rot6, computed in f64: G's velocity
+/// Placements' canonical positions and rot6, computed in f64: G's velocity
 /// input differences consecutive frames and scales by the frame rate, which
-/// would amplify f32 rounding past the 1e-5 parity budget.
-fn placement_features(frame: &CanonicalFrame, p: &Placement) -> [f64; JOINT_FEATURES] {
-    let h = -(frame.heading_deg as f64).to_radians();
-    let (sh, ch) = h.sin_cos();
-    let d = [(p.position.x - frame.origin.x) as f64, (p.position.y - frame.origin.y) as f64, (p.position.z - frame.origin.z) as f64];
-    let q = glam::DQuat::from_rotation_y(h)
-        * glam::DQuat::from_euler(glam::EulerRot::YXZ, (p.yaw as f64).to_radians(), (p.pitch as f64).to_radians(), (p.roll as f64).to_radians());
-    let m = glam::DMat3::from_quat(q);
-    [ch * d[0] + sh * d[2], d[1], -sh * d[0] + ch * d[2], m.x_axis.x, m.x_axis.y, m.x_axis.z, m.y_axis.x, m.y_axis.y, m.y_axis.z]
+/// would amplify f32 rounding past the 1e-5 parity budget. The canonical
+/// rotation is Ry(−h)·Ry(yaw)·Rx(pitch)·Rz(roll) = Ry(yaw − h)·Rx(pitch)·Rz(roll),
+/// whose first two columns are written out in closed form; the sines and
+/// cosines of all placements are taken in one vectorised pass.
+fn placements_features(frame: &CanonicalFrame, placements: &[Placement], out: &mut [f64]) {
+    const N: usize = JOINT_COUNT;
+    debug_assert!(placements.len() <= N && out.len() == placements.len() * JOINT_FEATURES);
+    let n = placements.len();
+    let mut angles = [0.0f64; 3 * N];
+    for (k, p) in placements.iter().enumerate() {
+        angles[3 * k] = (p.yaw as f64 - frame.heading_deg as f64).to_radians();
+        angles[3 * k + 1] = (p.pitch as f64).to_radians();
+        angles[3 * k + 2] = (p.roll as f64).to_radians();
+    }
+    let (mut sin, mut cos) = ([0.0f64; 3 * N], [0.0f64; 3 * N]);
+    trig::sin_cos(&angles[..3 * n], &mut sin[..3 * n], &mut cos[..3 * n]);
+    let (sh, ch) = (-(frame.heading_deg as f64).to_radians()).sin_cos();
+    for (k, (p, o)) in placements.iter().zip(out.chunks_exact_mut(JOINT_FEATURES)).enumerate() {
+        let d = [(p.position.x - frame.origin.x) as f64, (p.position.y - frame.origin.y) as f64, (p.position.z - frame.origin.z) as f64];
+        let (sa, ca, sb, cb, sc, cc) = (sin[3 * k], cos[3 * k], sin[3 * k + 1], cos[3 * k + 1], sin[3 * k + 2], cos[3 * k + 2]);
+        o.copy_from_slice(&[
+            ch * d[0] + sh * d[2],
+            d[1],
+            -sh * d[0] + ch * d[2],
+            ca * cc + sa * sb * sc,
+            cb * sc,
+            -sa * cc + ca * sb * sc,
+            -ca * sc + sa * sb * cc,
+            cb * cc,
+            sa * sc + ca * sb * cc,
+        ]);
+    }
 }
 
-/// `M_t`: each joint's canonical position and rot6 (f64, see `placement_features`).
+/// `M_t`: each joint's canonical position and rot6 (f64, see `placements_features`).
 pub fn pose_features(frame: &CanonicalFrame, pose: &Pose, out: &mut [f64]) {
-    for (j, chunk) in out.chunks_exact_mut(JOINT_FEATURES).enumerate().take(JOINT_COUNT) {
-        chunk.copy_from_slice(&placement_features(frame, &pose.joints[j]));
-    }
+    placements_features(frame, &pose.joints, out);
 }
 
 /// `Cf`: the start camera's canonical position and rot6.
 pub fn camera_features(frame: &CanonicalFrame, camera: &Placement) -> [f32; CAMERA_FEATURES] {
-    placement_features(frame, camera).map(|x| x as f32)
+    let mut out = [0.0f64; CAMERA_FEATURES];
+    placements_features(frame, std::slice::from_ref(camera), &mut out);
+    out.map(|x| x as f32)
 }
 
 /// ψ's inputs: 21 actor tokens, 6 camera-axis tokens and the global features.
