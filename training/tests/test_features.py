@@ -1,0 +1,43 @@
+"""Wrap invariance: adding 360° to any input angle changes no network input."""
+import torch
+
+from cinecam_train import features as ft, golden, projection as pj
+
+
+def _turns(x: torch.Tensor, angle_slots: list, seed: int) -> torch.Tensor:
+    """Adds ±360° (or ±720°) to the angle entries of the last axis."""
+    gen = torch.Generator().manual_seed(seed)
+    y = x.clone()
+    for s in angle_slots:
+        y[..., s] += 360.0 * torch.randint(-2, 3, y[..., s].shape, generator=gen)
+    return y
+
+
+def test_psi_features_ignore_whole_turns() -> None:
+    case = golden.psi_case()
+    intr = pj.Intrinsics(torch.tensor(35.0))
+    pose_slots = [j * 6 + k for j in range(21) for k in (3, 4, 5)]
+    a = ft.psi_inputs(case["in.pose"].double(), case["in.camera"].double(), intr)
+    b = ft.psi_inputs(_turns(case["in.pose"].double(), pose_slots, 1), _turns(case["in.camera"].double(), [3, 4, 5], 2), intr)
+    for x, y in ((a.actor, b.actor), (a.camera, b.camera), (a.globals, b.globals), (a.heading, b.heading)):
+        torch.testing.assert_close(x, y, atol=1e-9, rtol=0)
+
+
+def test_g_inputs_ignore_whole_turns_and_outputs_differ_by_whole_turns() -> None:
+    case = golden.g_case()
+    motion, c0 = case["in.motion"].double(), case["in.c0_star"].double()
+    pose_slots = [j * 6 + k for j in range(21) for k in (3, 4, 5)]
+    a = ft.g_raw(motion, c0)
+    b = ft.g_raw(_turns(motion, pose_slots, 3), _turns(c0, [3, 4, 5], 4))
+    for x, y in ((a.m, b.m), (a.v, b.v), (a.cf, b.cf), (a.origin, b.origin), (a.heading, b.heading)):
+        torch.testing.assert_close(x, y, atol=1e-8, rtol=0)
+    turns = (b.cf_place[..., 3:] - a.cf_place[..., 3:]) / 360.0
+    torch.testing.assert_close(turns, turns.round(), atol=1e-9, rtol=0)
+
+
+def test_canonical_round_trip() -> None:
+    gen = torch.Generator().manual_seed(5)
+    p = torch.randn(4, 6, generator=gen, dtype=torch.float64) * 30
+    origin, h = torch.randn(4, 3, generator=gen, dtype=torch.float64), torch.randn(4, generator=gen, dtype=torch.float64)
+    back = ft.to_world_placement(ft.to_canonical_placement(p, origin, h), origin, h)
+    torch.testing.assert_close(back, p)
