@@ -32,6 +32,11 @@
 #define CINECAM_PLACEMENT_FLOATS 6
 
 /**
+ * Floats per baked key: [time, x, y, z, yaw, pitch, roll, then the 6 slopes per second].
+ */
+#define CINECAM_BAKED_KEY_FLOATS 13
+
+/**
  * `flags` bit for `cinecam_generate`: adjust the start camera onto a third first (the paper's
  * flag 2), with the given ψ or, when it is NULL, the exact adjuster.
  */
@@ -92,6 +97,12 @@ typedef enum cinecam_status {
 typedef struct cinecam_adjustor cinecam_adjustor;
 
 /**
+ * Opaque: the reference director run live from host frames of any length. Calls on one
+ * stream are serialised by a lock; feed it from one thread, since frames must come in order.
+ */
+typedef struct cinecam_director_stream cinecam_director_stream;
+
+/**
  * Opaque: the exact rule-of-thirds adjuster.
  */
 typedef struct cinecam_exact_adjustor cinecam_exact_adjustor;
@@ -110,6 +121,11 @@ typedef struct cinecam_scene cinecam_scene;
  * Opaque: G one frame at a time, for a live game (one stream per thread).
  */
 typedef struct cinecam_stream cinecam_stream;
+
+/**
+ * Opaque: a camera trajectory evaluated at any time. Immutable: share one across threads.
+ */
+typedef struct cinecam_trajectory cinecam_trajectory;
 
 /**
  * Like Unity's physical camera. Get the defaults from `cinecam_intrinsics_default`.
@@ -408,6 +424,137 @@ enum cinecam_status cinecam_trajectory_to_json(const struct cinecam_scene *scene
                                                size_t *out_len);
 
 /**
+ * Makes a trajectory from `cameras` (T × 6 floats, T >= 1) spaced 1/`fps` seconds apart.
+ * Positions follow a C1 cubic spline (Catmull-Rom) and rotations a slerp-built spline of
+ * unit quaternions. Free with `cinecam_trajectory_free`.
+ *
+ * # Safety
+ * `cameras` must be valid for `cameras_len` floats; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_trajectory_new(const float *cameras,
+                                           size_t cameras_len,
+                                           float fps,
+                                           struct cinecam_trajectory **out);
+
+/**
+ * Frees a trajectory; NULL is ignored.
+ *
+ * # Safety
+ * `trajectory` must come from `cinecam_trajectory_new` and not be used afterwards.
+ */
+void cinecam_trajectory_free(struct cinecam_trajectory *trajectory);
+
+/**
+ * Seconds from the first camera to the last: (T − 1) / fps.
+ *
+ * # Safety
+ * `trajectory` must be a live trajectory; `out_seconds` writable.
+ */
+enum cinecam_status cinecam_trajectory_duration(const struct cinecam_trajectory *trajectory,
+                                                double *out_seconds);
+
+/**
+ * Writes the camera at `time_s` seconds (6 floats) to `out_camera`: the same bits for the
+ * same time whatever was sampled before, so scrubbing and reverse playback are exact.
+ * Held at the first and last cameras outside [0, duration].
+ *
+ * # Safety
+ * `trajectory` must be a live trajectory; `out_camera` valid for `out_camera_len` floats.
+ */
+enum cinecam_status cinecam_trajectory_sample(const struct cinecam_trajectory *trajectory,
+                                              double time_s,
+                                              float *out_camera,
+                                              size_t out_camera_len);
+
+/**
+ * Bakes the trajectory to keyframes: samples it at `rate_hz` and keeps only the keys that
+ * per-channel cubic Hermite curves through the other keys (Unity's AnimationCurve) cannot
+ * reproduce within `pos_tol_m` metres and `angle_tol_deg` degrees at every sample (e.g.
+ * 0.001 and 0.05). Each key is `CINECAM_BAKED_KEY_FLOATS` floats. `*out_key_count` receives
+ * the number of keys; if `out_keys` is NULL or `out_keys_len` is under key_count × 13,
+ * returns `CINECAM_STATUS_BUFFER_TOO_SMALL`, so call once to size the buffer and again to fill it.
+ *
+ * # Safety
+ * `trajectory` must be a live trajectory; `out_keys` NULL or valid for `out_keys_len` floats;
+ * `out_key_count` writable.
+ */
+enum cinecam_status cinecam_trajectory_bake(const struct cinecam_trajectory *trajectory,
+                                            float rate_hz,
+                                            float pos_tol_m,
+                                            float angle_tol_deg,
+                                            float *out_keys,
+                                            size_t out_keys_len,
+                                            size_t *out_key_count);
+
+/**
+ * Makes a live director: push one host frame at a time with `cinecam_director_stream_push`.
+ * The director starts from `camera` (6 floats; adjust it onto a third first for the best
+ * framing) at the constant emotion `emotion` (0 < E <= 3) in `style` (0 steady, 1 handheld,
+ * 2 push-in, 3 lateral-track, 4 orbit-drift, 5 crane) with noise drawn from `seed`.
+ * `duration_s` is the shot's expected length, over which push-in, orbit and crane ease
+ * their move (0: 5 s; afterwards the move holds). Free with `cinecam_director_stream_free`.
+ *
+ * # Safety
+ * `intrinsics` must point to a readable struct; `camera` valid for `camera_len` floats;
+ * `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_director_stream_new(const struct cinecam_intrinsics *intrinsics,
+                                                const float *camera,
+                                                size_t camera_len,
+                                                float emotion,
+                                                uint32_t style,
+                                                uint64_t seed,
+                                                float duration_s,
+                                                struct cinecam_director_stream **out);
+
+/**
+ * Frees a director stream; NULL is ignored.
+ *
+ * # Safety
+ * `stream` must come from `cinecam_director_stream_new` and not be used afterwards.
+ */
+void cinecam_director_stream_free(struct cinecam_director_stream *stream);
+
+/**
+ * Pushes one host frame: the actor's `pose` (126 floats) and `dt_s`, the seconds since the
+ * previous push (ignored on the first, which is time 0). Writes the camera for this frame
+ * (6 floats), which is the director's camera `cinecam_director_stream_latency` seconds ago.
+ * `dt_s` NaN/infinite: `CINECAM_STATUS_NON_FINITE`, negative: `CINECAM_STATUS_INVALID_ARGUMENT`,
+ * and nothing changes; 0 (a paused game): the last camera again; over 0.5 s (a breakpoint):
+ * the director restarts from the last camera with this pose as its first frame.
+ *
+ * # Safety
+ * `stream` must be a live stream; `pose` valid for `pose_len` floats; `out_camera` for
+ * `out_camera_len` floats.
+ */
+enum cinecam_status cinecam_director_stream_push(const struct cinecam_director_stream *stream,
+                                                 const float *pose,
+                                                 size_t pose_len,
+                                                 float dt_s,
+                                                 float *out_camera,
+                                                 size_t out_camera_len);
+
+/**
+ * Ends the running shot (a cut): the next push starts the director again from `camera`
+ * (6 floats), or, when `camera` is NULL, from the camera the stream was made with.
+ *
+ * # Safety
+ * `stream` must be a live stream; `camera` NULL or valid for `camera_len` floats.
+ */
+enum cinecam_status cinecam_director_stream_reset(const struct cinecam_director_stream *stream,
+                                                  const float *camera,
+                                                  size_t camera_len);
+
+/**
+ * How far the returned camera lags the host's time, seconds: one director step (1/30 s).
+ *
+ * # Safety
+ * `stream` must be a live stream; `out_seconds` writable.
+ */
+enum cinecam_status cinecam_director_stream_latency(const struct cinecam_director_stream *stream,
+                                                    double *out_seconds);
+
+/**
  * The trained ψ compiled into the library; `CINECAM_STATUS_NOT_AVAILABLE` if this build has none.
  *
  * # Safety
@@ -621,6 +768,68 @@ enum cinecam_status cinecam_stream_reset(struct cinecam_stream *stream);
  * `stream` must come from `cinecam_stream_new` and not be used afterwards.
  */
 void cinecam_stream_free(struct cinecam_stream *stream);
+
+/**
+ * A scene from BVH bytes (any rig the built-in maps know: Unity, Mixamo, CMU, Daz, Bandai,
+ * LAFAN1), retargeted to the 21 joints, resampled to `fps` (0 for 30), the floor at y = 0,
+ * with a rough full-shot camera. Malformed files give `CINECAM_STATUS_PARSE_ERROR` with the line.
+ *
+ * # Safety
+ * `bytes` must be valid for `len` bytes; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_scene_from_bvh(const uint8_t *bytes,
+                                           size_t len,
+                                           float fps,
+                                           struct cinecam_scene **out);
+
+/**
+ * The reference director: a camera per frame of `motion` (T × 126) into `out_cameras` (T × 6),
+ * from the start camera `camera` (used as given: adjust it first if you want it on a third).
+ * `emotion` holds 1 or T values; `style` 0..=5 (steady, handheld, push-in, lateral-track,
+ * orbit-drift, crane). Deterministic for a seed.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_direct(const struct cinecam_intrinsics *intrinsics,
+                                   const float *motion,
+                                   size_t motion_len,
+                                   const float *emotion,
+                                   size_t emotion_len,
+                                   const float *camera,
+                                   size_t camera_len,
+                                   uint32_t style_code,
+                                   uint64_t seed,
+                                   float *out_cameras,
+                                   size_t out_cameras_len);
+
+/**
+ * Shoots a scene's whole screenplay with G (its segments: continue from the last camera, or cut
+ * to a freshly adjusted placement; one continuous shot when it has none). Cuts are adjusted with
+ * `adjustor` (ψ), or the exact adjuster when it is NULL. Writes frame_count × 6 floats.
+ *
+ * # Safety
+ * `generator` and `scene` must be live; `adjustor` may be NULL; `out_cameras` valid for its length.
+ */
+enum cinecam_status cinecam_scene_generate(const struct cinecam_generator *generator,
+                                           const struct cinecam_adjustor *adjustor,
+                                           const struct cinecam_scene *scene,
+                                           uint64_t seed,
+                                           float *out_cameras,
+                                           size_t out_cameras_len);
+
+/**
+ * As `cinecam_scene_generate` with the reference director (`style` 0..=5) instead of G.
+ *
+ * # Safety
+ * `scene` must be live; `adjustor` may be NULL; `out_cameras` valid for its length.
+ */
+enum cinecam_status cinecam_scene_direct(const struct cinecam_adjustor *adjustor,
+                                         const struct cinecam_scene *scene,
+                                         uint32_t style_code,
+                                         uint64_t seed,
+                                         float *out_cameras,
+                                         size_t out_cameras_len);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -18,4 +18,5 @@ cp "$tmp/prev/topdown.png" docs/img/walking_past_topdown.png
 $B direct examples/standing_talk.json --style handheld --emotion 2 --out "$tmp/talk.json"
 $B preview examples/standing_talk.json --trajectory "$tmp/talk.json" --out "$tmp/talk"
 cp "$tmp/talk/sheet.png" docs/img/standing_talk_handheld_sheet.png
+$B eval director --plot docs/img/director_amplitude_vs_emotion.png > /dev/null
 echo "figures written to docs/img"

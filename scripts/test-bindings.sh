@@ -39,6 +39,16 @@ if [ -z "${CINECAM_TARGET_DIR:-}" ]; then cargo build --locked || exit 1; fi
 export LD_LIBRARY_PATH="$target${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export CINECAM_REPO=$repo CINECAM_TARGET_DIR=$target
 
+# ---- networks: weight files for the tests ----------------------------------------------------
+# Untrained ψ and G files (tests/common/mod.rs) unless CINECAM_TEST_WEIGHTS already names a folder
+# holding g.safetensors and psi.safetensors. The quick-starts find G through CINECAM_G_WEIGHTS.
+if [ -z "${CINECAM_TEST_WEIGHTS:-}" ]; then
+  echo "== cargo run --example write_test_weights (untrained network weights)"
+  cargo run --locked -q --example write_test_weights -- "$work/weights" >/dev/null || exit 1
+  export CINECAM_TEST_WEIGHTS="$work/weights"
+fi
+export CINECAM_G_WEIGHTS="$CINECAM_TEST_WEIGHTS/g.safetensors"
+
 # ---- C# ---------------------------------------------------------------------------------------
 MCS=(mcs -langversion:7.2 -nowarn:1591 -warnaserror)
 csharp() {
@@ -110,13 +120,14 @@ python_wheel() {
 step "Python wheel bundles the library" python_wheel
 
 # ---- docs/BINDINGS.md quick-starts (the blocks marked <!-- tested LANG -->) ---------------------
-quickstart() {  # quickstart LANG FILE: writes the block to FILE
-  python3 - "$1" "$2" <<'PY'
+quickstart() {  # quickstart LANG FILE [NAME]: writes the block marked `tested LANG` (or `tested LANG NAME`) to FILE
+  python3 - "$1" "$2" "${3:-}" <<'PY'
 import re, sys
-lang, out = sys.argv[1], sys.argv[2]
-m = re.search(r"<!-- tested " + lang + r" -->\n```" + lang + r"\n(.*?)```", open("docs/BINDINGS.md").read(), re.S)
+lang, out, name = sys.argv[1], sys.argv[2], sys.argv[3]
+marker = lang + (" " + name if name else "")
+m = re.search(r"<!-- tested " + marker + r" -->\n```" + lang + r"\n(.*?)```", open("docs/BINDINGS.md").read(), re.S)
 if not m:
-    sys.exit(f"docs/BINDINGS.md has no tested {lang} block")
+    sys.exit(f"docs/BINDINGS.md has no tested {marker} block")
 open(out, "w").write(m.group(1))
 PY
 }
@@ -129,6 +140,17 @@ quickstarts() {
   "$work/quickstart"
 }
 step "docs/BINDINGS.md quick-starts (C#, Python, C++)" quickstarts
+# --- networks (ψ, G, streams): the `tested LANG networks` blocks ---
+network_quickstarts() {
+  quickstart csharp "$work/NetworksQuickStart.cs" networks && quickstart python "$work/networks_quickstart.py" networks &&
+  quickstart cpp "$work/networks_quickstart.cpp" networks &&
+  "${MCS[@]}" -r:"$work/Cinecam.dll" -r:System.Core.dll -out:"$work/NetworksQuickStart.exe" "$work/NetworksQuickStart.cs" &&
+  mono "$work/NetworksQuickStart.exe" &&
+  CINECAM_LIBRARY="$target/libcinecam.so" PYTHONPATH=bindings/python python3 "$work/networks_quickstart.py" &&
+  g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -Ibindings/cpp "$work/networks_quickstart.cpp" -L"$target" -lcinecam -o "$work/networks_quickstart" &&
+  "$work/networks_quickstart"
+}
+step "docs/BINDINGS.md network quick-starts (C#, Python, C++)" network_quickstarts
 
 # ---- C++ --------------------------------------------------------------------------------------
 CXX=(g++ -std=c++17 -Wall -Wextra -Werror -Wpedantic)
@@ -146,6 +168,12 @@ cpp_tests() {
   ! "$work/shoot" /dev/null "$work/x.json" 2>/dev/null
 }
 step "C++ wrapper and shoot (g++)" cpp_tests
+# --- networks (ψ, G, streams) ---
+cpp_networks() {
+  "${CXX[@]}" -pthread -Iinclude -Ibindings/cpp bindings/cpp/tests/test_networks.cpp -L"$target" -lcinecam -o "$work/test_networks" &&
+  "$work/test_networks" examples/standing_talk.json "$CINECAM_TEST_WEIGHTS/g.safetensors" "$CINECAM_TEST_WEIGHTS/psi.safetensors"
+}
+step "C++ networks: adjustor, generator, stream (g++)" cpp_networks
 cpp_packages() {
   bindings/cpp/install.sh "$work/prefix" "$target" &&
   "${CXX[@]}" examples/cpp/shoot.cpp $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --cflags --libs cinecam) -o "$work/shoot-pc" &&

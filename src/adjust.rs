@@ -117,6 +117,7 @@ impl ExactAdjuster {
 
     pub fn adjust(&self, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> Result<Adjustment> {
         intrinsics.validate()?;
+        self.check_outside_actor(pose, camera)?;
         let params = &self.options.composition;
         let before = composition::evaluate(pose, camera, intrinsics, params);
         if before.body_centre.is_none() {
@@ -141,6 +142,26 @@ impl ExactAdjuster {
 }
 
 impl ExactAdjuster {
+    /// A start camera closer than `clearance_m` to a joint is inside the actor: every
+    /// stage would keep (or start its search from) that position, so the "adjusted"
+    /// camera would stay inside the body. Refused instead; `clearance_m = 0` opts out.
+    fn check_outside_actor(&self, pose: &Pose, camera: &Placement) -> Result<()> {
+        let clearance = self.options.clearance_m;
+        let nearest = pose
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(j, p)| (j, (p.position - camera.position).length()))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        match nearest {
+            Some((j, d)) if d < clearance => Err(Error::invalid(format!(
+                "camera is {d:.3} m from joint {j} ({}), inside the actor; the adjuster keeps clearance_m = {clearance} m from every joint: move the camera out first (or set clearance_m to 0)",
+                crate::skeleton::JOINT_NAMES[j]
+            ))),
+            _ => Ok(()),
+        }
+    }
+
     /// The nearest-line pan/tilt solution with visibility ignored: what a
     /// rotation-only adjuster would do. The evaluation uses it to explain
     /// unsolved pairs (which joints that turn would reveal or cut).

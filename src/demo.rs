@@ -99,5 +99,7 @@ pub fn demo_scene(name: &str) -> Option<Scene> {
         camera,
         actor_name: "procedural actor".to_string(),
         frames,
+        other_actors: Vec::new(),
+        segments: Vec::new(),
     })
 }

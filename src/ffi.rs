@@ -59,7 +59,9 @@ pub enum cinecam_status {
 use cinecam_status::*;
 
 pub mod models;
+pub mod shots;
 pub use models::*;
+pub use shots::*;
 
 impl From<ErrorKind> for cinecam_status {
     fn from(kind: ErrorKind) -> Self {
@@ -89,11 +91,18 @@ thread_local! {
 
 fn set_last_error(message: &str) {
     let c = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
-    LAST_ERROR.with(|e| *e.borrow_mut() = c);
+    // `try_with`: during thread teardown (a host's thread-local destructor calling cinecam)
+    // the slot may be gone; `with` would panic outside any catch_unwind and abort the host.
+    let _ = LAST_ERROR.try_with(|e| *e.borrow_mut() = c);
 }
 
 /// Runs `body`, records its error message, and never lets a panic escape.
 fn guard(function: &str, body: impl FnOnce() -> std::result::Result<(), FfiError>) -> cinecam_status {
+    let body = || {
+        #[cfg(feature = "test-hooks")]
+        test_hooks::maybe_panic(function);
+        body()
+    };
     match catch_unwind(AssertUnwindSafe(body)) {
         Ok(Ok(())) => {
             set_last_error("");
@@ -357,7 +366,32 @@ pub extern "C" fn cinecam_check_abi(expected: u32) -> cinecam_status {
 /// Valid until the next cinecam call on the same thread; copy it to keep it.
 #[unsafe(no_mangle)]
 pub extern "C" fn cinecam_last_error_message() -> *const c_char {
-    LAST_ERROR.with(|e| e.borrow().as_ptr())
+    LAST_ERROR.try_with(|e| e.borrow().as_ptr()).unwrap_or(c"".as_ptr())
+}
+
+/// Test-only hook (cargo feature `test-hooks`, never in a default build or in
+/// include/cinecam.h): makes every guarded export panic inside its `guard`, to prove
+/// the panic becomes `CINECAM_STATUS_INTERNAL_ERROR` plus a message (tests/errors.rs).
+#[cfg(feature = "test-hooks")]
+pub mod test_hooks {
+    use std::cell::Cell;
+
+    thread_local! {
+        static FORCE_PANIC: Cell<bool> = const { Cell::new(false) };
+    }
+
+    pub(super) fn maybe_panic(function: &str) {
+        if FORCE_PANIC.with(Cell::get) {
+            panic!("forced panic in {function} (test hook)");
+        }
+    }
+
+    /// While `enabled` is non-zero, every guarded export called on this thread panics.
+    /// cbindgen:ignore
+    #[unsafe(no_mangle)]
+    pub extern "C" fn cinecam_debug_force_panic(enabled: u8) {
+        FORCE_PANIC.with(|f| f.set(enabled != 0));
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -685,6 +719,268 @@ pub unsafe extern "C" fn cinecam_trajectory_to_json(
         buf[..json.len()].copy_from_slice(json.as_bytes());
         buf[json.len()] = 0;
         Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Live loop: scrub-safe trajectories and variable-frame-rate streams (docs/LIVE.md)
+
+/// Floats per baked key: [time, x, y, z, yaw, pitch, roll, then the 6 slopes per second].
+pub const CINECAM_BAKED_KEY_FLOATS: u32 = 13;
+
+/// Opaque: a camera trajectory evaluated at any time. Immutable: share one across threads.
+pub struct cinecam_trajectory {
+    inner: crate::live::Trajectory,
+}
+
+/// Opaque: the reference director run live from host frames of any length. Calls on one
+/// stream are serialised by a lock; feed it from one thread, since frames must come in order.
+pub struct cinecam_director_stream {
+    inner: std::sync::Mutex<crate::live::LiveStream<crate::live::DirectorModel>>,
+}
+
+/// # Safety
+/// As for `input`.
+unsafe fn read_cameras(cameras: *const f32, cameras_len: usize) -> std::result::Result<Vec<Placement>, FfiError> {
+    let flat = unsafe { input(cameras, cameras_len, "cameras") }?;
+    if flat.is_empty() || !flat.len().is_multiple_of(6) {
+        return Err(FfiError(CINECAM_STATUS_INVALID_LENGTH, format!("cameras: expected T x 6 floats with T >= 1, got {}", flat.len())));
+    }
+    Ok(flat
+        .chunks_exact(6)
+        .enumerate()
+        .map(|(t, c)| Placement::from_slice_checked(c, &|| format!("cameras[{t}]")))
+        .collect::<Result<Vec<_>>>()?)
+}
+
+fn lock_stream(
+    stream: &cinecam_director_stream,
+) -> std::result::Result<std::sync::MutexGuard<'_, crate::live::LiveStream<crate::live::DirectorModel>>, FfiError> {
+    stream
+        .inner
+        .lock()
+        .map_err(|_| FfiError(CINECAM_STATUS_INTERNAL_ERROR, "an earlier call on this stream failed inside cinecam; free it and make a new one".into()))
+}
+
+/// Makes a trajectory from `cameras` (T × 6 floats, T >= 1) spaced 1/`fps` seconds apart.
+/// Positions follow a C1 cubic spline (Catmull-Rom) and rotations a slerp-built spline of
+/// unit quaternions. Free with `cinecam_trajectory_free`.
+///
+/// # Safety
+/// `cameras` must be valid for `cameras_len` floats; `out` must point to a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_new(
+    cameras: *const f32,
+    cameras_len: usize,
+    fps: f32,
+    out: *mut *mut cinecam_trajectory,
+) -> cinecam_status {
+    guard("cinecam_trajectory_new", || unsafe {
+        let out = output(out, 1, "out")?;
+        out[0] = std::ptr::null_mut();
+        let inner = crate::live::Trajectory::new(&read_cameras(cameras, cameras_len)?, fps)?;
+        out[0] = Box::into_raw(Box::new(cinecam_trajectory { inner }));
+        Ok(())
+    })
+}
+
+/// Frees a trajectory; NULL is ignored.
+///
+/// # Safety
+/// `trajectory` must come from `cinecam_trajectory_new` and not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_free(trajectory: *mut cinecam_trajectory) {
+    if !trajectory.is_null() {
+        // SAFETY: created by Box::into_raw in cinecam_trajectory_new.
+        drop(unsafe { Box::from_raw(trajectory) });
+    }
+}
+
+/// Seconds from the first camera to the last: (T − 1) / fps.
+///
+/// # Safety
+/// `trajectory` must be a live trajectory; `out_seconds` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_duration(trajectory: *const cinecam_trajectory, out_seconds: *mut f64) -> cinecam_status {
+    guard("cinecam_trajectory_duration", || unsafe {
+        let t = &reference(trajectory, "trajectory")?.inner;
+        write(out_seconds, t.duration(), "out_seconds")
+    })
+}
+
+/// Writes the camera at `time_s` seconds (6 floats) to `out_camera`: the same bits for the
+/// same time whatever was sampled before, so scrubbing and reverse playback are exact.
+/// Held at the first and last cameras outside [0, duration].
+///
+/// # Safety
+/// `trajectory` must be a live trajectory; `out_camera` valid for `out_camera_len` floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_sample(
+    trajectory: *const cinecam_trajectory,
+    time_s: f64,
+    out_camera: *mut f32,
+    out_camera_len: usize,
+) -> cinecam_status {
+    guard("cinecam_trajectory_sample", || unsafe {
+        let t = &reference(trajectory, "trajectory")?.inner;
+        expect_len(out_camera_len, 6, "out_camera", "floats")?;
+        let camera = t.sample(time_s)?;
+        output(out_camera, 6, "out_camera")?.copy_from_slice(&camera.to_array());
+        Ok(())
+    })
+}
+
+/// Bakes the trajectory to keyframes: samples it at `rate_hz` and keeps only the keys that
+/// per-channel cubic Hermite curves through the other keys (Unity's AnimationCurve) cannot
+/// reproduce within `pos_tol_m` metres and `angle_tol_deg` degrees at every sample (e.g.
+/// 0.001 and 0.05). Each key is `CINECAM_BAKED_KEY_FLOATS` floats. `*out_key_count` receives
+/// the number of keys; if `out_keys` is NULL or `out_keys_len` is under key_count × 13,
+/// returns `CINECAM_STATUS_BUFFER_TOO_SMALL`, so call once to size the buffer and again to fill it.
+///
+/// # Safety
+/// `trajectory` must be a live trajectory; `out_keys` NULL or valid for `out_keys_len` floats;
+/// `out_key_count` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_trajectory_bake(
+    trajectory: *const cinecam_trajectory,
+    rate_hz: f32,
+    pos_tol_m: f32,
+    angle_tol_deg: f32,
+    out_keys: *mut f32,
+    out_keys_len: usize,
+    out_key_count: *mut usize,
+) -> cinecam_status {
+    guard("cinecam_trajectory_bake", || unsafe {
+        let t = &reference(trajectory, "trajectory")?.inner;
+        let keys = crate::live::bake(t, rate_hz, pos_tol_m, angle_tol_deg)?;
+        write(out_key_count, keys.len(), "out_key_count")?;
+        let needed = keys.len() * crate::live::BAKED_KEY_FLOATS;
+        if out_keys.is_null() || out_keys_len < needed {
+            return Err(FfiError(
+                CINECAM_STATUS_BUFFER_TOO_SMALL,
+                format!("out_keys holds {out_keys_len} floats; the {} keys need {needed}", keys.len()),
+            ));
+        }
+        let buf = output(out_keys, out_keys_len, "out_keys")?;
+        for (key, chunk) in keys.iter().zip(buf.chunks_exact_mut(crate::live::BAKED_KEY_FLOATS)) {
+            chunk.copy_from_slice(&key.to_array());
+        }
+        Ok(())
+    })
+}
+
+/// Makes a live director: push one host frame at a time with `cinecam_director_stream_push`.
+/// The director starts from `camera` (6 floats; adjust it onto a third first for the best
+/// framing) at the constant emotion `emotion` (0 < E <= 3) in `style` (0 steady, 1 handheld,
+/// 2 push-in, 3 lateral-track, 4 orbit-drift, 5 crane) with noise drawn from `seed`.
+/// `duration_s` is the shot's expected length, over which push-in, orbit and crane ease
+/// their move (0: 5 s; afterwards the move holds). Free with `cinecam_director_stream_free`.
+///
+/// # Safety
+/// `intrinsics` must point to a readable struct; `camera` valid for `camera_len` floats;
+/// `out` must point to a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_director_stream_new(
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    emotion: f32,
+    style: u32,
+    seed: u64,
+    duration_s: f32,
+    out: *mut *mut cinecam_director_stream,
+) -> cinecam_status {
+    guard("cinecam_director_stream_new", || unsafe {
+        use crate::director::{DirectorSettings, Style, StyleKind};
+        let out = output(out, 1, "out")?;
+        out[0] = std::ptr::null_mut();
+        let i = reference(intrinsics, "intrinsics")?.to_core()?;
+        let camera = read_camera(camera, camera_len)?;
+        let kind = *StyleKind::ALL.get(style as usize).ok_or_else(|| {
+            FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("style is {style}; expected 0..={}", StyleKind::ALL.len() - 1))
+        })?;
+        if !(duration_s.is_finite() && duration_s >= 0.0) {
+            return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("duration_s is {duration_s}; expected >= 0 (0 for 5 s)")));
+        }
+        let settings = DirectorSettings { style: Style::new(kind), seed, fps: crate::live::MODEL_FPS, ..Default::default() };
+        let shot_frames = (duration_s > 0.0).then(|| (duration_s * settings.fps).round() as usize + 1);
+        let model = crate::live::DirectorModel::new(&i, &settings, emotion, shot_frames)?;
+        let inner = std::sync::Mutex::new(crate::live::LiveStream::new(model, &camera)?);
+        out[0] = Box::into_raw(Box::new(cinecam_director_stream { inner }));
+        Ok(())
+    })
+}
+
+/// Frees a director stream; NULL is ignored.
+///
+/// # Safety
+/// `stream` must come from `cinecam_director_stream_new` and not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_director_stream_free(stream: *mut cinecam_director_stream) {
+    if !stream.is_null() {
+        // SAFETY: created by Box::into_raw in cinecam_director_stream_new.
+        drop(unsafe { Box::from_raw(stream) });
+    }
+}
+
+/// Pushes one host frame: the actor's `pose` (126 floats) and `dt_s`, the seconds since the
+/// previous push (ignored on the first, which is time 0). Writes the camera for this frame
+/// (6 floats), which is the director's camera `cinecam_director_stream_latency` seconds ago.
+/// `dt_s` NaN/infinite: `CINECAM_STATUS_NON_FINITE`, negative: `CINECAM_STATUS_INVALID_ARGUMENT`,
+/// and nothing changes; 0 (a paused game): the last camera again; over 0.5 s (a breakpoint):
+/// the director restarts from the last camera with this pose as its first frame.
+///
+/// # Safety
+/// `stream` must be a live stream; `pose` valid for `pose_len` floats; `out_camera` for
+/// `out_camera_len` floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_director_stream_push(
+    stream: *const cinecam_director_stream,
+    pose: *const f32,
+    pose_len: usize,
+    dt_s: f32,
+    out_camera: *mut f32,
+    out_camera_len: usize,
+) -> cinecam_status {
+    guard("cinecam_director_stream_push", || unsafe {
+        let stream = reference(stream, "stream")?;
+        let pose = read_pose(pose, pose_len)?;
+        expect_len(out_camera_len, 6, "out_camera", "floats")?;
+        let out = output(out_camera, 6, "out_camera")?;
+        let camera = lock_stream(stream)?.push(&pose, dt_s)?;
+        out.copy_from_slice(&camera.to_array());
+        Ok(())
+    })
+}
+
+/// Ends the running shot (a cut): the next push starts the director again from `camera`
+/// (6 floats), or, when `camera` is NULL, from the camera the stream was made with.
+///
+/// # Safety
+/// `stream` must be a live stream; `camera` NULL or valid for `camera_len` floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_director_stream_reset(
+    stream: *const cinecam_director_stream,
+    camera: *const f32,
+    camera_len: usize,
+) -> cinecam_status {
+    guard("cinecam_director_stream_reset", || unsafe {
+        let stream = reference(stream, "stream")?;
+        let camera = if camera.is_null() { None } else { Some(read_camera(camera, camera_len)?) };
+        Ok(lock_stream(stream)?.reset(camera.as_ref())?)
+    })
+}
+
+/// How far the returned camera lags the host's time, seconds: one director step (1/30 s).
+///
+/// # Safety
+/// `stream` must be a live stream; `out_seconds` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_director_stream_latency(stream: *const cinecam_director_stream, out_seconds: *mut f64) -> cinecam_status {
+    guard("cinecam_director_stream_latency", || unsafe {
+        let stream = reference(stream, "stream")?;
+        let latency = lock_stream(stream)?.latency();
+        write(out_seconds, latency, "out_seconds")
     })
 }
 

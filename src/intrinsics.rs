@@ -82,6 +82,16 @@ impl Intrinsics {
                 )));
             }
         }
+        // Each value can be in range while their ratio is not (a subnormal sensor, a focal
+        // length of 1e-40 mm): the projection would divide by zero or overflow.
+        let (v, h, f) = (self.vertical_fov_deg(), self.horizontal_fov_deg(), self.focal_length_px());
+        let open = |a: f32| a > 0.0 && a < 180.0;
+        if !(open(v) && open(h) && f.is_finite() && f > 0.0) {
+            return Err(Error::invalid(format!(
+                "intrinsics: focal_length_mm {} on a {} x {} mm sensor gives a field of view of {v} x {h} degrees (focal length {f} px); expected both strictly between 0 and 180",
+                self.focal_length_mm, self.sensor_width_mm, self.sensor_height_mm
+            )));
+        }
         Ok(())
     }
 

@@ -16,6 +16,7 @@ pub mod eval;
 pub mod ffi;
 pub mod intrinsics;
 pub mod kernels;
+pub mod live;
 pub mod metrics;
 pub mod motion;
 pub mod nn;
@@ -26,6 +27,7 @@ pub mod preview;
 pub mod projection;
 pub mod rng;
 pub mod scene;
+pub mod screenplay;
 pub mod sampling;
 pub mod skeleton;
 

@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::intrinsics::{GateFit, Intrinsics};
 use crate::placement::Placement;
 use crate::pose::Pose;
+use crate::screenplay::{self, Segment, Transition};
 use crate::skeleton::{JOINT_COUNT, JOINT_NAMES};
 
 pub const SCENE_FORMAT: &str = "cinecam-scene";
@@ -27,6 +28,10 @@ pub struct Scene {
     pub camera: Placement,
     pub actor_name: String,
     pub frames: Vec<Pose>,
+    /// Further actors on the same timeline (`actors` in the file), for screenplays.
+    pub other_actors: Vec<(String, Vec<Pose>)>,
+    /// The screenplay's segments; empty means one continuous shot of the first actor.
+    pub segments: Vec<Segment>,
 }
 
 fn field<'a>(obj: &'a Map<String, Value>, key: &str, path: &str) -> Result<&'a Value> {
@@ -133,6 +138,34 @@ fn parse_frames(v: &Value, path: &str) -> Result<Vec<Pose>> {
         .collect()
 }
 
+fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
+    let list = v.as_array().ok_or_else(|| Error::parse(format!("segments: expected an array of segments, got {}", kind(v))))?;
+    list.iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let place = format!("segments[{i}]");
+            let o = object(s, &place)?;
+            let actor = optional(o, "actor").map(|a| a.as_u64().ok_or_else(|| Error::parse(format!("{place}.actor: expected an actor index"))));
+            let actor = actor.transpose()?.unwrap_or(0) as usize;
+            let [start, end] = numbers::<2>(field(o, "frames", &place)?, &format!("{place}.frames"))?;
+            if start < 0.0 || end < 0.0 || start.fract() != 0.0 || end.fract() != 0.0 {
+                return Err(Error::parse(format!("{place}.frames: expected two whole frame numbers [start, end)")));
+            }
+            let emotion = optional(o, "emotion").map(|e| number(e, &format!("{place}.emotion"))).transpose()?.unwrap_or(default_emotion);
+            if emotion <= 0.0 {
+                return Err(Error::parse(format!("{place}.emotion: expected E > 0, got {emotion}")));
+            }
+            let transition = match optional(o, "transition").and_then(Value::as_str).unwrap_or("cut") {
+                "continue" => Transition::Continue,
+                "cut" => Transition::Cut,
+                other => return Err(Error::parse(format!("{place}.transition: expected \"continue\" or \"cut\", got \"{other}\""))),
+            };
+            let camera = optional(o, "camera").map(|c| numbers::<6>(c, &format!("{place}.camera")).map(Placement::from_array)).transpose()?;
+            Ok(Segment { actor, start: start as usize, end: end as usize, emotion, transition, camera })
+        })
+        .collect()
+}
+
 impl Scene {
     pub fn from_json(text: &str) -> Result<Scene> {
         let value: Value = serde_json::from_str(text)
@@ -156,15 +189,38 @@ impl Scene {
         }
         let intrinsics = optional(root, "intrinsics").map(|v| parse_intrinsics(v, "intrinsics")).transpose()?.unwrap_or_default();
         let emotion = optional(root, "emotion").map(|v| number(v, "emotion")).transpose()?.unwrap_or(1.0);
-        if emotion <= 0.0 {
-            return Err(Error::parse(format!("emotion: expected E > 0 (below 1 relaxed, above 1 tense), got {emotion}")));
+        if !(emotion > 0.0 && emotion <= crate::director::EMOTION_MAX) {
+            return Err(Error::parse(format!(
+                "emotion: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {emotion}",
+                crate::director::EMOTION_MAX
+            )));
         }
         let camera = Placement::from_array(numbers::<6>(field(root, "camera", "scene")?, "camera")?);
         let actor = object(field(root, "actor", "scene")?, "actor")?;
         let actor_name = optional(actor, "name").and_then(Value::as_str).unwrap_or("actor").to_string();
         let frames = parse_frames(field(actor, "frames", "actor")?, "actor.frames")?;
         let name = optional(root, "name").and_then(Value::as_str).unwrap_or("").to_string();
-        Ok(Scene { name, fps, intrinsics, emotion, camera, actor_name, frames })
+        let mut other_actors = Vec::new();
+        if let Some(list) = optional(root, "actors") {
+            let list = list.as_array().ok_or_else(|| Error::parse(format!("actors: expected an array of actors, got {}", kind(list))))?;
+            for (k, a) in list.iter().enumerate() {
+                let place = format!("actors[{k}]");
+                let o = object(a, &place)?;
+                let n = optional(o, "name").and_then(Value::as_str).unwrap_or("").to_string();
+                let f = parse_frames(field(o, "frames", &place)?, &format!("{place}.frames"))?;
+                if f.len() != frames.len() {
+                    return Err(Error::parse(format!("{place}.frames: {} frames, but actor.frames has {}; actors share one timeline", f.len(), frames.len())));
+                }
+                other_actors.push((n, f));
+            }
+        }
+        let segments = match optional(root, "segments") {
+            Some(v) => parse_segments(v, emotion)?,
+            None => Vec::new(),
+        };
+        screenplay::validate(&segments, if segments.is_empty() { 0 } else { frames.len() }, 1 + other_actors.len())
+            .map_err(|e| Error::parse(e.message))?;
+        Ok(Scene { name, fps, intrinsics, emotion, camera, actor_name, frames, other_actors, segments })
     }
 
     /// A scene for `frames` at `fps` with the default intrinsics and a rough three-quarter
@@ -176,12 +232,12 @@ impl Scene {
         }
         let intrinsics = Intrinsics::default();
         let camera = crate::sampling::full_shot_camera(first, &intrinsics, 30.0);
-        Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, actor_name: name.to_string(), frames })
+        Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, actor_name: name.to_string(), frames, other_actors: Vec::new(), segments: Vec::new() })
     }
 
     pub fn to_value(&self) -> Value {
         let frames: Vec<Value> = self.frames.iter().map(|p| Value::Array(p.joints.iter().map(|j| placement_json(j)).collect())).collect();
-        json!({
+        let mut v = json!({
             "format": SCENE_FORMAT,
             "version": FORMAT_VERSION,
             "name": self.name,
@@ -190,7 +246,48 @@ impl Scene {
             "emotion": self.emotion,
             "camera": placement_json(&self.camera),
             "actor": { "name": self.actor_name, "joints": JOINT_NAMES, "frames": frames },
-        })
+        });
+        if !self.other_actors.is_empty() {
+            v["actors"] = self
+                .other_actors
+                .iter()
+                .map(|(n, f)| json!({"name": n, "frames": f.iter().map(|p| Value::Array(p.joints.iter().map(placement_json).collect())).collect::<Vec<_>>()}))
+                .collect();
+        }
+        if !self.segments.is_empty() {
+            v["segments"] = self
+                .segments
+                .iter()
+                .map(|s| {
+                    let mut o = json!({"actor": s.actor, "frames": [s.start, s.end], "emotion": s.emotion, "transition": s.transition.name()});
+                    if let Some(c) = &s.camera {
+                        o["camera"] = placement_json(c);
+                    }
+                    o
+                })
+                .collect();
+        }
+        v
+    }
+
+    /// Every actor's frames, the first actor first.
+    pub fn actors(&self) -> Vec<&[Pose]> {
+        std::iter::once(self.frames.as_slice()).chain(self.other_actors.iter().map(|(_, f)| f.as_slice())).collect()
+    }
+
+    /// The segments to shoot: the screenplay's, or one continuous shot of the first actor.
+    pub fn shot_segments(&self) -> Vec<Segment> {
+        if self.segments.is_empty() {
+            vec![Segment { actor: 0, start: 0, end: self.frames.len(), emotion: self.emotion, transition: Transition::Cut, camera: Some(self.camera) }]
+        } else {
+            self.segments.clone()
+        }
+    }
+
+    /// The pose the camera frames at frame `t`: the focused actor of that frame's segment.
+    pub fn focused_pose(&self, t: usize) -> &Pose {
+        let actor = self.segments.iter().find(|s| (s.start..s.end).contains(&t)).map_or(0, |s| s.actor);
+        if actor == 0 { &self.frames[t] } else { &self.other_actors[actor - 1].1[t] }
     }
 
     pub fn to_json(&self) -> String {
@@ -248,8 +345,8 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
     let mut metrics = Vec::with_capacity(cameras.len());
     let (mut on_third, mut full, mut rotsft_sum, mut counted) = (0usize, 0usize, 0.0f64, 0usize);
     let tolerance = 0.03 * scene.intrinsics.width_px as f32;
-    for (t, (pose, cam)) in scene.frames.iter().zip(cameras).enumerate() {
-        let c = composition::evaluate(pose, cam, &scene.intrinsics, params);
+    for (t, cam) in cameras.iter().enumerate() {
+        let c = composition::evaluate(scene.focused_pose(t), cam, &scene.intrinsics, params);
         let all_visible = c.visible.iter().all(|v| *v);
         full += all_visible as usize;
         if let Some(d) = c.rotsft_px {

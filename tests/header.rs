@@ -12,6 +12,7 @@ fn header_is_fresh() {
         .with_config(config)
         .with_src(root.join("src/ffi.rs"))
         .with_src(root.join("src/ffi/models.rs"))
+        .with_src(root.join("src/ffi/shots.rs"))
         .generate()
         .expect("cbindgen parses src/ffi.rs")
         .write(&mut generated);

@@ -169,6 +169,307 @@ private:
     cinecam_scene_info info_{};
 };
 
+// --- networks (ψ, G, streams) ------------------------------------------------------------------
+// adjustor (ψ) and generator (G) are immutable once loaded: share one across threads; the same
+// inputs and seed give bit-identical cameras. A generator_stream belongs to one thread and keeps
+// working after its generator is destroyed (the weights are shared). The trained defaults may be
+// missing from a build: load_default() then throws error(CINECAM_STATUS_NOT_AVAILABLE).
+
+namespace detail {
+struct network_adjustor_deleter {
+    void operator()(cinecam_adjustor* p) const noexcept { cinecam_adjustor_free(p); }
+};
+struct generator_deleter {
+    void operator()(cinecam_generator* p) const noexcept { cinecam_generator_free(p); }
+};
+struct stream_deleter {
+    void operator()(cinecam_stream* p) const noexcept { cinecam_stream_free(p); }
+};
+/// Reads a string with the size-query convention (call with no buffer, then fill).
+template <class F>
+std::string sized_string(F&& call) {
+    std::size_t needed = 0;
+    cinecam_status s = call(nullptr, 0, &needed);
+    if (s != CINECAM_STATUS_BUFFER_TOO_SMALL) check(s);
+    std::string text(needed + 1, '\0');
+    check(call(text.data(), text.size(), &needed));
+    text.resize(needed);
+    return text;
+}
+}  // namespace detail
+
+/// The aesthetic adjustor network ψ: C0* = ψ(M0, C0).
+class adjustor {
+public:
+    /// The trained ψ compiled into the library; throws error(CINECAM_STATUS_NOT_AVAILABLE) if the build has none.
+    static adjustor load_default() {
+        cinecam_adjustor* raw = nullptr;
+        detail::check(cinecam_adjustor_new_default(&raw));
+        return adjustor(raw);
+    }
+    /// ψ from a weight file (safetensors); error(CINECAM_STATUS_PARSE_ERROR) names what is wrong with it.
+    static adjustor from_file(const std::string& path) {
+        cinecam_adjustor* raw = nullptr;
+        detail::check(cinecam_adjustor_new_from_file(path.c_str(), &raw));
+        return adjustor(raw);
+    }
+    static adjustor from_bytes(const std::uint8_t* bytes, std::size_t len) {
+        cinecam_adjustor* raw = nullptr;
+        detail::check(cinecam_adjustor_new_from_bytes(bytes, len, &raw));
+        return adjustor(raw);
+    }
+    static adjustor from_bytes(const std::vector<std::uint8_t>& bytes) { return from_bytes(bytes.data(), bytes.size()); }
+
+    /// The weight file's metadata (architecture, provenance, "trained") as JSON.
+    std::string metadata_json() const {
+        return detail::sized_string([&](char* b, std::size_t n, std::size_t* out) {
+            return cinecam_adjustor_metadata_json(handle_.get(), b, n, out);
+        });
+    }
+
+    /// ψ's adjustment of `camera` for one pose (126 floats); `report` may be null (its method is
+    /// CINECAM_ADJUST_METHOD_NETWORK).
+    placement adjust(const cinecam_intrinsics& intrinsics, const placement& camera, const float* pose,
+                     std::size_t pose_len, cinecam_adjust_report* report = nullptr) const {
+        placement out{};
+        detail::check(cinecam_adjust(handle_.get(), &intrinsics, camera.data(), camera.size(), pose, pose_len,
+                                     out.data(), out.size(), report));
+        return out;
+    }
+    placement adjust(const cinecam_intrinsics& intrinsics, const placement& camera, const std::vector<float>& pose,
+                     cinecam_adjust_report* report = nullptr) const {
+        return adjust(intrinsics, camera, pose.data(), pose.size(), report);
+    }
+
+    /// ψ over N pairs: `cameras` N × 6, `poses` N × 126; returns N × 6 floats.
+    std::vector<float> adjust_batch(const cinecam_intrinsics& intrinsics, const std::vector<float>& cameras,
+                                    const std::vector<float>& poses) const {
+        const std::size_t count = cameras.size() / CINECAM_PLACEMENT_FLOATS;
+        std::vector<float> out(count * CINECAM_PLACEMENT_FLOATS);
+        detail::check(cinecam_adjust_batch(handle_.get(), &intrinsics, count, cameras.data(), cameras.size(),
+                                           poses.data(), poses.size(), out.data(), out.size()));
+        return out;
+    }
+
+    const cinecam_adjustor* get() const noexcept { return handle_.get(); }
+
+private:
+    explicit adjustor(cinecam_adjustor* raw) : handle_(raw) {}
+    std::unique_ptr<cinecam_adjustor, detail::network_adjustor_deleter> handle_;
+};
+
+class generator_stream;
+
+/// The trajectory generator network G: C' = G(M, E, C0*).
+class generator {
+public:
+    /// The trained G compiled into the library; throws error(CINECAM_STATUS_NOT_AVAILABLE) if the build has none.
+    static generator load_default() {
+        cinecam_generator* raw = nullptr;
+        detail::check(cinecam_generator_new_default(&raw));
+        return generator(raw);
+    }
+    /// G from a weight file (safetensors); error(CINECAM_STATUS_PARSE_ERROR) names what is wrong (e.g. a ψ file).
+    static generator from_file(const std::string& path) {
+        cinecam_generator* raw = nullptr;
+        detail::check(cinecam_generator_new_from_file(path.c_str(), &raw));
+        return generator(raw);
+    }
+    static generator from_bytes(const std::uint8_t* bytes, std::size_t len) {
+        cinecam_generator* raw = nullptr;
+        detail::check(cinecam_generator_new_from_bytes(bytes, len, &raw));
+        return generator(raw);
+    }
+    static generator from_bytes(const std::vector<std::uint8_t>& bytes) { return from_bytes(bytes.data(), bytes.size()); }
+
+    std::string metadata_json() const {
+        return detail::sized_string([&](char* b, std::size_t n, std::size_t* out) {
+            return cinecam_generator_metadata_json(handle_.get(), b, n, out);
+        });
+    }
+
+    /// A camera per frame of `motion` (T × 126 floats) under `emotion` (1 value or T values) from
+    /// `camera`; returns T × 6 floats. With `adjust` the start camera is first moved onto a third by
+    /// `psi` or, when it is null, by the exact adjuster.
+    std::vector<float> generate(const cinecam_intrinsics& intrinsics, const float* motion, std::size_t motion_len,
+                                const float* emotion, std::size_t emotion_len, const placement& camera,
+                                std::uint64_t seed = 0, bool adjust = true, const adjustor* psi = nullptr) const {
+        std::vector<float> out(motion_len / CINECAM_POSE_FLOATS * CINECAM_PLACEMENT_FLOATS);
+        detail::check(cinecam_generate(handle_.get(), psi ? psi->get() : nullptr, &intrinsics, motion, motion_len,
+                                       emotion, emotion_len, camera.data(), camera.size(), seed,
+                                       adjust ? CINECAM_GENERATE_ADJUST : 0u, out.data(), out.size()));
+        return out;
+    }
+    /// One emotion for the whole shot.
+    std::vector<float> generate(const cinecam_intrinsics& intrinsics, const std::vector<float>& motion, float emotion,
+                                const placement& camera, std::uint64_t seed = 0, bool adjust = true,
+                                const adjustor* psi = nullptr) const {
+        return generate(intrinsics, motion.data(), motion.size(), &emotion, 1, camera, seed, adjust, psi);
+    }
+    /// One emotion per frame (or a single value).
+    std::vector<float> generate(const cinecam_intrinsics& intrinsics, const std::vector<float>& motion,
+                                const std::vector<float>& emotion, const placement& camera, std::uint64_t seed = 0,
+                                bool adjust = true, const adjustor* psi = nullptr) const {
+        return generate(intrinsics, motion.data(), motion.size(), emotion.data(), emotion.size(), camera, seed, adjust, psi);
+    }
+
+    /// emotions.size() shots of `frames` frames: `motion` batch × frames × 126, `cameras` batch × 6;
+    /// returns batch × frames × 6. Shot k equals generate() with seed + k. `threads` 0 or 1: this thread.
+    std::vector<float> generate_batch(const cinecam_intrinsics& intrinsics, std::size_t frames,
+                                      const std::vector<float>& motion, const std::vector<float>& emotions,
+                                      const std::vector<float>& cameras, std::uint64_t seed = 0, bool adjust = true,
+                                      const adjustor* psi = nullptr, std::uint32_t threads = 1) const {
+        const std::size_t batch = emotions.size();
+        std::vector<float> out(batch * frames * CINECAM_PLACEMENT_FLOATS);
+        detail::check(cinecam_generate_batch(handle_.get(), psi ? psi->get() : nullptr, &intrinsics, batch, frames,
+                                             motion.data(), motion.size(), emotions.data(), emotions.size(),
+                                             cameras.data(), cameras.size(), seed, adjust ? CINECAM_GENERATE_ADJUST : 0u,
+                                             threads, out.data(), out.size()));
+        return out;
+    }
+
+    /// A frame-by-frame stream from `start` (already adjusted); see generator_stream.
+    generator_stream stream(const placement& start, float emotion, std::uint64_t seed = 0) const;
+
+    const cinecam_generator* get() const noexcept { return handle_.get(); }
+
+private:
+    explicit generator(cinecam_generator* raw) : handle_(raw) {}
+    std::unique_ptr<cinecam_generator, detail::generator_deleter> handle_;
+};
+
+/// G one frame at a time for a live game: push one pose per model frame (30 fps), get that frame's
+/// camera, equal (within 1e-4) to generator::generate on the same frames, emotion and seed with
+/// adjust off. Outlives its generator. One thread at a time.
+class generator_stream {
+public:
+    generator_stream(const generator& g, const placement& start, float emotion, std::uint64_t seed = 0) {
+        cinecam_stream* raw = nullptr;
+        detail::check(cinecam_stream_new(g.get(), start.data(), start.size(), emotion, seed, &raw));
+        handle_.reset(raw);
+    }
+
+    /// The camera for the next pose (126 floats).
+    placement push(const float* pose, std::size_t pose_len) {
+        placement out{};
+        detail::check(cinecam_stream_push(handle_.get(), pose, pose_len, out.data(), out.size()));
+        return out;
+    }
+    placement push(const std::vector<float>& pose) { return push(pose.data(), pose.size()); }
+
+    /// Starts over: the next pose is frame 0 of a new shot.
+    void reset() { detail::check(cinecam_stream_reset(handle_.get())); }
+
+    cinecam_stream* get() const noexcept { return handle_.get(); }
+
+private:
+    std::unique_ptr<cinecam_stream, detail::stream_deleter> handle_;
+};
+
+inline generator_stream generator::stream(const placement& start, float emotion, std::uint64_t seed) const {
+    return generator_stream(*this, start, emotion, seed);
+}
+// --- end networks ---
+
+// --- live loop (docs/LIVE.md) -----------------------------------------------------------------
+
+namespace detail {
+struct trajectory_deleter {
+    void operator()(cinecam_trajectory* p) const noexcept { cinecam_trajectory_free(p); }
+};
+struct director_stream_deleter {
+    void operator()(cinecam_director_stream* p) const noexcept { cinecam_director_stream_free(p); }
+};
+}  // namespace detail
+
+/// One baked keyframe: time, camera and the six slopes per second (AnimationCurve tangents).
+using baked_key = std::array<float, CINECAM_BAKED_KEY_FLOATS>;
+
+/// A camera trajectory evaluated at any time: the same bits for the same time in any order.
+/// Immutable, so one may be shared by many threads.
+class trajectory {
+public:
+    /// `cameras` holds T × 6 floats, one camera every 1/fps seconds.
+    trajectory(const float* cameras, std::size_t cameras_len, float fps) {
+        cinecam_trajectory* raw = nullptr;
+        detail::check(cinecam_trajectory_new(cameras, cameras_len, fps, &raw));
+        handle_.reset(raw);
+    }
+
+    trajectory(const std::vector<float>& cameras, float fps) : trajectory(cameras.data(), cameras.size(), fps) {}
+
+    /// Seconds from the first camera to the last.
+    double duration() const {
+        double d = 0;
+        detail::check(cinecam_trajectory_duration(handle_.get(), &d));
+        return d;
+    }
+
+    /// The camera at `time_s` seconds; held at the ends outside [0, duration].
+    placement sample(double time_s) const {
+        placement out{};
+        detail::check(cinecam_trajectory_sample(handle_.get(), time_s, out.data(), out.size()));
+        return out;
+    }
+
+    /// Keys sampled at `rate_hz`, keeping only those per-channel Hermite curves through the others
+    /// cannot reproduce within the tolerances.
+    std::vector<baked_key> bake(float rate_hz, float pos_tol_m = 0.001f, float angle_tol_deg = 0.05f) const {
+        std::size_t count = 0;
+        cinecam_status s = cinecam_trajectory_bake(handle_.get(), rate_hz, pos_tol_m, angle_tol_deg, nullptr, 0, &count);
+        if (s != CINECAM_STATUS_BUFFER_TOO_SMALL) detail::check(s);
+        std::vector<baked_key> keys(count);
+        detail::check(cinecam_trajectory_bake(handle_.get(), rate_hz, pos_tol_m, angle_tol_deg, keys.empty() ? nullptr : keys[0].data(),
+                                              keys.size() * CINECAM_BAKED_KEY_FLOATS, &count));
+        return keys;
+    }
+
+    const cinecam_trajectory* get() const noexcept { return handle_.get(); }
+
+private:
+    std::unique_ptr<cinecam_trajectory, detail::trajectory_deleter> handle_;
+};
+
+/// The reference director in a game loop at any frame rate. Feed it from one thread.
+class director_stream {
+public:
+    /// `style`: 0 steady, 1 handheld, 2 push-in, 3 lateral-track, 4 orbit-drift, 5 crane;
+    /// `duration_s`: the shot's expected length for the push-in/orbit/crane ease (0 for 5 s).
+    director_stream(const cinecam_intrinsics& intrinsics, const placement& camera, float emotion, std::uint32_t style = 0,
+                    std::uint64_t seed = 0, float duration_s = 0.0f) {
+        cinecam_director_stream* raw = nullptr;
+        detail::check(cinecam_director_stream_new(&intrinsics, camera.data(), camera.size(), emotion, style, seed, duration_s, &raw));
+        handle_.reset(raw);
+    }
+
+    /// The camera for this host frame: the pose (126 floats) and the seconds since the previous push.
+    placement push(const float* pose, std::size_t pose_len, float dt_s) {
+        placement out{};
+        detail::check(cinecam_director_stream_push(handle_.get(), pose, pose_len, dt_s, out.data(), out.size()));
+        return out;
+    }
+
+    placement push(const std::vector<float>& pose, float dt_s) { return push(pose.data(), pose.size(), dt_s); }
+
+    /// A cut: the next push starts a new shot from `camera`, or (null) from the creation camera.
+    void reset(const placement* camera = nullptr) {
+        detail::check(cinecam_director_stream_reset(handle_.get(), camera ? camera->data() : nullptr, camera ? camera->size() : 0));
+    }
+
+    /// Seconds between a push and the director's time of the camera it returns (1/30 s).
+    double latency() const {
+        double l = 0;
+        detail::check(cinecam_director_stream_latency(handle_.get(), &l));
+        return l;
+    }
+
+    const cinecam_director_stream* get() const noexcept { return handle_.get(); }
+
+private:
+    std::unique_ptr<cinecam_director_stream, detail::director_stream_deleter> handle_;
+};
+// --- end live loop ---
+
 }  // namespace cinecam
 
 #endif  // CINECAM_HPP

@@ -12,6 +12,7 @@
 pub mod framing;
 pub mod shake;
 pub mod spring;
+pub mod stream;
 pub mod style;
 
 use glam::Vec3;
@@ -22,9 +23,8 @@ use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::rng::Rng;
-use framing::{LineTracker, aim};
 use shake::{BandNoise, Shake};
-use spring::{Spring3, omega_for_damping};
+pub use stream::{DEFAULT_RAMP_S, DirectedFrame, DirectorStream};
 pub use style::{EMOTION_MAX, EmotionResponse, Style, StyleKind, check_emotion};
 
 /// E as one value for the whole shot or one value per frame.
@@ -65,6 +65,15 @@ pub struct DirectorSettings {
     pub min_distance_m: f32,
     /// ... nor lower than this above the ground (y = 0).
     pub min_height_m: f32,
+}
+
+impl DirectorSettings {
+    pub fn validate(&self) -> Result<()> {
+        if !(self.fps.is_finite() && self.fps > 0.0) {
+            return Err(Error::invalid(format!("fps is {}; expected > 0", self.fps)));
+        }
+        Ok(())
+    }
 }
 
 impl Default for DirectorSettings {
@@ -148,7 +157,8 @@ impl Noises {
     }
 }
 
-/// Camera trajectory for `motion`, starting from the (adjusted) placement `start`.
+/// Camera trajectory for `motion`, starting from the (adjusted) placement `start`:
+/// [`DirectorStream`] stepped over the clip, easing the styled moves over its length.
 pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics: &Intrinsics, settings: &DirectorSettings) -> Result<DirectedShot> {
     if motion.is_empty() {
         return Err(Error::length("motion: expected at least one frame, got 0"));
@@ -157,113 +167,13 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
         return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::scene::MAX_FRAMES)));
     }
     emotion.validate(motion.len())?;
-    intrinsics.validate()?;
-    if !(settings.fps.is_finite() && settings.fps > 0.0) {
-        return Err(Error::invalid(format!("fps is {}; expected > 0", settings.fps)));
-    }
-    let first = composition::evaluate(&motion[0], start, intrinsics, &settings.composition);
-    if first.body_centre.is_none() {
-        return Err(Error::new(crate::ErrorKind::NoJointOnFrame, "no joint of the actor is on frame from the start camera"));
-    }
-
-    let style = &settings.style;
-    let dt = 1.0 / settings.fps;
-    let sigma = settings.composition.body_sigma_m;
-    let frames = motion.len();
-    let noises = Noises::new(settings.seed);
-    // Screen-space shake is the same for every lens: scale degrees by the field of view.
-    let lens_scale = intrinsics.horizontal_fov_deg() / 54.43;
-
-    let centres: Vec<Vec3> = motion.iter().map(|p| world_centre(p, sigma, &first.visible)).collect();
-    let b0 = centres[0];
-    let offset0 = start.position - b0;
-    let distance0 = offset0.length();
-    let right0 = {
-        let r = start.rotation() * Vec3::X;
-        Vec3::new(r.x, 0.0, r.z).normalize_or_zero()
-    };
-
-    let mut tracker = LineTracker::new(&first, intrinsics, settings.fps);
-    let mut aim_spring = Spring3::at(b0);
-    let mut velocity_spring = Spring3::at(Vec3::ZERO);
-    let mut trend_spring = Spring3::at(b0);
-    let mut follow_spring = Spring3::at(b0);
-    let mut position_spring = Spring3::at(start.position);
-    let (mut yaw, mut pitch, roll0) = (start.yaw, start.pitch, start.roll);
-    let mut cameras = Vec::with_capacity(frames);
-    let mut in_transition = Vec::with_capacity(frames);
-
-    for t in 0..frames {
-        let time = t as f32 * dt;
-        let progress = if frames > 1 { t as f32 / (frames - 1) as f32 } else { 0.0 };
-        let ease = progress * progress * (3.0 - 2.0 * progress);
-        let response = EmotionResponse::new(emotion.at(t), style);
-        let velocity = if frames > 1 {
-            let (a, b) = if t == 0 { (0, 1) } else { (t - 1, t) };
-            (centres[b] - centres[a]) / dt
-        } else {
-            Vec3::ZERO
-        };
-        // Emotion changes how snappily the camera body moves; the aim's smoothing stays put
-        // so the tracked tilt/pan is the same shape at every E and the styling layers alone
-        // decide how the amplitude grows.
-        let aim_omega = omega_for_damping(style.aim_damping_s);
-        let position_omega = omega_for_damping(style.position_damping_s * response.damping_scale);
-        // A critically damped spring trails a target moving at v by 2v/ω: lead the aim by
-        // exactly that, so smoothing costs no framing. (The style's anticipation moves the
-        // camera body, not the aim, which must keep the centre on its line.)
-        let velocity = if t == 0 { velocity } else { velocity_spring.update(velocity, VELOCITY_OMEGA, dt) };
-        let tracked = if t == 0 { b0 } else { aim_spring.update(centres[t] + velocity * (2.0 / aim_omega), aim_omega, dt) };
-        // The movement gain g(E): how much of the actor's small motion (a walk's bob, a
-        // gesture's sway) the aim follows, around a slower, equally lag-free trend.
-        let trend = if t == 0 { b0 } else { trend_spring.update(centres[t] + velocity * (2.0 / TREND_OMEGA), TREND_OMEGA, dt) };
-        let aim_point = trend + (tracked - trend) * response.movement_gain;
-        let lead = centres[t] + velocity * style.lookahead_s;
-        let follow = if t == 0 { b0 } else { follow_spring.update(lead, position_omega, dt) };
-
-        // Where the operator wants to stand: the start offset carried along with the actor.
-        let travel = follow - b0;
-        let mut desired = match style.kind {
-            StyleKind::LateralTrack => b0 + right0 * travel.dot(right0) + offset0,
-            _ => b0 + Vec3::new(travel.x, travel.y * style.crane_follow, travel.z) + offset0,
-        };
-        match style.kind {
-            StyleKind::PushIn => desired = follow + (desired - follow) * (1.0 - style.push_in * ease),
-            StyleKind::OrbitDrift => {
-                let turned = glam::Quat::from_rotation_y((style.orbit_deg * ease).to_radians()) * (desired - follow);
-                desired = follow + turned;
-            }
-            StyleKind::Crane => desired.y += style.crane_m * ease,
-            StyleKind::LateralTrack => {
-                // Dolly to keep the shot size while trucking.
-                let d = desired - follow;
-                desired = follow + d.normalize_or_zero() * distance0;
-            }
-            StyleKind::SteadyFollow | StyleKind::Handheld => {}
-        }
-        let drift = Vec3::new(noises.drift[0].at(time), 0.5 * noises.drift[1].at(time), noises.drift[2].at(time));
-        desired += drift * (0.04 * response.drift_deg);
-        let mut position = if t == 0 { start.position } else { position_spring.update(desired, position_omega, dt) };
-        let shake_m = 0.004 * lens_scale;
-        position += Vec3::new(
-            noises.position[0].at(time, response.sway_deg, response.bob_deg, response.tremble_deg),
-            noises.position[1].at(time, response.sway_deg, response.bob_deg, response.tremble_deg),
-            noises.position[2].at(time, response.sway_deg, response.bob_deg, response.tremble_deg),
-        ) * shake_m;
-        let position = clear(position, &motion[t], settings);
-
-        // Pan/tilt so the (smoothed) body centre sits on the target pixel.
-        let (target, transition) = tracker.update(&motion[t], position, &settings.composition);
-
-        if let Some((y, p)) = aim(aim_point - position, target, roll0, intrinsics, pitch) {
-            yaw = unwrap_near(y, yaw);
-            pitch = p;
-        }
-        let shake = |axis: usize| noises.rotation[axis].at(time, response.sway_deg, response.bob_deg, response.tremble_deg) * lens_scale;
-        let drift_yaw = noises.drift_yaw.at(time) * response.drift_deg * 0.3 * lens_scale;
-        let camera = Placement::new(position, yaw + shake(0) + drift_yaw, (pitch + 0.8 * shake(1)).clamp(-89.0, 89.0), roll0 + 0.5 * shake(2));
-        cameras.push(camera);
-        in_transition.push(transition);
+    let mut stream = DirectorStream::new(start, intrinsics, settings, Some(motion.len()))?;
+    let mut cameras = Vec::with_capacity(motion.len());
+    let mut in_transition = Vec::with_capacity(motion.len());
+    for (t, pose) in motion.iter().enumerate() {
+        let frame = stream.step(pose, emotion.at(t))?;
+        cameras.push(frame.camera);
+        in_transition.push(frame.in_transition);
     }
     Ok(DirectedShot { cameras, in_transition })
 }

@@ -28,12 +28,12 @@ pub const CINECAM_ADJUST_METHOD_NETWORK: u32 = 5;
 
 /// Opaque: the aesthetic adjustor network ψ.
 pub struct cinecam_adjustor {
-    inner: Psi,
+    pub(super) inner: Psi,
 }
 
 /// Opaque: the trajectory generator network G.
 pub struct cinecam_generator {
-    inner: Arc<Generator>,
+    pub(super) inner: Arc<Generator>,
 }
 
 /// Opaque: G one frame at a time, for a live game (one stream per thread).

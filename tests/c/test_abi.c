@@ -244,6 +244,8 @@ int main(int argc, char **argv) {
     CHECK(cinecam_generate(gen, NULL, &intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, start, 6, 42, 0, traj, T * 6) == CINECAM_STATUS_OK);
     cinecam_stream *stream = NULL;
     CHECK(cinecam_stream_new(gen, start, 6, e, 42, &stream) == CINECAM_STATUS_OK);
+    cinecam_generator *gen2 = NULL;
+    CHECK(cinecam_generator_new_from_file(argv[2], &gen2) == CINECAM_STATUS_OK);
     cinecam_generator_free(gen); /* streams share the weights: still valid */
     float worst = 0.0f;
     for (size_t t = 0; t < T; t++) {
@@ -256,8 +258,30 @@ int main(int argc, char **argv) {
     CHECK(cinecam_stream_reset(stream) == CINECAM_STATUS_OK);
     cinecam_stream_free(stream);
     cinecam_stream_free(NULL);
+
+    /* The reference director on raw arrays, and whole scenes (one segment here) by G and by the director. */
+    CHECK(cinecam_direct(&intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, start, 6, 1, 7, traj, T * 6) == CINECAM_STATUS_OK);
+    CHECK(cinecam_direct(&intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, start, 6, 1, 7, traj2, T * 6) == CINECAM_STATUS_OK);
+    CHECK(memcmp(traj, traj2, T * 6 * sizeof(float)) == 0);
+    CHECK(cinecam_direct(&intr, frames, T * CINECAM_POSE_FLOATS, &e, 1, start, 6, 9, 7, traj2, T * 6) == CINECAM_STATUS_INVALID_ARGUMENT);
+    CHECK(message_contains("style is 9"));
+    CHECK(cinecam_scene_direct(NULL, scene, 0, 3, traj, T * 6) == CINECAM_STATUS_OK);
+    CHECK(cinecam_scene_generate(gen2, psi, scene, 3, traj, T * 6) == CINECAM_STATUS_OK);
+    CHECK(cinecam_scene_generate(gen2, NULL, scene, 3, traj, 6) == CINECAM_STATUS_INVALID_LENGTH);
+
+    /* BVH bytes to a scene; a malformed file names its line. */
+    const char *bvh =
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: 0.0333333\n0 90 0 0 0 0 0 0 0\n";
+    cinecam_scene *from_bvh = (cinecam_scene *)0x1;
+    CHECK(cinecam_scene_from_bvh((const uint8_t *)bvh, strlen(bvh), 0.0f, &from_bvh) != CINECAM_STATUS_OK);
+    CHECK(from_bvh == NULL && message_contains("cinecam_scene_from_bvh"));
+    CHECK(cinecam_scene_from_bvh((const uint8_t *)"HIERARCHY\nROOT", 15, 0.0f, &from_bvh) == CINECAM_STATUS_PARSE_ERROR);
+    CHECK(message_contains("line"));
     cinecam_adjustor_free(psi);
     cinecam_adjustor_free(NULL);
+    cinecam_generator_free(gen2);
     free(two);
     free(batched);
     free(traj);

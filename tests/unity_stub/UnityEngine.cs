@@ -72,7 +72,13 @@ namespace UnityEngine
         public static int Clamp(int value, int min, int max) { throw StandIn.Fail(); }
     }
 
-    public class Time { public static float deltaTime { get { throw StandIn.Fail(); } } }
+    public class Time
+    {
+        public static float deltaTime { get { throw StandIn.Fail(); } }
+        public static float unscaledDeltaTime { get { throw StandIn.Fail(); } }  // live loop
+    }
+
+    public class Application { public static string streamingAssetsPath { get { throw StandIn.Fail(); } } }  // networks: weight files
 
     public class Debug { public static void Log(object message) { throw StandIn.Fail(); } }
 
@@ -134,4 +140,57 @@ namespace UnityEngine
     [AttributeUsage(AttributeTargets.Field)] public sealed class HideInInspector : Attribute { }
     [AttributeUsage(AttributeTargets.Field)] public sealed class SerializeField : Attribute { }
     [AttributeUsage(AttributeTargets.Method, AllowMultiple = true)] public sealed class ContextMenu : Attribute { public ContextMenu(string itemName) { } }
+}
+
+// Live loop: what the Timeline playable (Runtime/TrajectoryPlayable.cs) uses. Compile-only, as above.
+namespace UnityEngine
+{
+    public class ScriptableObject : Object { }
+
+    public interface IExposedPropertyTable { }
+
+    public struct ExposedReference<T> where T : Object
+    {
+        public T Resolve(IExposedPropertyTable resolver) { throw StandIn.Fail(); }
+    }
+}
+
+namespace UnityEngine.Playables
+{
+    public interface IPlayable { }
+
+    public interface IPlayableBehaviour { }
+
+    public struct Playable : IPlayable { }
+
+    public struct FrameData { }
+
+    public struct PlayableGraph
+    {
+        public IExposedPropertyTable GetResolver() { throw StandIn.Fail(); }
+    }
+
+    public abstract class PlayableBehaviour : IPlayableBehaviour
+    {
+        public virtual void ProcessFrame(Playable playable, FrameData info, object playerData) { throw StandIn.Fail(); }
+        public virtual void OnPlayableDestroy(Playable playable) { throw StandIn.Fail(); }
+    }
+
+    public abstract class PlayableAsset : ScriptableObject
+    {
+        public abstract Playable CreatePlayable(PlayableGraph graph, GameObject owner);
+        public virtual double duration { get { throw StandIn.Fail(); } }
+    }
+
+    public struct ScriptPlayable<T> : IPlayable where T : class, IPlayableBehaviour, new()
+    {
+        public static ScriptPlayable<T> Create(PlayableGraph graph, int inputCount = 0) { throw StandIn.Fail(); }
+        public T GetBehaviour() { throw StandIn.Fail(); }
+        public static implicit operator Playable(ScriptPlayable<T> playable) { throw StandIn.Fail(); }
+    }
+
+    public static class PlayableExtensions
+    {
+        public static double GetTime<U>(this U playable) where U : struct, IPlayable { throw StandIn.Fail(); }
+    }
 }

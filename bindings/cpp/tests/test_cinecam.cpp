@@ -84,6 +84,31 @@ int main(int argc, char** argv) {
     CHECK(json.front() == '{' && json.back() == '}' && json.find("\"cinecam-trajectory\"") != std::string::npos);
     CHECK(status_of([&] { scene.trajectory_json(after.data(), after.size()); }) == CINECAM_STATUS_INVALID_LENGTH);
 
+    // Live loop: a trajectory samples the same bits in any order; the stream lags one step.
+    {
+        std::vector<float> cams;
+        for (int t = 0; t < 30; t++) {
+            const float c[6] = {0.1f * t, 1.6f, 0.0f, 150.0f + 2.0f * t, 5.0f, 0.0f};
+            cams.insert(cams.end(), c, c + 6);
+        }
+        cinecam::trajectory traj(cams, 30.0f);
+        CHECK(std::fabs(traj.duration() - 29.0 / 30.0) < 1e-12);
+        const cinecam::placement later = traj.sample(0.7), mid = traj.sample(0.5);
+        CHECK(traj.sample(0.7) == later && std::fabs(mid[3] - 180.0f) < 0.01f);
+        const auto keys = traj.bake(60.0f);
+        CHECK(keys.size() >= 2 && keys.size() < 30);
+        CHECK(status_of([&] { traj.sample(std::nan("")); }) == CINECAM_STATUS_NON_FINITE);
+
+        cinecam::scene walk(text.str());
+        cinecam::director_stream stream(walk.intrinsics(), walk.camera(), 1.0f);
+        CHECK(std::fabs(stream.latency() - 1.0 / 30.0) < 1e-12);
+        const std::vector<float> frames = walk.frames();
+        const cinecam::placement first = stream.push(frames.data(), CINECAM_POSE_FLOATS, 1.0f / 60.0f);
+        CHECK(status_of([&] { stream.push(frames.data(), CINECAM_POSE_FLOATS, -1.0f); }) == CINECAM_STATUS_INVALID_ARGUMENT);
+        stream.reset();
+        CHECK(stream.push(frames.data(), CINECAM_POSE_FLOATS, 1.0f / 60.0f) == first);
+    }
+
     std::printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

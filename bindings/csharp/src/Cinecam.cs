@@ -174,7 +174,7 @@ namespace Cinecam
         }
     }
 
-    public enum AdjustMethod { Unchanged = 0, PanTilt = 1, PanTiltRoll = 2, MoveAndPanTilt = 3, Partial = 4 }
+    public enum AdjustMethod { Unchanged = 0, PanTilt = 1, PanTiltRoll = 2, MoveAndPanTilt = 3, Partial = 4, Network = (int)NativeMethods.CINECAM_ADJUST_METHOD_NETWORK }
 
     /// <summary>What one adjustment achieved (the paper's Table I metrics).</summary>
     public struct AdjustReport
@@ -247,6 +247,9 @@ namespace Cinecam
         }
 
         internal static UIntPtr Len(int length) { return (UIntPtr)(uint)length; }
+
+        /// <summary>NUL-terminated UTF-8 (for paths).</summary>
+        internal static byte[] CString(string s) { return Encoding.UTF8.GetBytes(s + "\0"); }
 
         internal static string Utf8(IntPtr s)
         {
@@ -377,4 +380,416 @@ namespace Cinecam
 
         public void Dispose() { handle.Dispose(); }
     }
+
+    // --- networks (ψ, G, streams) ----------------------------------------------------------------
+    // Adjustor, Generator and GeneratorStream are SafeHandles (they derive from the raw handle
+    // types), so Dispose frees them, a call in flight keeps them alive, and a forgotten one is
+    // freed by the finalizer. The trained defaults may be missing from a build: Default() then
+    // throws CinecamException(NotAvailable); load a weight file (docs/MODELS.md) instead.
+
+    /// <summary>The aesthetic adjustor network ψ: C0* = ψ(M0, C0). Immutable once loaded: share one across threads.</summary>
+    public sealed unsafe class Adjustor : cinecam_adjustor
+    {
+        Adjustor() { }
+
+        static Adjustor Adopt(cinecam_status status, cinecam_adjustor raw)
+        {
+            using (raw)
+            {
+                CinecamException.Check(status);
+                var a = new Adjustor();
+                a.AdoptFrom(raw);
+                return a;
+            }
+        }
+
+        /// <summary>The trained ψ compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
+        public static Adjustor Default()
+        {
+            cinecam_adjustor raw;
+            var status = NativeMethods.cinecam_adjustor_new_default(out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>ψ from a weight file (safetensors); ParseError names what is wrong with it.</summary>
+        public static Adjustor FromFile(string path)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            cinecam_adjustor raw;
+            cinecam_status status;
+            fixed (byte* p = CinecamLibrary.CString(path))
+                status = NativeMethods.cinecam_adjustor_new_from_file(p, out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>ψ from the bytes of a weight file.</summary>
+        public static Adjustor FromBytes(byte[] weights)
+        {
+            if (weights == null) throw new ArgumentNullException("weights");
+            cinecam_adjustor raw;
+            cinecam_status status;
+            fixed (byte* b = weights)
+                status = NativeMethods.cinecam_adjustor_new_from_bytes(b, CinecamLibrary.Len(weights.Length), out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
+        public string MetadataJson
+        {
+            get
+            {
+                UIntPtr needed;
+                var status = NativeMethods.cinecam_adjustor_metadata_json(this, null, UIntPtr.Zero, &needed);
+                if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
+                var buffer = new byte[(int)(ulong)needed + 1];
+                fixed (byte* b = buffer)
+                    CinecamException.Check(NativeMethods.cinecam_adjustor_metadata_json(this, b, CinecamLibrary.Len(buffer.Length), &needed));
+                return Encoding.UTF8.GetString(buffer, 0, (int)(ulong)needed);
+            }
+        }
+
+        /// <summary>ψ's adjustment of <paramref name="camera"/> (6 floats) for <paramref name="pose"/> (126 floats) into
+        /// <paramref name="outCamera"/> (6 floats); the report's Method is AdjustMethod.Network.</summary>
+        public AdjustReport Adjust(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, Span<float> outCamera)
+        {
+            cinecam_intrinsics n = intrinsics.ToNative();
+            cinecam_adjust_report report;
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_adjust(this, &n, c, CinecamLibrary.Len(camera.Length),
+                    p, CinecamLibrary.Len(pose.Length), o, CinecamLibrary.Len(outCamera.Length), &report));
+            return AdjustReport.FromNative(report);
+        }
+
+        /// <summary>Returns the adjusted camera as a new array.</summary>
+        public float[] Adjust(Intrinsics intrinsics, float[] camera, float[] pose, out AdjustReport report)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            report = Adjust(intrinsics, camera, pose, result);
+            return result;
+        }
+
+        /// <summary>ψ over N (camera, pose) pairs: <paramref name="cameras"/> N × 6, <paramref name="poses"/> N × 126; returns N × 6.</summary>
+        public float[] AdjustBatch(Intrinsics intrinsics, ReadOnlySpan<float> cameras, ReadOnlySpan<float> poses)
+        {
+            int count = cameras.Length / CinecamLibrary.PlacementFloats;
+            var result = new float[count * CinecamLibrary.PlacementFloats];
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* c = &MemoryMarshal.GetReference(cameras))
+            fixed (float* p = &MemoryMarshal.GetReference(poses))
+            fixed (float* o = result)
+                CinecamException.Check(NativeMethods.cinecam_adjust_batch(this, &n, CinecamLibrary.Len(count), c, CinecamLibrary.Len(cameras.Length),
+                    p, CinecamLibrary.Len(poses.Length), o, CinecamLibrary.Len(result.Length)));
+            return result;
+        }
+
+        public bool IsDisposed { get { return IsClosed; } }
+    }
+
+    /// <summary>The trajectory generator network G: C' = G(M, E, C0*). Immutable once loaded: share one
+    /// across threads; the same inputs and seed give bit-identical cameras.</summary>
+    public sealed unsafe class Generator : cinecam_generator
+    {
+        Generator() { }
+
+        static Generator Adopt(cinecam_status status, cinecam_generator raw)
+        {
+            using (raw)
+            {
+                CinecamException.Check(status);
+                var g = new Generator();
+                g.AdoptFrom(raw);
+                return g;
+            }
+        }
+
+        /// <summary>The trained G compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
+        public static Generator Default()
+        {
+            cinecam_generator raw;
+            var status = NativeMethods.cinecam_generator_new_default(out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>G from a weight file (safetensors); ParseError names what is wrong with it (e.g. a ψ file).</summary>
+        public static Generator FromFile(string path)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            cinecam_generator raw;
+            cinecam_status status;
+            fixed (byte* p = CinecamLibrary.CString(path))
+                status = NativeMethods.cinecam_generator_new_from_file(p, out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>G from the bytes of a weight file.</summary>
+        public static Generator FromBytes(byte[] weights)
+        {
+            if (weights == null) throw new ArgumentNullException("weights");
+            cinecam_generator raw;
+            cinecam_status status;
+            fixed (byte* b = weights)
+                status = NativeMethods.cinecam_generator_new_from_bytes(b, CinecamLibrary.Len(weights.Length), out raw);
+            return Adopt(status, raw);
+        }
+
+        /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
+        public string MetadataJson
+        {
+            get
+            {
+                UIntPtr needed;
+                var status = NativeMethods.cinecam_generator_metadata_json(this, null, UIntPtr.Zero, &needed);
+                if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
+                var buffer = new byte[(int)(ulong)needed + 1];
+                fixed (byte* b = buffer)
+                    CinecamException.Check(NativeMethods.cinecam_generator_metadata_json(this, b, CinecamLibrary.Len(buffer.Length), &needed));
+                return Encoding.UTF8.GetString(buffer, 0, (int)(ulong)needed);
+            }
+        }
+
+        static uint Flags(bool adjust) { return adjust ? NativeMethods.CINECAM_GENERATE_ADJUST : 0u; }
+
+        /// <summary>A camera per frame for <paramref name="motion"/> (T × 126 floats) under one emotion for the
+        /// whole shot, from <paramref name="camera"/> (6 floats); returns T × 6 floats. With
+        /// <paramref name="adjust"/> the start camera is first moved onto a third, by <paramref name="adjustor"/>
+        /// (ψ) or, when it is null, by the exact adjuster.</summary>
+        public float[] Generate(Intrinsics intrinsics, ReadOnlySpan<float> motion, float emotion, ReadOnlySpan<float> camera,
+            ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
+        {
+            float e = emotion;
+            return Generate(intrinsics, motion, new ReadOnlySpan<float>(&e, 1), camera, seed, adjust, adjustor);
+        }
+
+        /// <summary>As above with one emotion per frame (<paramref name="emotion"/> T values, or 1).</summary>
+        public float[] Generate(Intrinsics intrinsics, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotion, ReadOnlySpan<float> camera,
+            ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
+        {
+            var result = new float[motion.Length / CinecamLibrary.PoseFloats * CinecamLibrary.PlacementFloats];
+            GenerateInto(intrinsics, motion, emotion, camera, result, seed, adjust, adjustor);
+            return result;
+        }
+
+        /// <summary>Generate into a caller buffer (<paramref name="outCameras"/> T × 6 floats), for hosts that reuse memory.</summary>
+        public void GenerateInto(Intrinsics intrinsics, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotion, ReadOnlySpan<float> camera,
+            Span<float> outCameras, ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
+        {
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* m = &MemoryMarshal.GetReference(motion))
+            fixed (float* e = &MemoryMarshal.GetReference(emotion))
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* o = &MemoryMarshal.GetReference(outCameras))
+                CinecamException.Check(NativeMethods.cinecam_generate(this, adjustor ?? cinecam_adjustor.Null, &n,
+                    m, CinecamLibrary.Len(motion.Length), e, CinecamLibrary.Len(emotion.Length), c, CinecamLibrary.Len(camera.Length),
+                    seed, Flags(adjust), o, CinecamLibrary.Len(outCameras.Length)));
+        }
+
+        /// <summary>emotions.Length shots of <paramref name="frames"/> frames: <paramref name="motion"/> batch × frames × 126,
+        /// <paramref name="emotions"/> one per shot, <paramref name="cameras"/> batch × 6; returns batch × frames × 6.
+        /// Shot k equals Generate with seed + k. <paramref name="threads"/> (0 or 1: this thread) splits the batch.</summary>
+        public float[] GenerateBatch(Intrinsics intrinsics, int frames, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotions,
+            ReadOnlySpan<float> cameras, ulong seed = 0, bool adjust = true, Adjustor adjustor = null, int threads = 1)
+        {
+            if (frames < 0) throw new ArgumentOutOfRangeException("frames");
+            if (threads < 0) throw new ArgumentOutOfRangeException("threads");
+            int batch = emotions.Length;
+            var result = new float[checked(batch * frames * CinecamLibrary.PlacementFloats)];
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* m = &MemoryMarshal.GetReference(motion))
+            fixed (float* e = &MemoryMarshal.GetReference(emotions))
+            fixed (float* c = &MemoryMarshal.GetReference(cameras))
+            fixed (float* o = result)
+                CinecamException.Check(NativeMethods.cinecam_generate_batch(this, adjustor ?? cinecam_adjustor.Null, &n,
+                    CinecamLibrary.Len(batch), CinecamLibrary.Len(frames), m, CinecamLibrary.Len(motion.Length),
+                    e, CinecamLibrary.Len(emotions.Length), c, CinecamLibrary.Len(cameras.Length),
+                    seed, Flags(adjust), (uint)threads, o, CinecamLibrary.Len(result.Length)));
+            return result;
+        }
+
+        /// <summary>A frame-by-frame stream from <paramref name="startCamera"/> (already adjusted); see GeneratorStream.</summary>
+        public GeneratorStream CreateStream(ReadOnlySpan<float> startCamera, float emotion, ulong seed = 0)
+        {
+            return new GeneratorStream(this, startCamera, emotion, seed);
+        }
+
+        public bool IsDisposed { get { return IsClosed; } }
+    }
+
+    /// <summary>G one frame at a time for a live game: Push one pose per model frame (30 fps) and get that
+    /// frame's camera, equal (within 1e-4) to Generator.Generate on the same frames, emotion and seed with
+    /// adjust off. Keeps working after its Generator is disposed (the weights are shared). One thread at a time.</summary>
+    public sealed unsafe class GeneratorStream : cinecam_stream
+    {
+        /// <param name="startCamera">6 floats, already adjusted (Generate's adjust flag does not apply here).</param>
+        public GeneratorStream(Generator generator, ReadOnlySpan<float> startCamera, float emotion, ulong seed = 0)
+        {
+            if (generator == null) throw new ArgumentNullException("generator");
+            cinecam_stream raw;
+            cinecam_status status;
+            fixed (float* c = &MemoryMarshal.GetReference(startCamera))
+                status = NativeMethods.cinecam_stream_new(generator, c, CinecamLibrary.Len(startCamera.Length), emotion, seed, out raw);
+            using (raw)
+            {
+                CinecamException.Check(status);
+                AdoptFrom(raw);
+            }
+        }
+
+        /// <summary>The camera (6 floats into <paramref name="outCamera"/>) for the next pose (126 floats).</summary>
+        public void Push(ReadOnlySpan<float> pose, Span<float> outCamera)
+        {
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_stream_push(this, p, CinecamLibrary.Len(pose.Length), o, CinecamLibrary.Len(outCamera.Length)));
+        }
+
+        /// <summary>The camera for the next pose, as a new array.</summary>
+        public float[] Push(ReadOnlySpan<float> pose)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            Push(pose, result);
+            return result;
+        }
+
+        /// <summary>Starts over: the next pose is frame 0 of a new shot (same start camera, emotion and seed).</summary>
+        public void Reset()
+        {
+            CinecamException.Check(NativeMethods.cinecam_stream_reset(this));
+        }
+
+        public bool IsDisposed { get { return IsClosed; } }
+    }
+    // --- end networks ---
+
+    // --- live loop (docs/LIVE.md) ---
+
+    /// <summary>The director's artist styles, in the order cinecam_director_stream_new takes them.</summary>
+    public enum DirectorStyle : uint { Steady = 0, Handheld = 1, PushIn = 2, LateralTrack = 3, OrbitDrift = 4, Crane = 5 }
+
+    /// <summary>A camera trajectory evaluated at any time: the same bits for the same time in any order,
+    /// so Timeline scrubbing and reverse playback are exact. Immutable: share one across threads.</summary>
+    public sealed unsafe class Trajectory : IDisposable
+    {
+        /// <summary>Floats per baked key: time, x, y, z, yaw, pitch, roll, then the six slopes per second.</summary>
+        public const int BakedKeyFloats = (int)NativeMethods.CINECAM_BAKED_KEY_FLOATS;
+
+        readonly cinecam_trajectory handle;
+
+        /// <param name="cameras">T × 6 floats [x, y, z, yaw, pitch, roll], one every 1/<paramref name="fps"/> s.</param>
+        public Trajectory(ReadOnlySpan<float> cameras, float fps)
+        {
+            fixed (float* c = &MemoryMarshal.GetReference(cameras))
+                CinecamException.Check(NativeMethods.cinecam_trajectory_new(c, CinecamLibrary.Len(cameras.Length), fps, out handle));
+            HandleCounter.Created();
+        }
+
+        /// <summary>Seconds from the first camera to the last.</summary>
+        public double Duration
+        {
+            get
+            {
+                double d;
+                CinecamException.Check(NativeMethods.cinecam_trajectory_duration(handle, &d));
+                return d;
+            }
+        }
+
+        /// <summary>Writes the camera at <paramref name="time"/> seconds (held outside [0, Duration]) to 6 floats.</summary>
+        public void Sample(double time, Span<float> outCamera)
+        {
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_trajectory_sample(handle, time, o, CinecamLibrary.Len(outCamera.Length)));
+        }
+
+        public float[] Sample(double time)
+        {
+            var camera = new float[CinecamLibrary.PlacementFloats];
+            Sample(time, camera);
+            return camera;
+        }
+
+        /// <summary>Keys (KeyCount × BakedKeyFloats floats) sampled at <paramref name="rateHz"/>, keeping only those that
+        /// per-channel Hermite curves (AnimationCurve) through the others cannot reproduce within the tolerances.</summary>
+        public float[] Bake(float rateHz, float positionToleranceM = 0.001f, float angleToleranceDeg = 0.05f)
+        {
+            UIntPtr count;
+            var status = NativeMethods.cinecam_trajectory_bake(handle, rateHz, positionToleranceM, angleToleranceDeg, null, UIntPtr.Zero, &count);
+            if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
+            var keys = new float[checked((int)(ulong)count * BakedKeyFloats)];
+            fixed (float* k = keys)
+                CinecamException.Check(NativeMethods.cinecam_trajectory_bake(handle, rateHz, positionToleranceM, angleToleranceDeg,
+                    k, CinecamLibrary.Len(keys.Length), &count));
+            return keys;
+        }
+
+        public bool IsDisposed { get { return handle.IsClosed; } }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+
+    /// <summary>The reference director in a game loop at any frame rate: push each frame's pose and
+    /// Time.deltaTime, get the camera for that frame (Latency seconds behind). Feed it from one thread.</summary>
+    public sealed unsafe class DirectorStream : IDisposable
+    {
+        readonly cinecam_director_stream handle;
+
+        /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
+        /// <param name="durationS">The shot's expected length for the push-in/orbit/crane ease; 0 for 5 s.</param>
+        public DirectorStream(Intrinsics intrinsics, ReadOnlySpan<float> camera, float emotion, DirectorStyle style = DirectorStyle.Steady,
+            ulong seed = 0, float durationS = 0f)
+        {
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeMethods.cinecam_director_stream_new(&n, c, CinecamLibrary.Len(camera.Length), emotion,
+                    (uint)style, seed, durationS, out handle));
+            HandleCounter.Created();
+        }
+
+        /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
+        /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts the director from it.</summary>
+        public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
+        {
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_director_stream_push(handle, p, CinecamLibrary.Len(pose.Length), dt,
+                    o, CinecamLibrary.Len(outCamera.Length)));
+        }
+
+        public float[] Push(float[] pose, float dt)
+        {
+            var camera = new float[CinecamLibrary.PlacementFloats];
+            Push(pose, dt, camera);
+            return camera;
+        }
+
+        /// <summary>A cut: the next push starts a new shot from <paramref name="camera"/> (6 floats).</summary>
+        public void Reset(ReadOnlySpan<float> camera)
+        {
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeMethods.cinecam_director_stream_reset(handle, c, CinecamLibrary.Len(camera.Length)));
+        }
+
+        /// <summary>The next push starts the shot again from the camera the stream was made with.</summary>
+        public void Reset()
+        {
+            CinecamException.Check(NativeMethods.cinecam_director_stream_reset(handle, null, UIntPtr.Zero));
+        }
+
+        /// <summary>Seconds between a push and the director's time of the camera it returns (one step, 1/30 s).</summary>
+        public double Latency
+        {
+            get
+            {
+                double l;
+                CinecamException.Check(NativeMethods.cinecam_director_stream_latency(handle, &l));
+                return l;
+            }
+        }
+
+        public bool IsDisposed { get { return handle.IsClosed; } }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+    // --- end live loop ---
 }

@@ -5,7 +5,8 @@
 // Rules (keep them when adding a function):
 // - Cdecl, ExactSpelling, blittable types only: float/uint/byte/UIntPtr, pointers, and
 //   SafeHandle subclasses for opaque handles (the marshaller keeps a handle alive for the call).
-// - `const struct H *` -> H handle; `struct H **` -> `out H`; `struct H *` (free) -> IntPtr.
+// - `const struct H *` -> H handle; `struct H **` -> `out H`; `struct H *` (free) -> IntPtr;
+//   `struct H *` in any other function (a mutable handle such as a stream) -> H handle.
 // - Other pointers stay pointers (`float *` -> float*), fixed C arrays become fixed buffers.
 // - No delegates or function pointers, so IL2CPP and old Mono compile it unchanged.
 using System;
@@ -114,6 +115,102 @@ namespace Cinecam.Native
         }
     }
 
+    // --- networks (ψ, G, streams): handles ---------------------------------------------------
+    // Not sealed: the idiomatic Cinecam.Adjustor, Cinecam.Generator and Cinecam.GeneratorStream derive
+    // from them and adopt the handle a `new` function returned (AdoptFrom), so they are SafeHandles too.
+
+    /// <summary>Owns a `cinecam_adjustor *` (the network ψ); freed by Dispose or, failing that, the finalizer.</summary>
+    public class cinecam_adjustor : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        /// <summary>A NULL handle, for the optional `adjustor` of cinecam_generate (a null SafeHandle cannot be marshalled).</summary>
+        public static readonly cinecam_adjustor Null = new cinecam_adjustor();
+
+        public cinecam_adjustor() : base(true) { }
+
+        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
+        protected void AdoptFrom(cinecam_adjustor other)
+        {
+            SetHandle(other.handle);
+            other.SetHandleAsInvalid();
+            HandleCounter.Created();
+        }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_adjustor_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Owns a `cinecam_generator *` (the network G). Streams made from it outlive it (they share the weights).</summary>
+    public class cinecam_generator : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_generator() : base(true) { }
+
+        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
+        protected void AdoptFrom(cinecam_generator other)
+        {
+            SetHandle(other.handle);
+            other.SetHandleAsInvalid();
+            HandleCounter.Created();
+        }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_generator_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Owns a `cinecam_stream *` (G frame by frame); one thread at a time.</summary>
+    public class cinecam_stream : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_stream() : base(true) { }
+
+        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
+        protected void AdoptFrom(cinecam_stream other)
+        {
+            SetHandle(other.handle);
+            other.SetHandleAsInvalid();
+            HandleCounter.Created();
+        }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_stream_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Owns a `cinecam_trajectory *`; freed by Dispose or, failing that, the finalizer.</summary>
+    public sealed class cinecam_trajectory : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_trajectory() : base(true) { }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_trajectory_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
+    /// <summary>Owns a `cinecam_director_stream *`; freed by Dispose or, failing that, the finalizer.</summary>
+    public sealed class cinecam_director_stream : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_director_stream() : base(true) { }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_director_stream_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
     /// <summary>Counts native handles that are alive, so hosts and tests can spot leaks.</summary>
     public static class HandleCounter
     {
@@ -141,6 +238,10 @@ namespace Cinecam.Native
         public const uint CINECAM_JOINT_COUNT = 21;
         public const uint CINECAM_POSE_FLOATS = 126;
         public const uint CINECAM_PLACEMENT_FLOATS = 6;
+        public const uint CINECAM_BAKED_KEY_FLOATS = 13;
+        // --- networks (ψ, G, streams): constants ---
+        public const uint CINECAM_GENERATE_ADJUST = 1;
+        public const uint CINECAM_ADJUST_METHOD_NETWORK = 5;
 
         // Version and errors
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
@@ -202,5 +303,104 @@ namespace Cinecam.Native
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_trajectory_to_json(cinecam_scene scene, float* cameras, UIntPtr cameras_len,
             byte* buffer, UIntPtr buffer_len, UIntPtr* out_len);
+
+        // --- networks (ψ, G, streams) ------------------------------------------------------------
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjustor_new_default(out cinecam_adjustor @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjustor_new_from_bytes(byte* bytes, UIntPtr len, out cinecam_adjustor @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjustor_new_from_file(byte* path, out cinecam_adjustor @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_adjustor_free(IntPtr adjustor);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjustor_metadata_json(cinecam_adjustor adjustor, byte* buffer, UIntPtr buffer_len, UIntPtr* out_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjust(cinecam_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            float* camera, UIntPtr camera_len, float* pose, UIntPtr pose_len, float* out_camera, UIntPtr out_camera_len,
+            cinecam_adjust_report* out_report);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_adjust_batch(cinecam_adjustor adjustor, cinecam_intrinsics* intrinsics, UIntPtr count,
+            float* cameras, UIntPtr cameras_len, float* poses, UIntPtr poses_len, float* out_cameras, UIntPtr out_cameras_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_new_default(out cinecam_generator @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_new_from_bytes(byte* bytes, UIntPtr len, out cinecam_generator @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_new_from_file(byte* path, out cinecam_generator @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_generator_free(IntPtr generator);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_metadata_json(cinecam_generator generator, byte* buffer, UIntPtr buffer_len, UIntPtr* out_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generate(cinecam_generator generator, cinecam_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            float* motion, UIntPtr motion_len, float* emotion, UIntPtr emotion_len, float* camera, UIntPtr camera_len,
+            ulong seed, uint flags, float* out_cameras, UIntPtr out_cameras_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generate_batch(cinecam_generator generator, cinecam_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            UIntPtr batch, UIntPtr frames, float* motion, UIntPtr motion_len, float* emotions, UIntPtr emotions_len,
+            float* cameras, UIntPtr cameras_len, ulong seed, uint flags, uint threads, float* out_cameras, UIntPtr out_cameras_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_stream_new(cinecam_generator generator, float* camera, UIntPtr camera_len,
+            float emotion, ulong seed, out cinecam_stream @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_stream_push(cinecam_stream stream, float* pose, UIntPtr pose_len, float* out_camera, UIntPtr out_camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_stream_reset(cinecam_stream stream);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_stream_free(IntPtr stream);
+        // --- end networks ---
+
+        // Live loop: trajectories and director streams
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_trajectory_new(float* cameras, UIntPtr cameras_len, float fps, out cinecam_trajectory @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_trajectory_free(IntPtr trajectory);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_trajectory_duration(cinecam_trajectory trajectory, double* out_seconds);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_trajectory_sample(cinecam_trajectory trajectory, double time_s, float* out_camera,
+            UIntPtr out_camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_trajectory_bake(cinecam_trajectory trajectory, float rate_hz, float pos_tol_m,
+            float angle_tol_deg, float* out_keys, UIntPtr out_keys_len, UIntPtr* out_key_count);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_director_stream_new(cinecam_intrinsics* intrinsics, float* camera, UIntPtr camera_len,
+            float emotion, uint style, ulong seed, float duration_s, out cinecam_director_stream @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_director_stream_free(IntPtr stream);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_director_stream_push(cinecam_director_stream stream, float* pose, UIntPtr pose_len,
+            float dt_s, float* out_camera, UIntPtr out_camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_director_stream_reset(cinecam_director_stream stream, float* camera, UIntPtr camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_director_stream_latency(cinecam_director_stream stream, double* out_seconds);
     }
 }

@@ -39,13 +39,15 @@ namespace Cinecam.Tests
             return t;
         }
 
-        /// <summary>The C# type the raw layer must use for a C type (see the rules in NativeMethods.cs).</summary>
-        static Type Expected(CType c, bool isReturn)
+        /// <summary>The C# type the raw layer must use for a C type (see the rules in NativeMethods.cs);
+        /// <paramref name="function"/> is the function whose parameter it is (null for struct fields).</summary>
+        static Type Expected(CType c, bool isReturn, string function = null)
         {
             if (isReturn && c.Pointers > 0) return typeof(IntPtr);
             if (Header.Opaque.Contains(c.Base))
             {
-                if (c.Pointers == 1) return c.Const ? NativeType(c.Base) : typeof(IntPtr);
+                // A mutable `struct H *` is the handle too, except in H's free function (IntPtr from ReleaseHandle).
+                if (c.Pointers == 1) return c.Const || (function != null && !function.EndsWith("_free")) ? NativeType(c.Base) : typeof(IntPtr);
                 if (c.Pointers == 2 && !c.Const) return NativeType(c.Base).MakeByRefType();
                 throw new Exception("no C# mapping for " + c);
             }
@@ -110,7 +112,7 @@ namespace Cinecam.Tests
                 for (int i = 0; i < ps.Length; i++)
                 {
                     var c = f.Params[i];
-                    var want = Expected(c.Type, false);
+                    var want = Expected(c.Type, false, f.Name);
                     if (ps[i].ParameterType != want)
                         errors.Add(string.Format("{0}({1}): {2}, header says {3} (expected {4})", f.Name, c.Name, ps[i].ParameterType, c.Type, want));
                     if (ps[i].Name != c.Name)

@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import ctypes
 import enum
+import json
 import os
 from ctypes import POINTER, byref, c_char, c_float, c_size_t, c_uint8
 from dataclasses import dataclass
-from typing import Any, Optional, Tuple, Union
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -87,6 +88,7 @@ class AdjustMethod(enum.IntEnum):
     PAN_TILT_ROLL = 2
     MOVE_AND_PAN_TILT = 3
     PARTIAL = 4
+    NETWORK = _n.CINECAM_ADJUST_METHOD_NETWORK  # ψ (Adjustor.adjust)
 
 
 def version() -> str:
@@ -346,3 +348,314 @@ class Scene(_Handle):
         _lib.cinecam_trajectory_to_json(self._live(), _ptr(c), c.size, ctypes.cast(buffer, POINTER(c_char)),
                                         len(buffer), byref(needed))
         return buffer.raw[: needed.value].decode("utf-8")
+
+
+# --- networks (ψ, G, streams) ------------------------------------------------------------------
+# Adjustor (ψ) and Generator (G) are immutable once loaded: share one across threads (the GIL is
+# released during each call; the same inputs and seed give bit-identical cameras). A Stream belongs
+# to one thread. The trained defaults may be missing from a build: ``default()`` then raises
+# ``CinecamError(NOT_AVAILABLE)``; load a weight file (docs/MODELS.md) instead.
+
+__all__ += ["Adjustor", "Generator", "Stream", "GENERATE_ADJUST"]
+
+GENERATE_ADJUST = _n.CINECAM_GENERATE_ADJUST
+_MOTION = ((-1, JOINT_COUNT, 6), (-1, POSE_FLOATS))
+
+
+def _path_bytes(path: Union[str, "os.PathLike[str]"]) -> bytes:
+    return os.fsencode(os.fspath(path))
+
+
+def _metadata(fn: Any, ptr: Any) -> Dict[str, Any]:
+    needed = c_size_t()
+    try:
+        fn(ptr, None, 0, byref(needed))
+    except CinecamError as e:
+        if e.status != Status.BUFFER_TOO_SMALL:
+            raise
+    buffer = ctypes.create_string_buffer(needed.value + 1)
+    fn(ptr, ctypes.cast(buffer, POINTER(c_char)), len(buffer), byref(needed))
+    return json.loads(buffer.raw[: needed.value].decode("utf-8"))
+
+
+def _weights(data: Union[bytes, bytearray, memoryview]) -> Tuple[Any, int, Any]:
+    buf = (ctypes.c_uint8 * len(data)).from_buffer_copy(bytes(data)) if len(data) else None
+    return buf, len(data), ctypes.cast(buf, POINTER(c_uint8)) if buf is not None else None
+
+
+class Adjustor(_Handle):
+    """The aesthetic adjustor network ψ: ``Adjustor(path)`` loads a weight file; see also
+    :meth:`from_bytes` and :meth:`default`."""
+
+    _free = _lib.cinecam_adjustor_free
+
+    def __init__(self, path: Union[str, "os.PathLike[str]"]) -> None:
+        ptr = POINTER(_n.cinecam_adjustor)()
+        _lib.cinecam_adjustor_new_from_file(_path_bytes(path), byref(ptr))
+        super().__init__(ptr)
+
+    @classmethod
+    def _adopt(cls, ptr: Any) -> "Adjustor":
+        self = cls.__new__(cls)
+        _Handle.__init__(self, ptr)
+        return self
+
+    @classmethod
+    def from_bytes(cls, data: Union[bytes, bytearray, memoryview]) -> "Adjustor":
+        """ψ from the bytes of a weight file."""
+        _, n, p = _weights(data)
+        ptr = POINTER(_n.cinecam_adjustor)()
+        _lib.cinecam_adjustor_new_from_bytes(p, n, byref(ptr))
+        return cls._adopt(ptr)
+
+    @classmethod
+    def default(cls) -> "Adjustor":
+        """The trained ψ compiled into the library; ``CinecamError(NOT_AVAILABLE)`` if this build has none."""
+        ptr = POINTER(_n.cinecam_adjustor)()
+        _lib.cinecam_adjustor_new_default(byref(ptr))
+        return cls._adopt(ptr)
+
+    @property
+    def metadata(self) -> Dict[str, Any]:
+        """The weight file's metadata (``model``, ``sizes``, ``trained``, ``provenance``, ...)."""
+        return _metadata(_lib.cinecam_adjustor_metadata_json, self._live())
+
+    def adjust(self, intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike) -> Tuple[np.ndarray, AdjustReport]:
+        """C0* = ψ(M0, C0) for ``camera`` (6,) and ``pose`` ((21, 6) or (126,)); the report's method is NETWORK."""
+        c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        r = _n.cinecam_adjust_report()
+        _lib.cinecam_adjust(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
+                            _ptr(out), out.size, byref(r))
+        return out, AdjustReport(r.rotsft_before_px, r.rotsft_after_px, r.adjdis_m, r.visacc_pct,
+                                 r.aesthetic_loss, AdjustMethod(r.method), bool(r.solved))
+
+    def adjust_batch(self, intrinsics: Intrinsics, cameras: ArrayLike, poses: ArrayLike) -> np.ndarray:
+        """ψ over N pairs: ``cameras`` (N, 6), ``poses`` (N, 21, 6) or (N, 126); returns (N, 6)."""
+        c = _floats(cameras, ((-1, PLACEMENT_FLOATS),), "cameras")
+        p = _floats(poses, _MOTION, "poses")
+        if p.shape[0] != c.shape[0]:
+            raise ValueError(f"poses: expected {c.shape[0]} poses (one per camera), got {p.shape[0]}")
+        out = np.zeros_like(c)
+        _lib.cinecam_adjust_batch(self._live(), byref(intrinsics._native()), c.shape[0], _ptr(c), c.size,
+                                  _ptr(p), p.size, _ptr(out), out.size)
+        return out
+
+
+def _adjustor_ptr(adjustor: Optional[Adjustor]) -> Any:
+    if adjustor is None:
+        return None
+    if not isinstance(adjustor, Adjustor):
+        raise TypeError(f"adjustor: expected a cinecam.Adjustor or None, got {type(adjustor).__name__}")
+    return adjustor._live()
+
+
+class Generator(_Handle):
+    """The trajectory generator network G: ``Generator(path)`` loads a weight file; see also
+    :meth:`from_bytes` and :meth:`default`."""
+
+    _free = _lib.cinecam_generator_free
+
+    def __init__(self, path: Union[str, "os.PathLike[str]"]) -> None:
+        ptr = POINTER(_n.cinecam_generator)()
+        _lib.cinecam_generator_new_from_file(_path_bytes(path), byref(ptr))
+        super().__init__(ptr)
+
+    @classmethod
+    def _adopt(cls, ptr: Any) -> "Generator":
+        self = cls.__new__(cls)
+        _Handle.__init__(self, ptr)
+        return self
+
+    @classmethod
+    def from_bytes(cls, data: Union[bytes, bytearray, memoryview]) -> "Generator":
+        """G from the bytes of a weight file."""
+        _, n, p = _weights(data)
+        ptr = POINTER(_n.cinecam_generator)()
+        _lib.cinecam_generator_new_from_bytes(p, n, byref(ptr))
+        return cls._adopt(ptr)
+
+    @classmethod
+    def default(cls) -> "Generator":
+        """The trained G compiled into the library; ``CinecamError(NOT_AVAILABLE)`` if this build has none."""
+        ptr = POINTER(_n.cinecam_generator)()
+        _lib.cinecam_generator_new_default(byref(ptr))
+        return cls._adopt(ptr)
+
+    @property
+    def metadata(self) -> Dict[str, Any]:
+        """The weight file's metadata (``model``, ``sizes``, ``trained``, ``emotion_range``, ...)."""
+        return _metadata(_lib.cinecam_generator_metadata_json, self._live())
+
+    def generate(self, motion: ArrayLike, emotion: Union[float, ArrayLike], camera: ArrayLike, seed: int = 0,
+                 adjust: bool = True, adjustor: Optional[Adjustor] = None,
+                 intrinsics: Optional[Intrinsics] = None) -> np.ndarray:
+        """C' = G(M, E, C0*): a camera per frame of ``motion`` ((T, 21, 6) or (T, 126)) under ``emotion``
+        (a float for the shot or (T,) per frame) from ``camera`` (6,); returns (T, 6) float32.
+        With ``adjust`` the start camera is first moved onto a third by ``adjustor`` (ψ) or, when it is
+        None, by the exact adjuster. ``intrinsics`` defaults to :class:`Intrinsics`\\ ()."""
+        m = _floats(motion, _MOTION, "motion")
+        frames = m.shape[0]
+        if np.ndim(emotion) == 0:
+            e = np.array([emotion], np.float32)
+        else:
+            e = np.ascontiguousarray(np.asarray(emotion, dtype=np.float32))
+            if e.shape not in ((frames,), (1,)):
+                raise ValueError(f"emotion: expected a float or shape ({frames},), got {e.shape}")
+        c = _floats(camera, _CAMERA, "camera")
+        out = np.zeros((frames, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_generate(self._live(), _adjustor_ptr(adjustor), byref((intrinsics or Intrinsics())._native()),
+                              _ptr(m), m.size, _ptr(e), e.size, _ptr(c), c.size, int(seed),
+                              GENERATE_ADJUST if adjust else 0, _ptr(out), out.size)
+        return out
+
+    def generate_batch(self, motion: ArrayLike, emotions: Union[float, ArrayLike], cameras: ArrayLike, seed: int = 0,
+                       adjust: bool = True, adjustor: Optional[Adjustor] = None,
+                       intrinsics: Optional[Intrinsics] = None, threads: int = 1) -> np.ndarray:
+        """B shots of T frames: ``motion`` (B, T, 21, 6) or (B, T, 126), ``emotions`` (B,) (or one float for
+        all), ``cameras`` (B, 6); returns (B, T, 6). Shot k equals :meth:`generate` with ``seed + k``.
+        ``threads`` (0 or 1: the calling thread) splits the batch over native threads."""
+        m = _floats(motion, ((-1, -1, JOINT_COUNT, 6), (-1, -1, POSE_FLOATS)), "motion")
+        batch, frames = m.shape[0], m.shape[1]
+        e = np.ascontiguousarray(np.broadcast_to(np.asarray(emotions, np.float32), (batch,))) if np.ndim(emotions) == 0 \
+            else np.ascontiguousarray(np.asarray(emotions, dtype=np.float32))
+        if e.shape != (batch,):
+            raise ValueError(f"emotions: expected shape ({batch},), got {e.shape}")
+        c = _floats(cameras, ((batch, PLACEMENT_FLOATS),), "cameras")
+        if threads < 0:
+            raise ValueError(f"threads: expected >= 0, got {threads}")
+        out = np.zeros((batch, frames, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_generate_batch(self._live(), _adjustor_ptr(adjustor), byref((intrinsics or Intrinsics())._native()),
+                                    batch, frames, _ptr(m), m.size, _ptr(e), e.size, _ptr(c), c.size, int(seed),
+                                    GENERATE_ADJUST if adjust else 0, int(threads), _ptr(out), out.size)
+        return out
+
+    def stream(self, camera: ArrayLike, emotion: float, seed: int = 0) -> "Stream":
+        """A frame-by-frame :class:`Stream` from ``camera`` (6,), already adjusted."""
+        return Stream(self, camera, emotion, seed)
+
+
+class Stream(_Handle):
+    """G one frame at a time for a live game: :meth:`push` one pose per model frame (30 fps), get that
+    frame's camera, equal (within 1e-4) to :meth:`Generator.generate` on the same frames, emotion and
+    seed with ``adjust=False``. Keeps working after its generator is closed (the weights are shared).
+    One thread at a time."""
+
+    _free = _lib.cinecam_stream_free
+
+    def __init__(self, generator: Generator, camera: ArrayLike, emotion: float, seed: int = 0) -> None:
+        c = _floats(camera, _CAMERA, "camera")
+        ptr = POINTER(_n.cinecam_stream)()
+        _lib.cinecam_stream_new(generator._live(), _ptr(c), c.size, float(emotion), int(seed), byref(ptr))
+        super().__init__(ptr)
+
+    def push(self, pose: ArrayLike) -> np.ndarray:
+        """The camera (6,) for the next pose ((21, 6) or (126,))."""
+        p = _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        _lib.cinecam_stream_push(self._live(), _ptr(p), p.size, _ptr(out), out.size)
+        return out
+
+    def reset(self) -> None:
+        """Starts over: the next pose is frame 0 of a new shot."""
+        _lib.cinecam_stream_reset(self._live())
+# --- end networks ---
+
+
+# --- live loop (docs/LIVE.md) ---
+class DirectorStyle(enum.IntEnum):
+    """The director's artist styles, in the order the C ABI takes them."""
+
+    STEADY = 0
+    HANDHELD = 1
+    PUSH_IN = 2
+    LATERAL_TRACK = 3
+    ORBIT_DRIFT = 4
+    CRANE = 5
+
+
+#: Floats per baked key: time, x, y, z, yaw, pitch, roll, then the six slopes per second.
+BAKED_KEY_FLOATS = _n.CINECAM_BAKED_KEY_FLOATS
+
+
+class Trajectory(_Handle):
+    """Cameras ``(T, 6)`` at ``fps`` as a function of time: the same bits for the same time in any order
+    (scrubbing, reverse playback). Immutable, so one may be shared by many threads."""
+
+    _free = _lib.cinecam_trajectory_free
+
+    def __init__(self, cameras: ArrayLike, fps: float) -> None:
+        c = _floats(cameras, ((-1, PLACEMENT_FLOATS),), "cameras")
+        ptr = POINTER(_n.cinecam_trajectory)()
+        _lib.cinecam_trajectory_new(_ptr(c), c.size, float(fps), byref(ptr))
+        super().__init__(ptr)
+
+    @property
+    def duration(self) -> float:
+        """Seconds from the first camera to the last."""
+        d = ctypes.c_double()
+        _lib.cinecam_trajectory_duration(self._live(), byref(d))
+        return d.value
+
+    def sample(self, time_s: float) -> np.ndarray:
+        """The camera (6,) at ``time_s`` seconds; held at the ends outside [0, duration]."""
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        _lib.cinecam_trajectory_sample(self._live(), float(time_s), _ptr(out), out.size)
+        return out
+
+    def bake(self, rate_hz: float, pos_tol_m: float = 0.001, angle_tol_deg: float = 0.05) -> np.ndarray:
+        """Keys ``(K, BAKED_KEY_FLOATS)`` sampled at ``rate_hz``, keeping only those that per-channel Hermite
+        curves through the others cannot reproduce within the tolerances."""
+        count = c_size_t()
+        try:
+            _lib.cinecam_trajectory_bake(self._live(), rate_hz, pos_tol_m, angle_tol_deg, None, 0, byref(count))
+        except CinecamError as e:
+            if e.status != Status.BUFFER_TOO_SMALL:
+                raise
+        keys = np.zeros((count.value, BAKED_KEY_FLOATS), np.float32)
+        _lib.cinecam_trajectory_bake(self._live(), rate_hz, pos_tol_m, angle_tol_deg, _ptr(keys), keys.size, byref(count))
+        return keys
+
+
+class DirectorStream(_Handle):
+    """The reference director in a game loop at any frame rate: :meth:`push` each frame's pose and ``dt``
+    and get the camera for that frame, :attr:`latency` seconds behind. Feed it from one thread."""
+
+    _free = _lib.cinecam_director_stream_free
+
+    def __init__(self, intrinsics: Intrinsics, camera: ArrayLike, emotion: float = 1.0,
+                 style: DirectorStyle = DirectorStyle.STEADY, seed: int = 0, duration_s: float = 0.0) -> None:
+        """``camera`` (6,) is the start camera; ``duration_s`` the shot's expected length for the
+        push-in/orbit/crane ease (0 for 5 s)."""
+        c = _floats(camera, _CAMERA, "camera")
+        ptr = POINTER(_n.cinecam_director_stream)()
+        _lib.cinecam_director_stream_new(byref(intrinsics._native()), _ptr(c), c.size, float(emotion), int(style),
+                                         int(seed), float(duration_s), byref(ptr))
+        super().__init__(ptr)
+
+    def push(self, pose: ArrayLike, dt: float) -> np.ndarray:
+        """The camera (6,) for this host frame: ``pose`` ((21, 6) or (126,)) and the seconds since the previous
+        push. ``dt == 0`` returns the last camera; a gap over 0.5 s restarts the director from it."""
+        p = _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        _lib.cinecam_director_stream_push(self._live(), _ptr(p), p.size, float(dt), _ptr(out), out.size)
+        return out
+
+    def reset(self, camera: Optional[ArrayLike] = None) -> None:
+        """A cut: the next push starts a new shot from ``camera`` (6,), or from the camera the stream was made with."""
+        if camera is None:
+            _lib.cinecam_director_stream_reset(self._live(), None, 0)
+        else:
+            c = _floats(camera, _CAMERA, "camera")
+            _lib.cinecam_director_stream_reset(self._live(), _ptr(c), c.size)
+
+    @property
+    def latency(self) -> float:
+        """Seconds between a push and the director's time of the camera it returns (one step, 1/30 s)."""
+        s = ctypes.c_double()
+        _lib.cinecam_director_stream_latency(self._live(), byref(s))
+        return s.value
+
+
+__all__ += ["BAKED_KEY_FLOATS", "DirectorStream", "DirectorStyle", "Trajectory"]
+# --- end live loop ---

@@ -12,6 +12,8 @@ import ctypes.util
 import os
 import sys
 from ctypes import POINTER, Structure, c_char, c_char_p, c_float, c_int, c_size_t, c_uint8, c_uint32
+from ctypes import c_uint64  # networks (ψ, G, streams)
+from ctypes import c_double  # live loop (times in seconds)
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Tuple
 
@@ -149,6 +151,65 @@ FUNCTIONS: Dict[str, Tuple[Any, List[Any]]] = {
 }
 
 
+# --- networks (ψ, G, streams) ------------------------------------------------------------------
+CINECAM_GENERATE_ADJUST = 1
+CINECAM_ADJUST_METHOD_NETWORK = 5
+
+
+class cinecam_adjustor(Structure):
+    """Opaque: the network ψ."""
+
+
+class cinecam_generator(Structure):
+    """Opaque: the network G."""
+
+
+class cinecam_stream(Structure):
+    """Opaque: G frame by frame."""
+
+
+OPAQUE = OPAQUE + (cinecam_adjustor, cinecam_generator, cinecam_stream)
+
+FUNCTIONS.update({
+    "cinecam_adjustor_new_default": (_STATUS, [POINTER(POINTER(cinecam_adjustor))]),
+    "cinecam_adjustor_new_from_bytes": (_STATUS, [POINTER(c_uint8), c_size_t, POINTER(POINTER(cinecam_adjustor))]),
+    "cinecam_adjustor_new_from_file": (_STATUS, [c_char_p, POINTER(POINTER(cinecam_adjustor))]),
+    "cinecam_adjustor_free": (None, [POINTER(cinecam_adjustor)]),
+    "cinecam_adjustor_metadata_json": (_STATUS, [POINTER(cinecam_adjustor), POINTER(c_char), c_size_t, POINTER(c_size_t)]),
+    "cinecam_adjust": (
+        _STATUS,
+        [POINTER(cinecam_adjustor), POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, _f32p, c_size_t,
+         POINTER(cinecam_adjust_report)],
+    ),
+    "cinecam_adjust_batch": (
+        _STATUS,
+        [POINTER(cinecam_adjustor), POINTER(cinecam_intrinsics), c_size_t, _f32p, c_size_t, _f32p, c_size_t, _f32p, c_size_t],
+    ),
+    "cinecam_generator_new_default": (_STATUS, [POINTER(POINTER(cinecam_generator))]),
+    "cinecam_generator_new_from_bytes": (_STATUS, [POINTER(c_uint8), c_size_t, POINTER(POINTER(cinecam_generator))]),
+    "cinecam_generator_new_from_file": (_STATUS, [c_char_p, POINTER(POINTER(cinecam_generator))]),
+    "cinecam_generator_free": (None, [POINTER(cinecam_generator)]),
+    "cinecam_generator_metadata_json": (_STATUS, [POINTER(cinecam_generator), POINTER(c_char), c_size_t, POINTER(c_size_t)]),
+    "cinecam_generate": (
+        _STATUS,
+        [POINTER(cinecam_generator), POINTER(cinecam_adjustor), POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p,
+         c_size_t, _f32p, c_size_t, c_uint64, c_uint32, _f32p, c_size_t],
+    ),
+    "cinecam_generate_batch": (
+        _STATUS,
+        [POINTER(cinecam_generator), POINTER(cinecam_adjustor), POINTER(cinecam_intrinsics), c_size_t, c_size_t, _f32p,
+         c_size_t, _f32p, c_size_t, _f32p, c_size_t, c_uint64, c_uint32, c_uint32, _f32p, c_size_t],
+    ),
+    "cinecam_stream_new": (
+        _STATUS, [POINTER(cinecam_generator), _f32p, c_size_t, c_float, c_uint64, POINTER(POINTER(cinecam_stream))],
+    ),
+    "cinecam_stream_push": (_STATUS, [POINTER(cinecam_stream), _f32p, c_size_t, _f32p, c_size_t]),
+    "cinecam_stream_reset": (_STATUS, [POINTER(cinecam_stream)]),
+    "cinecam_stream_free": (None, [POINTER(cinecam_stream)]),
+})
+# --- end networks ---
+
+
 def _library_names() -> List[str]:
     if sys.platform == "win32":
         return ["cinecam.dll"]
@@ -191,3 +252,40 @@ def load(errcheck: Callable[[int, Any, Tuple[Any, ...]], Any]) -> ctypes.CDLL:
         if restype is _STATUS:
             fn.errcheck = errcheck
     return lib
+
+
+# --- live loop (trajectories, director streams) -------------------------------------------------
+CINECAM_BAKED_KEY_FLOATS = 13
+
+
+class cinecam_trajectory(Structure):
+    """Opaque: a camera trajectory sampled by time."""
+
+
+class cinecam_director_stream(Structure):
+    """Opaque: the director driven by host frames."""
+
+
+OPAQUE = OPAQUE + (cinecam_trajectory, cinecam_director_stream)
+
+FUNCTIONS.update({
+    "cinecam_trajectory_new": (_STATUS, [_f32p, c_size_t, c_float, POINTER(POINTER(cinecam_trajectory))]),
+    "cinecam_trajectory_free": (None, [POINTER(cinecam_trajectory)]),
+    "cinecam_trajectory_duration": (_STATUS, [POINTER(cinecam_trajectory), POINTER(c_double)]),
+    "cinecam_trajectory_sample": (_STATUS, [POINTER(cinecam_trajectory), c_double, _f32p, c_size_t]),
+    "cinecam_trajectory_bake": (
+        _STATUS, [POINTER(cinecam_trajectory), c_float, c_float, c_float, _f32p, c_size_t, POINTER(c_size_t)],
+    ),
+    "cinecam_director_stream_new": (
+        _STATUS,
+        [POINTER(cinecam_intrinsics), _f32p, c_size_t, c_float, c_uint32, c_uint64, c_float,
+         POINTER(POINTER(cinecam_director_stream))],
+    ),
+    "cinecam_director_stream_free": (None, [POINTER(cinecam_director_stream)]),
+    "cinecam_director_stream_push": (
+        _STATUS, [POINTER(cinecam_director_stream), _f32p, c_size_t, c_float, _f32p, c_size_t],
+    ),
+    "cinecam_director_stream_reset": (_STATUS, [POINTER(cinecam_director_stream), _f32p, c_size_t]),
+    "cinecam_director_stream_latency": (_STATUS, [POINTER(cinecam_director_stream), POINTER(c_double)]),
+})
+# --- end live loop ---

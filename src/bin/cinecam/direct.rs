@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use cinecam::baselines::{YuSettings, burelli, yu};
 use cinecam::director::{DirectorSettings, Emotion, Style, StyleKind, check_emotion, direct};
 use cinecam::scene::trajectory_value;
+use cinecam::screenplay::shoot_scene;
 use cinecam::{CompositionParams, ExactAdjuster};
 
 use crate::common::{CliResult, load_scene, write_text};
@@ -44,23 +45,19 @@ pub fn run(args: Args) -> CliResult {
     }
     let kind = StyleKind::from_name(&args.style)
         .ok_or_else(|| format!("unknown style '{}'; expected steady, handheld, push-in, lateral-track, orbit-drift or crane", args.style))?;
-    let start = if args.no_adjust {
-        scene.camera
-    } else {
-        ExactAdjuster::default()
-            .adjust(&scene.frames[0], &scene.camera, &scene.intrinsics)
-            .map_err(|e| format!("{}: {e}", args.scene.display()))?
-            .placement
-    };
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
+    let adjust = |pose: &cinecam::Pose, rough: &cinecam::Placement| {
+        if args.no_adjust { Ok(*rough) } else { ExactAdjuster::default().adjust(pose, rough, &scene.intrinsics).map(|a| a.placement) }
+    };
+    let i = &scene.intrinsics;
+    let settings = DirectorSettings { style: Style::new(kind), seed: args.seed, fps: scene.fps, ..Default::default() };
     let (cameras, source) = match args.baseline.as_deref() {
         None => {
-            let settings = DirectorSettings { style: Style::new(kind), seed: args.seed, fps: scene.fps, ..Default::default() };
-            let shot = direct(&scene.frames, &Emotion::Constant(scene.emotion), &start, &scene.intrinsics, &settings).map_err(place)?;
-            (shot.cameras, format!("director/{}", kind.name()))
+            let shoot = |m: &[cinecam::Pose], e: f32, s: &cinecam::Placement| direct(m, &Emotion::Constant(e), s, i, &settings).map(|d| d.cameras);
+            (shoot_scene(&scene, adjust, shoot).map_err(place)?, format!("director/{}", kind.name()))
         }
-        Some("burelli") => (burelli(&scene.frames, &start, &scene.intrinsics).map_err(place)?, "burelli".to_string()),
-        Some("yu") => (yu(&scene.frames, &start, &scene.intrinsics, &YuSettings::default()).map_err(place)?, "yu".to_string()),
+        Some("burelli") => (shoot_scene(&scene, adjust, |m, _, s| burelli(m, s, i)).map_err(place)?, "burelli".to_string()),
+        Some("yu") => (shoot_scene(&scene, adjust, |m, _, s| yu(m, s, i, &YuSettings::default())).map_err(place)?, "yu".to_string()),
         Some(other) => return Err(format!("unknown baseline '{other}'; expected burelli or yu")),
     };
     let value = trajectory_value(&scene, &cameras, &source, &CompositionParams::default()).map_err(|e| e.to_string())?;

@@ -7,6 +7,7 @@ use cinecam::kernels::Isa;
 use cinecam::nn::defaults::{default_generator, default_psi};
 use cinecam::nn::{Generator, Psi};
 use cinecam::scene::trajectory_value;
+use cinecam::screenplay::shoot_scene;
 use cinecam::{CompositionParams, ExactAdjuster, Placement, Scene};
 
 use crate::common::{CliResult, load_scene, write_text};
@@ -107,13 +108,13 @@ fn summary(value: &serde_json::Value) -> String {
 pub fn run_generate(args: GenerateArgs) -> CliResult {
     let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
     let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
-    let start = if args.no_adjust {
-        scene.camera
-    } else {
-        let psi = load(&args.common.adjustor, Psi::from_bytes, default_psi)?;
-        psi.adjust(Isa::active(), &scene.frames[0], &scene.camera, &scene.intrinsics)
-    };
-    let cameras = g.generate(Isa::active(), &scene.frames, &Emotion::Constant(scene.emotion), &start, args.common.seed).map_err(|e| format!("{}: {e}", args.scene.display()))?;
+    let psi = if args.no_adjust { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
+    let cameras = shoot_scene(
+        &scene,
+        |pose, rough| Ok(psi.as_ref().map_or(*rough, |p| p.adjust(Isa::active(), pose, rough, &scene.intrinsics))),
+        |motion, e, start| g.generate(Isa::active(), motion, &Emotion::Constant(e), start, args.common.seed),
+    )
+    .map_err(|e| format!("{}: {e}", args.scene.display()))?;
     let value = emit(&scene, &cameras, "generator", args.json, args.out.as_deref())?;
     if let Some(out) = &args.out {
         println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, summary(&value));
@@ -124,18 +125,20 @@ pub fn run_generate(args: GenerateArgs) -> CliResult {
 pub fn run_shoot(args: ShootArgs) -> CliResult {
     let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
-    let (start, adjusted_by) = if args.exact {
-        (ExactAdjuster::default().adjust(&scene.frames[0], &scene.camera, &scene.intrinsics).map_err(place)?.placement, "exact")
-    } else {
-        let psi = load(&args.common.adjustor, Psi::from_bytes, default_psi)?;
-        (psi.adjust(Isa::active(), &scene.frames[0], &scene.camera, &scene.intrinsics), "psi")
+    let psi = if args.exact { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
+    let adjusted_by = if args.exact { "exact" } else { "psi" };
+    let adjust = |pose: &cinecam::Pose, rough: &Placement| match &psi {
+        Some(p) => Ok(p.adjust(Isa::active(), pose, rough, &scene.intrinsics)),
+        None => ExactAdjuster::default().adjust(pose, rough, &scene.intrinsics).map(|a| a.placement),
     };
     let (cameras, moved_by) = if args.director {
         let settings = DirectorSettings { seed: args.common.seed, fps: scene.fps, ..Default::default() };
-        (direct(&scene.frames, &Emotion::Constant(scene.emotion), &start, &scene.intrinsics, &settings).map_err(place)?.cameras, "director")
+        let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| direct(m, &Emotion::Constant(e), s, &scene.intrinsics, &settings).map(|d| d.cameras);
+        (shoot_scene(&scene, adjust, shoot).map_err(place)?, "director")
     } else {
         let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
-        (g.generate(Isa::active(), &scene.frames, &Emotion::Constant(scene.emotion), &start, args.common.seed).map_err(place)?, "generator")
+        let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| g.generate(Isa::active(), m, &Emotion::Constant(e), s, args.common.seed);
+        (shoot_scene(&scene, adjust, shoot).map_err(place)?, "generator")
     };
     let source = format!("{adjusted_by}+{moved_by}");
     let Some(dir) = args.out.as_deref() else {

@@ -25,6 +25,11 @@ namespace Cinecam.Unity
         [Tooltip("The camera that plays the result (gets a TrajectoryPlayer).")]
         public Camera targetCamera;
 
+        [Tooltip("G's weight file under StreamingAssets (docs/MODELS.md); used when the library embeds no trained G. Empty: flag 1 is unavailable.")]
+        public string generatorWeights = "cinecam/g.safetensors";
+        [Tooltip("ψ's weight file under StreamingAssets; used when the library embeds no trained ψ. Empty or missing: the exact adjuster.")]
+        public string adjustorWeights = "cinecam/psi.safetensors";
+
         [Tooltip("Use the imported take instead of sampling the Animator.")]
         public bool useImportedTake;
         [HideInInspector] public Take importedTake;
@@ -52,6 +57,14 @@ namespace Cinecam.Unity
             };
         }
 
+        /// <summary>A weight file under StreamingAssets, or null when it is not set or not there (the exact-adjuster fallback).</summary>
+        public static string WeightPath(string relative)
+        {
+            if (string.IsNullOrEmpty(relative)) return null;
+            string path = System.IO.Path.Combine(Application.streamingAssetsPath, relative);
+            return System.IO.File.Exists(path) ? path : null;
+        }
+
         /// <summary>"Moving Camera Generation": runs the shot pipeline and hands the result to the target camera.</summary>
         [ContextMenu("Moving Camera Generation")]
         public ShotResult Generate()
@@ -65,7 +78,9 @@ namespace Cinecam.Unity
             take.Emotion = settings.Emotion;
             ShotResult result;
             using (var adjustor = new ExactAdjustor())
-                result = ShotPipeline.Run(take, settings, adjustor);
+            using (var psi = Networks.LoadAdjustor(WeightPath(adjustorWeights)))
+            using (var generator = settings.SynthesiseTrajectory ? Networks.LoadGenerator(WeightPath(generatorWeights)) : null)
+                result = ShotPipeline.Run(take, settings, adjustor, psi, generator);
             trajectory = result.Trajectory;
             if (targetCamera != null)
             {
@@ -77,7 +92,8 @@ namespace Cinecam.Unity
                 player.Seek(0f);
             }
             Debug.Log(result.Report.HasValue
-                ? string.Format("cinecam: {0}: RoTSft {1:F1} px -> {2:F2} px, moved {3:F2} m", name, result.Report.Value.RotsftBeforePx, result.Report.Value.RotsftAfterPx, result.Report.Value.AdjDisM)
+                ? string.Format("cinecam: {0}: RoTSft {1:F1} px -> {2:F2} px, moved {3:F2} m ({4}{5})", name, result.Report.Value.RotsftBeforePx, result.Report.Value.RotsftAfterPx, result.Report.Value.AdjDisM,
+                    result.AdjustedByNetwork ? "ψ" : "exact adjuster", result.Generated ? ", trajectory by G" : "")
                 : "cinecam: " + name + ": initial camera kept (aesthetic adjustment off)");
             return result;
         }

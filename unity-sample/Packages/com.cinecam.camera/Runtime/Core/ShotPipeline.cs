@@ -1,7 +1,7 @@
 // The paper's shot workflow (Supplementary, "Platform and Application"): choose the initial
 // camera (auto or the user's), optionally apply the aesthetic adjustment (flag 2), optionally
-// synthesise the moving camera (flag 1). Today the adjustment is the library's exact adjuster
-// and flag 1 is refused; the SEAM comments mark where the neural calls go when the ABI has them.
+// synthesise the moving camera (flag 1). The adjustment is the network ψ when its weights are
+// loaded, else the library's exact adjuster; flag 1 runs the generator G and is refused without it.
 using System;
 
 namespace Cinecam.Shots
@@ -30,18 +30,30 @@ namespace Cinecam.Shots
         public float[] AdjustedCamera;
         /// <summary>Set when the aesthetic adjustment ran.</summary>
         public AdjustReport? Report;
+        /// <summary>Whether ψ (true) or the exact adjuster (false) made AdjustedCamera.</summary>
+        public bool AdjustedByNetwork;
+        /// <summary>Whether G synthesised the trajectory (flag 1); otherwise it holds AdjustedCamera.</summary>
+        public bool Generated;
         public CameraTrajectory Trajectory;
     }
 
     public static class ShotPipeline
     {
+        /// <summary>The shot with the exact adjuster only (flag 1 is refused: no G).</summary>
         public static ShotResult Run(Take take, ShotSettings settings, ExactAdjustor adjustor)
         {
+            return Run(take, settings, adjustor, null, null);
+        }
+
+        /// <summary>The shot: flag 2 adjusts with <paramref name="psi"/> when given, else with <paramref name="exact"/>
+        /// (the fallback when no ψ weights are loaded); flag 1 generates the moving camera with
+        /// <paramref name="generator"/> from the (adjusted) initial camera and refuses without one.</summary>
+        public static ShotResult Run(Take take, ShotSettings settings, ExactAdjustor exact, Adjustor psi, Generator generator)
+        {
             if (take.FrameCount == 0) throw new ArgumentException("the take has no frames");
-            if (settings.SynthesiseTrajectory)
-                // SEAM(G): call the generator here (motion T×21×6, C0*, emotion, seed → T×6 cameras)
-                // once the C ABI exposes it; until then the flag is refused rather than imitated.
-                throw new NotSupportedException("flag 1 (synthesise the moving camera) needs the generator G, which this cinecam build does not expose yet");
+            if (settings.SynthesiseTrajectory && generator == null)
+                throw new NotSupportedException("flag 1 (synthesise the moving camera) needs the generator G: this cinecam build embeds no trained G and no weight file was loaded (docs/MODELS.md)");
+            if (settings.AestheticAdjustment && psi == null && exact == null) throw new ArgumentNullException("exact", "flag 2 needs ψ or the exact adjuster");
 
             var result = new ShotResult
             {
@@ -50,12 +62,26 @@ namespace Cinecam.Shots
             result.AdjustedCamera = result.InitialCamera;
             if (settings.AestheticAdjustment)
             {
-                // SEAM(ψ): the neural adjustor ψ takes the exact adjuster's place here when the ABI has it.
+                // ψ(M0, C0) when its weights are loaded; the exact adjuster otherwise.
                 AdjustReport report;
-                result.AdjustedCamera = adjustor.Adjust(take.Intrinsics, result.InitialCamera, take.Pose(0).ToArray(), out report);
+                float[] pose0 = take.Pose(0).ToArray();
+                result.AdjustedCamera = psi != null
+                    ? psi.Adjust(take.Intrinsics, result.InitialCamera, pose0, out report)
+                    : exact.Adjust(take.Intrinsics, result.InitialCamera, pose0, out report);
                 result.Report = report;
+                result.AdjustedByNetwork = psi != null;
             }
-            result.Trajectory = CameraTrajectory.Static(result.AdjustedCamera, take.FrameCount, take.Fps);
+            if (settings.SynthesiseTrajectory)
+            {
+                // G(M, E, C0*): the start camera is already adjusted above (or kept, flag 2 off), so adjust: false.
+                // G runs at the model's 30 fps: sample takes at 30 fps for the frames to line up with its time step.
+                float[] cameras = generator.Generate(take.Intrinsics, take.Frames, settings.Emotion, result.AdjustedCamera,
+                    (ulong)(uint)settings.Seed, adjust: false);
+                result.Trajectory = new CameraTrajectory(take.Fps, cameras);
+                result.Generated = true;
+            }
+            else
+                result.Trajectory = CameraTrajectory.Static(result.AdjustedCamera, take.FrameCount, take.Fps);
             return result;
         }
     }

@@ -1,0 +1,3 @@
+#![no_main]
+//! cargo +nightly fuzz run scene_json   (the logic lives in fuzz/src/lib.rs, shared with tests/fuzz_smoke.rs)
+libfuzzer_sys::fuzz_target!(|data: &[u8]| cinecam_fuzz::scene_json(data));

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Fuzz smoke for the test command: each cargo-fuzz target (fuzz/fuzz_targets) for
+# FUZZ_SMOKE_SECONDS (default 18 s; 3 targets = 54 s of fuzzing, <= 60 s) starting from the
+# committed seeds in fuzz/corpus/<target>/. New inputs go to a temporary directory, so the
+# committed corpus stays small; a crash leaves its input in fuzz/artifacts/<target>/ (git-
+# ignored) and fails the script: add it as a regression test in tests/errors.rs.
+# Installs cargo-fuzz if missing (measured: 1 min 28 s on 2 cores). Building the targets with
+# ASan from scratch takes ~7 min on 2 cores (~50 s when only cinecam changed).
+# The same entry points also run, without libFuzzer, over the seeds plus a few thousand seeded
+# mutations in plain `cargo test` (tests/errors.rs, fuzz_replay_*).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECS=${FUZZ_SMOKE_SECONDS:-18}
+TARGETS=(scene_json bvh_import ffi_calls)
+
+rustup toolchain list | grep -q '^nightly' || { echo "fuzz-smoke: needs a nightly toolchain (rustup toolchain install nightly)"; exit 1; }
+if ! command -v cargo-fuzz >/dev/null; then
+  echo "fuzz-smoke: installing cargo-fuzz"
+  start=$SECONDS
+  cargo install cargo-fuzz --locked
+  echo "fuzz-smoke: cargo-fuzz installed in $((SECONDS - start)) s"
+fi
+
+WORK=$(mktemp -d /tmp/cinecam-fuzz-smoke.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+cd fuzz
+start=$SECONDS
+cargo +nightly fuzz build >/dev/null 2>"$WORK/build.log" || { cat "$WORK/build.log"; exit 1; }
+echo "fuzz-smoke: targets built in $((SECONDS - start)) s"
+for t in "${TARGETS[@]}"; do
+  mkdir -p "$WORK/$t"
+  if ! cargo +nightly fuzz run "$t" "$WORK/$t" "corpus/$t" -- \
+      -max_total_time="$SECS" -max_len=16384 -timeout=10 -print_final_stats=1 >"$WORK/$t.log" 2>&1; then
+    tail -n 60 "$WORK/$t.log"
+    echo "fuzz-smoke: $t FAILED (input saved under fuzz/artifacts/$t/)"
+    exit 1
+  fi
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$WORK/$t.log" | grep -o '[0-9]*$' || true)
+  cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$WORK/$t.log" | tail -n 1 || true)
+  echo "fuzz-smoke: $t ok (${SECS} s, ${execs:-?} execs, ${cov:-?})"
+done
