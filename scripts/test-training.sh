@@ -13,9 +13,9 @@ fi
 if ! "$VENV/bin/python" -c "import torch, numpy, safetensors, tqdm, pytest" 2>/dev/null; then
   "$VENV/bin/pip" install --quiet torch==2.5.1 numpy safetensors tqdm pytest
 fi
-echo "== cargo build --release (libcinecam.so for the parity test)"
-cargo build --release --lib --locked
-export CINECAM_LIBRARY="${CINECAM_LIBRARY:-$PWD/${CARGO_TARGET_DIR:-target}/release/libcinecam.so}"
+echo "== cargo build (libcinecam.so for the parity test; reuses the test build)"
+cargo build --lib --locked
+export CINECAM_LIBRARY="${CINECAM_LIBRARY:-$PWD/${CARGO_TARGET_DIR:-target}/debug/libcinecam.so}"
 echo "== training/tests"
 cd training
 PYTHONPATH="$PWD:$PWD/../bindings/python${PYTHONPATH:+:$PYTHONPATH}" "$VENV_ABS/bin/python" -m pytest -q tests

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The full test suite, as README.md documents it and CI runs it (.ci/run).
-# Installs what it needs itself (Debian: mono, cmake; PyPI: numpy, pytest) on a machine with
-# Rust, gcc and Python 3.11.
+# Installs what it needs itself (Debian: mono, cmake; PyPI: numpy, pytest, PyTorch 2.5.1;
+# crates.io: cargo-fuzz; the nightly toolchain is on the base image) on a machine with Rust,
+# gcc and Python 3.11.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +11,15 @@ command -v cc >/dev/null || { echo "installing gcc"; apt-get update -qq && apt-g
 echo "== cargo test (unit, integration, C ABI, header freshness, CLI)"
 cargo test --all-targets --locked
 
+echo "== bad-input contract incl. a panic forced through every export (feature test-hooks)"
+cargo test --locked --features test-hooks --test errors
+
 echo "== bindings: C#, Unity (compile + Mono), Python, C++"
 bash scripts/test-bindings.sh
+
+echo "== training pipeline: PyTorch parity, golden files, smoke training"
+bash scripts/test-training.sh
+
+echo "== fuzz smoke (cargo-fuzz, <= 60 s of fuzzing)"
+bash scripts/fuzz-smoke.sh
 echo "all tests passed"

@@ -55,9 +55,56 @@ pub fn pose_bank() -> Vec<(String, Pose)> {
     bank
 }
 
+/// Captured poses for the bank: CMU clips (training allowed) and the frame to take from each,
+/// spread over standing, walking, gesturing and reaching. Bandai clips are evaluation-only and
+/// never enter the bank.
+const CMU_POSES: [(&str, f32); 8] = [
+    ("cmu/02/02_01.bvh", 0.5),
+    ("cmu/05/05_01.bvh", 0.5),
+    ("cmu/07/07_01.bvh", 0.5),
+    ("cmu/08/08_01.bvh", 0.5),
+    ("cmu/09/09_01.bvh", 0.3),
+    ("cmu/12/12_01.bvh", 0.5),
+    ("cmu/13/13_10.bvh", 0.5),
+    ("cmu/14/14_07.bvh", 0.5),
+];
+
+/// The procedural bank plus real poses from `mocap_root` (`../shared/mocap`): each listed CMU clip
+/// that exists and imports adds one pose, labelled `cmu:<file>`, its floor moved to y = 0. Clips
+/// that are absent are skipped, so the result depends only on which files exist.
+pub fn pose_bank_with_capture(mocap_root: &std::path::Path) -> Vec<(String, Pose)> {
+    let mut bank = pose_bank();
+    for (file, at) in CMU_POSES {
+        let Ok(bytes) = std::fs::read(mocap_root.join(file)) else { continue };
+        let Ok(clip) = crate::bvh::import_bvh(&bytes, &crate::bvh::ImportOptions::default()) else { continue };
+        let frames = clip.grounded_frames();
+        if let Some(pose) = frames.get(((frames.len() - 1) as f32 * at) as usize) {
+            bank.push((format!("cmu:{file}"), *pose));
+        }
+    }
+    bank
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn capture_poses_join_the_bank_when_the_clips_exist() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/mocap");
+        if !root.is_dir() {
+            println!("skipping: ../shared/mocap is absent");
+            return;
+        }
+        let bank = pose_bank_with_capture(&root);
+        let captured: Vec<_> = bank.iter().filter(|(l, _)| l.starts_with("cmu:")).collect();
+        println!("{} captured poses", captured.len());
+        assert!(!captured.is_empty() && bank.len() == BANK_SIZE + captured.len());
+        for (label, pose) in captured {
+            let lowest = pose.positions().iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
+            assert!(lowest.abs() < 0.1, "{label}: lowest joint at {lowest}");
+        }
+    }
 
     #[test]
     fn the_bank_has_57_distinct_reproducible_poses() {

@@ -19,7 +19,7 @@ mod style;
 mod transitions;
 mod window;
 
-pub use bank::{BANK_SIZE, pose_bank};
+pub use bank::{BANK_SIZE, pose_bank, pose_bank_with_capture};
 pub use family::ActionFamily;
 pub use rig::Body;
 pub use style::Style;
