@@ -2,3 +2,4 @@
 
 pub mod adjustment;
 pub mod director;
+pub mod paper;

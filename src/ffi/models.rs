@@ -280,7 +280,7 @@ pub unsafe extern "C" fn cinecam_generator_metadata_json(generator: *const cinec
 }
 
 /// The emotion of a request: one value for the shot or one per frame.
-unsafe fn read_emotion(emotion: *const f32, emotion_len: usize, frames: usize) -> FfiResult<Emotion> {
+pub(super) unsafe fn read_emotion(emotion: *const f32, emotion_len: usize, frames: usize) -> FfiResult<Emotion> {
     let e = unsafe { input(emotion, emotion_len, "emotion") }?;
     match e.len() {
         1 => Ok(Emotion::Constant(e[0])),

@@ -2,7 +2,7 @@
 //! on raw arrays, and a scene's screenplay (all its segments) shot by G or by
 //! the director.
 
-use super::models::{cinecam_adjustor, cinecam_generator};
+use super::models::{cinecam_adjustor, cinecam_generator, read_emotion};
 use super::{
     CINECAM_STATUS_INVALID_ARGUMENT, FfiError, cinecam_intrinsics, cinecam_scene, cinecam_status, expect_len, guard, input, output, read_camera,
     reference,
@@ -75,12 +75,7 @@ pub unsafe extern "C" fn cinecam_direct(
     guard("cinecam_direct", || unsafe {
         let i = reference(intrinsics, "intrinsics")?.to_core()?;
         let motion = motion_from_flat(input(motion, motion_len, "motion")?, "motion")?;
-        let e = input(emotion, emotion_len, "emotion")?;
-        let emotion = match e.len() {
-            1 => Emotion::Constant(e[0]),
-            n if n == motion.len() => Emotion::PerFrame(e.to_vec()),
-            n => return Err(FfiError(super::CINECAM_STATUS_INVALID_LENGTH, format!("emotion: expected 1 value or one per frame ({}), got {n}", motion.len()))),
-        };
+        let emotion = read_emotion(emotion, emotion_len, motion.len())?;
         let start = read_camera(camera, camera_len)?;
         expect_len(out_cameras_len, motion.len() * 6, "out_cameras", "floats (T x 6)")?;
         let settings = DirectorSettings { style: style(style_code)?, seed, ..Default::default() };

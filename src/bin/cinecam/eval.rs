@@ -39,6 +39,35 @@ enum Which {
         #[arg(long)]
         plot: Option<std::path::PathBuf>,
     },
+    /// The paper's tables and immersion studies with the trained models (docs/RESULTS.md, "Paper evaluation").
+    #[command(after_help = "Model layout (--models DIR): DIR/psi.safetensors and DIR/g.safetensors (the shipped ψ and G) and\n\
+DIR/variants/NAME.safetensors for NAME in psi_no_adj_vis, psi_no_vis, psi, pretrain, g_no_feat_shp,\n\
+g_no_shp, g, plaincam, emocam. A training run directory works too (DIR/psi/NAME/NAME.safetensors,\n\
+DIR/g/NAME.safetensors). Files missing from DIR are taken from models/.\n\n\
+The test sets are built into --data on first use (seconds) and reused while their manifest matches.")]
+    Paper {
+        /// Weight files (layout below).
+        #[arg(long, default_value = "models")]
+        models: std::path::PathBuf,
+        /// Cache directory for the test sets (psi/, g/, real/).
+        #[arg(long, default_value = "target/eval-data")]
+        data: std::path::PathBuf,
+        /// Shared motion capture (bandai-1 for the real-motion set, cmu for the G set).
+        #[arg(long, default_value = "../shared/mocap")]
+        mocap: std::path::PathBuf,
+        /// Replace the "Paper evaluation" section of this Markdown file (between its paper-eval markers).
+        #[arg(long)]
+        write: Option<std::path::PathBuf>,
+        /// Where the figures go.
+        #[arg(long, default_value = "docs/img")]
+        img: std::path::PathBuf,
+        /// ψ test pairs for Table I.
+        #[arg(long, default_value_t = 10_000)]
+        psi_pairs: usize,
+        /// Synthetic G test screenplays for the spatial and emotion studies.
+        #[arg(long, default_value_t = 200)]
+        synthetic: usize,
+    },
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -61,6 +90,7 @@ pub fn run(args: Args) -> CliResult {
         }
         Which::Motion { clips, frames, seed } => motion(clips, frames, seed),
         Which::Director { takes, plot } => director(takes, plot),
+        Which::Paper { models, data, mocap, write, img, psi_pairs, synthetic } => paper(models, data, mocap, write, img, psi_pairs, synthetic),
     }
 }
 
@@ -146,6 +176,74 @@ fn director(takes: usize, plot: Option<std::path::PathBuf>) -> CliResult {
         };
         cinecam::preview::save_png(&chart.render(1100, 700), &path).map_err(|e| e.to_string())?;
         println!("\nwrote {}", path.display());
+    }
+    Ok(())
+}
+
+/// An indicatif bar per stage of the paper evaluation.
+struct Bars(Option<indicatif::ProgressBar>);
+
+impl cinecam::eval::paper::Progress for Bars {
+    fn stage(&mut self, what: &str, total: u64) {
+        if let Some(b) = self.0.take() {
+            b.finish_and_clear();
+        }
+        self.0 = Some(progress_bar(total, what));
+    }
+    fn set(&mut self, done: u64) {
+        if let Some(b) = &self.0 {
+            b.set_position(done);
+        }
+    }
+    fn length(&mut self, total: u64) {
+        if let Some(b) = &self.0 {
+            b.set_length(total);
+        }
+    }
+}
+
+/// How `write` (a Markdown file) links to a file in `img`: relative when `img` is under its folder.
+fn link_prefix(write: Option<&std::path::Path>, img: &std::path::Path) -> String {
+    let parent = write.and_then(|w| w.parent()).unwrap_or(std::path::Path::new(""));
+    let rel = img.strip_prefix(parent).unwrap_or(img);
+    let text = rel.to_string_lossy().replace('\\', "/");
+    if text.is_empty() { ".".into() } else { text }
+}
+
+fn paper(
+    models: std::path::PathBuf,
+    data: std::path::PathBuf,
+    mocap: std::path::PathBuf,
+    write: Option<std::path::PathBuf>,
+    img: std::path::PathBuf,
+    psi_pairs: usize,
+    synthetic: usize,
+) -> CliResult {
+    use cinecam::eval::paper::{PaperConfig, replace_section, run};
+    if psi_pairs == 0 || synthetic == 0 {
+        return Err("--psi-pairs and --synthetic must be at least 1".into());
+    }
+    let cfg = PaperConfig {
+        img_link: link_prefix(write.as_deref(), &img),
+        models,
+        data,
+        mocap,
+        img: Some(img),
+        psi_test: psi_pairs,
+        synthetic,
+        ..PaperConfig::default()
+    };
+    let mut bars = Bars(None);
+    let report = run(&cfg, &mut bars).map_err(|e| e.to_string());
+    if let Some(b) = bars.0.take() {
+        b.finish_and_clear();
+    }
+    let markdown = report?.to_markdown();
+    println!("{markdown}");
+    if let Some(path) = write {
+        let old = if path.exists() { crate::common::read_text(&path)? } else { String::new() };
+        crate::common::write_text(&path, &replace_section(&old, &markdown))?;
+        eprintln!("wrote the paper-eval section of {}", path.display());
     }
     Ok(())
 }
