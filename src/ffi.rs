@@ -60,6 +60,8 @@ use cinecam_status::*;
 
 pub mod models;
 pub mod shots;
+pub mod live_generator;
+pub use live_generator::*;
 pub use models::*;
 pub use shots::*;
 
@@ -899,8 +901,11 @@ pub unsafe extern "C" fn cinecam_director_stream_new(
         let kind = *StyleKind::ALL.get(style as usize).ok_or_else(|| {
             FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("style is {style}; expected 0..={}", StyleKind::ALL.len() - 1))
         })?;
-        if !(duration_s.is_finite() && duration_s >= 0.0) {
-            return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("duration_s is {duration_s}; expected >= 0 (0 for 5 s)")));
+        // At most one shot of the frame limit (108,000 frames at 30 fps = 3600 s); a longer
+        // duration overflowed the frame count below.
+        let max_s = crate::scene::MAX_FRAMES as f32 / crate::live::MODEL_FPS;
+        if !(duration_s.is_finite() && duration_s >= 0.0 && duration_s <= max_s) {
+            return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("duration_s is {duration_s}; expected 0 <= duration_s <= {max_s} (0 for 5 s)")));
         }
         let settings = DirectorSettings { style: Style::new(kind), seed, fps: crate::live::MODEL_FPS, ..Default::default() };
         let shot_frames = (duration_s > 0.0).then(|| (duration_s * settings.fps).round() as usize + 1);

@@ -13,6 +13,7 @@ fn header_is_fresh() {
         .with_src(root.join("src/ffi.rs"))
         .with_src(root.join("src/ffi/models.rs"))
         .with_src(root.join("src/ffi/shots.rs"))
+        .with_src(root.join("src/ffi/live_generator.rs"))
         .generate()
         .expect("cbindgen parses src/ffi.rs")
         .write(&mut generated);

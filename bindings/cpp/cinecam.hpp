@@ -12,6 +12,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -119,6 +121,9 @@ private:
     std::unique_ptr<cinecam_exact_adjustor, detail::adjustor_deleter> handle_;
 };
 
+class adjustor;
+class generator;
+
 /// A parsed scene (docs/SCENE_FORMAT.md).
 class scene {
 public:
@@ -162,9 +167,37 @@ public:
         return trajectory_json(cameras.data(), cameras.size());
     }
 
+    /// A scene from BVH bytes (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs), retargeted to the 21 joints,
+    /// resampled to `fps`, the floor at y = 0, with a rough full-shot camera; a malformed file throws
+    /// error(CINECAM_STATUS_PARSE_ERROR) naming the line.
+    static scene from_bvh(const std::uint8_t* bytes, std::size_t len, float fps = 30.0f) {
+        cinecam_scene* raw = nullptr;
+        detail::check(cinecam_scene_from_bvh(bytes, len, fps, &raw));
+        return scene(raw, adopt{});
+    }
+    /// from_bvh on BVH text.
+    static scene from_bvh(std::string_view bvh, float fps = 30.0f) {
+        return from_bvh(reinterpret_cast<const std::uint8_t*>(bvh.data()), bvh.size(), fps);
+    }
+    /// from_bvh on a .bvh file; an unreadable file throws error(CINECAM_STATUS_INVALID_ARGUMENT).
+    static scene load_bvh(const std::string& path, float fps = 30.0f) {
+        std::ifstream file(path, std::ios::binary);
+        if (!file) throw error(CINECAM_STATUS_INVALID_ARGUMENT, "cannot read " + path);
+        std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+        return from_bvh(std::string_view(bytes), fps);
+    }
+
+    /// Shoots the whole screenplay with G (segments continue or cut to a placement adjusted by `psi`, or the
+    /// exact adjuster when null; one shot when there are none); returns frame_count × 6 floats.
+    std::vector<float> generate(const generator& g, const adjustor* psi = nullptr, std::uint64_t seed = 0) const;
+    /// As generate() with the reference director in `style` (0 steady .. 5 crane) instead of G.
+    std::vector<float> direct(const adjustor* psi = nullptr, std::uint32_t style = 0, std::uint64_t seed = 0) const;
+
     const cinecam_scene* get() const noexcept { return handle_.get(); }
 
 private:
+    struct adopt {};
+    scene(cinecam_scene* raw, adopt) : handle_(raw) { detail::check(cinecam_scene_get_info(raw, &info_)); }
     std::unique_ptr<cinecam_scene, detail::scene_deleter> handle_;
     cinecam_scene_info info_{};
 };
@@ -259,6 +292,7 @@ private:
 };
 
 class generator_stream;
+class generator_live_stream;
 
 /// The trajectory generator network G: C' = G(M, E, C0*).
 class generator {
@@ -328,6 +362,9 @@ public:
         return out;
     }
 
+    /// G live at any host frame rate from `camera` (already adjusted); see generator_live_stream.
+    generator_live_stream live_stream(const placement& camera, float emotion, std::uint64_t seed = 0) const;
+
     /// A frame-by-frame stream from `start` (already adjusted); see generator_stream.
     generator_stream stream(const placement& start, float emotion, std::uint64_t seed = 0) const;
 
@@ -368,6 +405,35 @@ private:
 
 inline generator_stream generator::stream(const placement& start, float emotion, std::uint64_t seed) const {
     return generator_stream(*this, start, emotion, seed);
+}
+
+inline std::vector<float> scene::generate(const generator& g, const adjustor* psi, std::uint64_t seed) const {
+    std::vector<float> out(frame_count() * CINECAM_PLACEMENT_FLOATS);
+    detail::check(cinecam_scene_generate(g.get(), psi ? psi->get() : nullptr, handle_.get(), seed, out.data(), out.size()));
+    return out;
+}
+
+inline std::vector<float> scene::direct(const adjustor* psi, std::uint32_t style, std::uint64_t seed) const {
+    std::vector<float> out(frame_count() * CINECAM_PLACEMENT_FLOATS);
+    detail::check(cinecam_scene_direct(psi ? psi->get() : nullptr, handle_.get(), style, seed, out.data(), out.size()));
+    return out;
+}
+
+/// The reference director on raw arrays: a camera per frame of `motion` (T × 126 floats) under `emotion`
+/// (1 or T values) from `camera`, used as given, in `style` (0 steady .. 5 crane); returns T × 6 floats.
+/// Deterministic for a seed.
+inline std::vector<float> direct(const cinecam_intrinsics& intrinsics, const float* motion, std::size_t motion_len,
+                                 const float* emotion, std::size_t emotion_len, const placement& camera,
+                                 std::uint32_t style = 0, std::uint64_t seed = 0) {
+    std::vector<float> out(motion_len / CINECAM_POSE_FLOATS * CINECAM_PLACEMENT_FLOATS);
+    detail::check(cinecam_direct(&intrinsics, motion, motion_len, emotion, emotion_len, camera.data(), camera.size(), style, seed,
+                                 out.data(), out.size()));
+    return out;
+}
+/// One emotion for the whole shot.
+inline std::vector<float> direct(const cinecam_intrinsics& intrinsics, const std::vector<float>& motion, float emotion,
+                                 const placement& camera, std::uint32_t style = 0, std::uint64_t seed = 0) {
+    return direct(intrinsics, motion.data(), motion.size(), &emotion, 1, camera, style, seed);
 }
 // --- end networks ---
 
@@ -468,6 +534,54 @@ public:
 private:
     std::unique_ptr<cinecam_director_stream, detail::director_stream_deleter> handle_;
 };
+
+namespace detail {
+struct generator_live_stream_deleter {
+    void operator()(cinecam_generator_live_stream* p) const noexcept { cinecam_generator_live_stream_free(p); }
+};
+}  // namespace detail
+
+/// G in a game loop at any frame rate, as director_stream is the director. Outlives its generator
+/// (the weights are shared). Feed it from one thread.
+class generator_live_stream {
+public:
+    /// `camera`: the start camera (adjust it onto a third first for the best framing).
+    generator_live_stream(const generator& g, const placement& camera, float emotion, std::uint64_t seed = 0) {
+        cinecam_generator_live_stream* raw = nullptr;
+        detail::check(cinecam_generator_live_stream_new(g.get(), camera.data(), camera.size(), emotion, seed, &raw));
+        handle_.reset(raw);
+    }
+
+    /// The camera for this host frame: the pose (126 floats) and the seconds since the previous push.
+    placement push(const float* pose, std::size_t pose_len, float dt_s) {
+        placement out{};
+        detail::check(cinecam_generator_live_stream_push(handle_.get(), pose, pose_len, dt_s, out.data(), out.size()));
+        return out;
+    }
+
+    placement push(const std::vector<float>& pose, float dt_s) { return push(pose.data(), pose.size(), dt_s); }
+
+    /// A cut: the next push starts a new shot from `camera`, or (null) from the creation camera.
+    void reset(const placement* camera = nullptr) {
+        detail::check(cinecam_generator_live_stream_reset(handle_.get(), camera ? camera->data() : nullptr, camera ? camera->size() : 0));
+    }
+
+    /// Seconds between a push and G's time of the camera it returns (1/30 s).
+    double latency() const {
+        double l = 0;
+        detail::check(cinecam_generator_live_stream_latency(handle_.get(), &l));
+        return l;
+    }
+
+    const cinecam_generator_live_stream* get() const noexcept { return handle_.get(); }
+
+private:
+    std::unique_ptr<cinecam_generator_live_stream, detail::generator_live_stream_deleter> handle_;
+};
+
+inline generator_live_stream generator::live_stream(const placement& camera, float emotion, std::uint64_t seed) const {
+    return generator_live_stream(*this, camera, emotion, seed);
+}
 // --- end live loop ---
 
 }  // namespace cinecam

@@ -63,6 +63,17 @@ unsafe fn create<T>(out: *mut *mut T, make: impl FnOnce() -> Result<T>) -> FfiRe
     Ok(())
 }
 
+/// Writes NULL to `*out` (when `out` is usable) before anything else can fail, so a failed
+/// constructor always leaves `*out` = NULL, as the contract says (docs/ERRORS.md).
+///
+/// # Safety
+/// `out` must be NULL or point to a writable pointer.
+unsafe fn clear<T>(out: *mut *mut T) {
+    if let Ok(o) = unsafe { output(out, 1, "out") } {
+        o[0] = std::ptr::null_mut();
+    }
+}
+
 /// # Safety
 /// `ptr` must come from `Box::into_raw` of a `T` (or be NULL) and not be used afterwards.
 unsafe fn destroy<T>(ptr: *mut T) {
@@ -102,6 +113,7 @@ pub unsafe extern "C" fn cinecam_adjustor_new_default(out: *mut *mut cinecam_adj
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_adjustor_new_from_bytes(bytes: *const u8, len: usize, out: *mut *mut cinecam_adjustor) -> cinecam_status {
     guard("cinecam_adjustor_new_from_bytes", || unsafe {
+        clear(out);
         let bytes = input(bytes, len, "bytes")?;
         create(out, || Ok(cinecam_adjustor { inner: Psi::from_bytes(bytes)? }))
     })
@@ -114,6 +126,7 @@ pub unsafe extern "C" fn cinecam_adjustor_new_from_bytes(bytes: *const u8, len: 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_adjustor_new_from_file(path: *const c_char, out: *mut *mut cinecam_adjustor) -> cinecam_status {
     guard("cinecam_adjustor_new_from_file", || unsafe {
+        clear(out);
         let bytes = read_file(path)?;
         create(out, || Ok(cinecam_adjustor { inner: Psi::from_bytes(&bytes)? }))
     })
@@ -163,7 +176,7 @@ pub unsafe extern "C" fn cinecam_adjust(
         let c0 = read_camera(camera, camera_len)?;
         let pose = read_pose(pose, pose_len)?;
         expect_len(out_camera_len, 6, "out_camera", "floats")?;
-        let c1 = a.inner.adjust(Isa::active(), &pose, &c0, &i);
+        let c1 = a.inner.adjust_checked(Isa::active(), &pose, &c0, &i)?;
         output(out_camera, 6, "out_camera")?.copy_from_slice(&c1.to_array());
         if !out_report.is_null() {
             let params = CompositionParams::default();
@@ -217,7 +230,7 @@ pub unsafe extern "C" fn cinecam_adjust_batch(
         let out = output(out_cameras, out_cameras_len, "out_cameras")?;
         let isa = Isa::active();
         for ((pose, c0), dst) in motion.iter().zip(&checked).zip(out.chunks_exact_mut(6)) {
-            dst.copy_from_slice(&a.inner.adjust(isa, pose, c0, &i).to_array());
+            dst.copy_from_slice(&a.inner.adjust_checked(isa, pose, c0, &i)?.to_array());
         }
         Ok(())
     })
@@ -241,6 +254,7 @@ pub unsafe extern "C" fn cinecam_generator_new_default(out: *mut *mut cinecam_ge
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_generator_new_from_bytes(bytes: *const u8, len: usize, out: *mut *mut cinecam_generator) -> cinecam_status {
     guard("cinecam_generator_new_from_bytes", || unsafe {
+        clear(out);
         let bytes = input(bytes, len, "bytes")?;
         create(out, || Ok(cinecam_generator { inner: Arc::new(Generator::from_bytes(bytes)?) }))
     })
@@ -253,6 +267,7 @@ pub unsafe extern "C" fn cinecam_generator_new_from_bytes(bytes: *const u8, len:
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_generator_new_from_file(path: *const c_char, out: *mut *mut cinecam_generator) -> cinecam_status {
     guard("cinecam_generator_new_from_file", || unsafe {
+        clear(out);
         let bytes = read_file(path)?;
         create(out, || Ok(cinecam_generator { inner: Arc::new(Generator::from_bytes(&bytes)?) }))
     })
@@ -298,7 +313,7 @@ fn start_camera(adjustor: Option<&cinecam_adjustor>, flags: u32, pose: &crate::p
         return Ok(c0);
     }
     Ok(match adjustor {
-        Some(a) => a.inner.adjust(Isa::active(), pose, &c0, i),
+        Some(a) => a.inner.adjust_checked(Isa::active(), pose, &c0, i)?,
         None => ExactAdjuster::default().adjust(pose, &c0, i)?.placement,
     })
 }
@@ -382,6 +397,9 @@ pub unsafe extern "C" fn cinecam_generate_batch(
         if batch == 0 {
             return Ok(());
         }
+        if frames == 0 {
+            return Err(FfiError(super::CINECAM_STATUS_INVALID_LENGTH, "frames: expected at least one frame per shot, got 0".into()));
+        }
         let flat = input(motion, motion_len, "motion")?;
         let e = input(emotions, emotions_len, "emotions")?;
         let c = input(cameras, cameras_len, "cameras")?;
@@ -432,6 +450,7 @@ pub unsafe extern "C" fn cinecam_stream_new(
     out: *mut *mut cinecam_stream,
 ) -> cinecam_status {
     guard("cinecam_stream_new", || unsafe {
+        clear(out);
         let g = reference(generator, "generator")?;
         let start = read_camera(camera, camera_len)?;
         create(out, || Ok(cinecam_stream { inner: GeneratorStream::new(Arc::clone(&g.inner), Isa::active(), start, emotion, seed)? }))

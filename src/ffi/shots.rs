@@ -137,7 +137,7 @@ pub unsafe extern "C" fn cinecam_scene_direct(
 
 fn adjust_cut(psi: Option<&cinecam_adjustor>, pose: &Pose, rough: &Placement, s: &Scene) -> crate::error::Result<Placement> {
     match psi {
-        Some(a) => Ok(a.adjust_pose(pose, rough, &s.intrinsics)),
+        Some(a) => a.adjust_pose(pose, rough, &s.intrinsics),
         None => Ok(ExactAdjuster::default().adjust(pose, rough, &s.intrinsics)?.placement),
     }
 }
@@ -149,8 +149,8 @@ impl cinecam_generator {
 }
 
 impl cinecam_adjustor {
-    fn adjust_pose(&self, pose: &Pose, rough: &Placement, i: &crate::intrinsics::Intrinsics) -> Placement {
-        self.inner.adjust(Isa::active(), pose, rough, i)
+    fn adjust_pose(&self, pose: &Pose, rough: &Placement, i: &crate::intrinsics::Intrinsics) -> crate::error::Result<Placement> {
+        self.inner.adjust_checked(Isa::active(), pose, rough, i)
     }
 }
 

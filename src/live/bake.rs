@@ -15,6 +15,10 @@ use crate::placement::Placement;
 /// Floats per baked key: time, the 6 placement values, and their 6 slopes per second.
 pub const BAKED_KEY_FLOATS: usize = 13;
 
+/// The most samples a bake takes: one hour (the 108,000-frame limit at 30 fps) at the
+/// maximum rate of 1000 Hz. Longer bakes are refused before anything is allocated.
+pub const MAX_BAKE_SAMPLES: usize = 3_600_001;
+
 /// One keyframe: the camera at `time` and each channel's slope (units per second; degrees
 /// per second for angles), Unity's `Keyframe(time, value, inTangent, outTangent)` with
 /// inTangent = outTangent.
@@ -109,6 +113,13 @@ pub fn bake(trajectory: &Trajectory, rate_hz: f32, position_tol_m: f32, angle_to
             return Err(Error::invalid(format!("{name} is {v}; expected a finite value >= 0")));
         }
     }
+    let needed = trajectory.duration() * rate_hz as f64 + 1.0;
+    if !(needed <= MAX_BAKE_SAMPLES as f64) {
+        return Err(Error::invalid(format!(
+            "baking {} s at {rate_hz} Hz takes {needed:.0} samples, more than the maximum of {MAX_BAKE_SAMPLES}; lower the rate or split the shot",
+            trajectory.duration()
+        )));
+    }
     let samples = Samples::new(trajectory, rate_hz as f64)?;
     let (ptol, atol) = (position_tol_m as f64, (angle_tol_deg as f64).to_radians());
     let n = samples.times.len();
@@ -135,12 +146,21 @@ pub fn bake(trajectory: &Trajectory, rate_hz: f32, position_tol_m: f32, angle_to
         kept.push(good);
         a = good;
     }
-    Ok(kept
+    let keys: Vec<BakedKey> = kept
         .into_iter()
         .map(|k| BakedKey {
             time: samples.times[k] as f32,
             camera: Placement::from_array(samples.values[k].map(|v| v as f32)),
             slopes: samples.slopes[k].map(|v| v as f32),
         })
-        .collect())
+        .collect();
+    // Huge but finite cameras (an angle of 1e38 degrees) give slopes beyond f32: refuse them
+    // rather than return keys that are not finite.
+    if let Some(k) = keys.iter().position(|key| !key.to_array().iter().all(|v| v.is_finite())) {
+        return Err(Error::new(
+            crate::error::ErrorKind::NonFinite,
+            format!("baked key {k} (t = {} s) is not finite: the trajectory's values are too large to bake", keys[k].time),
+        ));
+    }
+    Ok(keys)
 }

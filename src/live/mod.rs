@@ -16,7 +16,7 @@ pub mod spline;
 pub mod stream;
 pub mod trajectory;
 
-pub use bake::{BAKED_KEY_FLOATS, BakedKey, bake};
+pub use bake::{BAKED_KEY_FLOATS, BakedKey, MAX_BAKE_SAMPLES, bake};
 pub use model::{CameraModel, DirectorModel};
 pub use stream::{LiveStream, MAX_GAP_S};
 pub use trajectory::Trajectory;

@@ -55,3 +55,39 @@ impl CameraModel for DirectorModel {
         Ok(stream.step(pose, self.emotion)?.camera)
     }
 }
+
+/// The generator G as a [`CameraModel`], at a constant emotion: each shot is a fresh
+/// [`GeneratorStream`] from the start camera with the same seed, so a shot replayed from the
+/// same camera gives the same cameras.
+pub struct GeneratorModel {
+    generator: std::sync::Arc<crate::nn::Generator>,
+    isa: crate::kernels::Isa,
+    emotion: f32,
+    seed: u64,
+    stream: Option<crate::nn::GeneratorStream>,
+}
+
+impl GeneratorModel {
+    /// G at `emotion` (checked against G's range now) with noise drawn from `seed`.
+    pub fn new(generator: std::sync::Arc<crate::nn::Generator>, isa: crate::kernels::Isa, emotion: f32, seed: u64) -> Result<Self> {
+        // Checks the emotion against G's range (a stream is cheap to make and drop).
+        crate::nn::GeneratorStream::new(generator.clone(), isa, Placement::new(glam::Vec3::ZERO, 0.0, 0.0, 0.0), emotion, seed)?;
+        Ok(GeneratorModel { generator, isa, emotion, seed, stream: None })
+    }
+}
+
+impl CameraModel for GeneratorModel {
+    fn fps(&self) -> f32 {
+        super::MODEL_FPS
+    }
+
+    fn start(&mut self, camera: &Placement) -> Result<()> {
+        self.stream = Some(crate::nn::GeneratorStream::new(self.generator.clone(), self.isa, *camera, self.emotion, self.seed)?);
+        Ok(())
+    }
+
+    fn step(&mut self, pose: &Pose) -> Result<Placement> {
+        let stream = self.stream.as_mut().ok_or_else(|| Error::invalid("G was stepped before start"))?;
+        stream.push(pose)
+    }
+}

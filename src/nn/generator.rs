@@ -277,7 +277,7 @@ impl Generator {
         if let Some(t) = trace.as_deref_mut() {
             t.insert("g.dec.gru".into(), states.clone());
         }
-        Ok(self.cameras(isa, &frame, start, &states, &mut trace))
+        finite_cameras(self.cameras(isa, &frame, start, &states, &mut trace), 0)
     }
 }
 
@@ -326,7 +326,7 @@ impl GeneratorStream {
         let gx = g.gru_inputs(self.isa, &x, &mut None);
         g.gru.step(self.isa, &gx, &mut self.state, &mut self.ws);
         self.t += 1;
-        Ok(g.cameras(self.isa, &frame, &self.start, &self.state, &mut None)[0])
+        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &self.state, &mut None), self.t - 1)?[0])
     }
 
     /// Back to the first frame: the next push starts a new shot.
@@ -340,5 +340,17 @@ impl GeneratorStream {
 
     pub fn frames_pushed(&self) -> usize {
         self.t
+    }
+}
+
+/// Finite weights can still overflow (values near f32::MAX): refuse a non-finite camera
+/// instead of returning it (docs/ERRORS.md, "non-finite network output").
+fn finite_cameras(cams: Vec<Placement>, first: usize) -> Result<Vec<Placement>> {
+    match cams.iter().position(|c| !c.to_array().iter().all(|v| v.is_finite())) {
+        None => Ok(cams),
+        Some(t) => Err(Error::new(
+            crate::error::ErrorKind::NonFinite,
+            format!("G produced a non-finite camera at frame {}: its weights overflow on this input", first + t),
+        )),
     }
 }

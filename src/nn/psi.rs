@@ -53,6 +53,16 @@ impl Psi {
         self.run(isa, pose, camera, intrinsics, None)
     }
 
+    /// As [`Psi::adjust`], refusing a non-finite camera (finite weights can still overflow).
+    pub fn adjust_checked(&self, isa: Isa, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> Result<Placement> {
+        let c = self.adjust(isa, pose, camera, intrinsics);
+        if c.to_array().iter().all(|v| v.is_finite()) {
+            Ok(c)
+        } else {
+            Err(crate::error::Error::new(crate::error::ErrorKind::NonFinite, "ψ produced a non-finite camera: its weights overflow on this input"))
+        }
+    }
+
     pub fn adjust_traced(&self, isa: Isa, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> (Placement, Trace) {
         let mut trace = Trace::new();
         let out = self.run(isa, pose, camera, intrinsics, Some(&mut trace));

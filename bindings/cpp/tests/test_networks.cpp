@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -146,6 +147,87 @@ int main(int argc, char** argv) {
     CHECK(f.first == CINECAM_STATUS_PARSE_ERROR);
     f = failure_of([&] { g.stream(exact_start, -1.0f); });
     CHECK(f.first == CINECAM_STATUS_INVALID_ARGUMENT);
+
+    // Whole shots: BVH import (bindings/testdata/walk.bvh, and a real take where ../shared/mocap has one),
+    // the director on arrays, and scenes shot whole by G and by the director.
+    {
+        const char* repo_env = std::getenv("CINECAM_REPO");
+        const std::string repo = repo_env ? repo_env : ".";
+        const cinecam::scene walk = cinecam::scene::load_bvh(repo + "/bindings/testdata/walk.bvh");
+        CHECK(walk.frame_count() == 40 && walk.fps() == 30.0f);
+        std::stringstream bvh_text;
+        bvh_text << std::ifstream(repo + "/bindings/testdata/walk.bvh", std::ios::binary).rdbuf();
+        const std::string bvh = bvh_text.str();
+        CHECK(cinecam::scene::from_bvh(bvh).frames() == walk.frames());
+        const std::size_t at60 = cinecam::scene::from_bvh(reinterpret_cast<const std::uint8_t*>(bvh.data()), bvh.size(), 60.0f).frame_count();
+        CHECK(at60 >= 77 && at60 <= 79);
+        auto bad = failure_of([] { cinecam::scene::from_bvh(std::string_view("HIERARCHY\nROOT")); });
+        CHECK(bad.first == CINECAM_STATUS_PARSE_ERROR && contains(bad.second, "line"));
+        bad = failure_of([] { cinecam::scene::load_bvh("/no/such/file.bvh"); });
+        CHECK(bad.first == CINECAM_STATUS_INVALID_ARGUMENT && contains(bad.second, "/no/such/file.bvh"));
+
+        const std::vector<float> wf = walk.frames();
+        const auto d1 = cinecam::direct(walk.intrinsics(), wf, 1.4f, walk.camera(), 1, 7);
+        const auto d2 = cinecam::direct(walk.intrinsics(), wf, 1.4f, walk.camera(), 1, 7);
+        const auto d3 = cinecam::direct(walk.intrinsics(), wf, 1.4f, walk.camera(), 1, 8);
+        CHECK(d1.size() == 40 * 6 && same_bits(d1, d2) && !same_bits(d1, d3));
+        const std::vector<float> per_frame(40, 1.4f);
+        CHECK(same_bits(d1, cinecam::direct(walk.intrinsics(), wf.data(), wf.size(), per_frame.data(), per_frame.size(), walk.camera(), 1, 7)));
+        bad = failure_of([&] { cinecam::direct(walk.intrinsics(), wf, 1.0f, walk.camera(), 9); });
+        CHECK(bad.first == CINECAM_STATUS_INVALID_ARGUMENT && contains(bad.second, "style is 9"));
+
+        for (const cinecam::scene* s : {&scene, &walk}) {
+            const auto by_g = s->generate(g, &psi, 3);
+            CHECK(by_g.size() == s->frame_count() * 6 && same_bits(by_g, s->generate(g, &psi, 3)));
+            CHECK(s->generate(g).size() == s->frame_count() * 6);
+            const auto by_director = s->direct(nullptr, 0, 3);
+            CHECK(by_director.size() == s->frame_count() * 6 && same_bits(by_director, s->direct(nullptr, 0, 3)));
+            CHECK(s->direct(&psi, 5, 1).size() == s->frame_count() * 6);
+            CHECK(std::all_of(by_g.begin(), by_g.end(), [](float v) { return std::isfinite(v); }));
+        }
+        bad = failure_of([&] { scene.direct(nullptr, 6); });
+        CHECK(bad.first == CINECAM_STATUS_INVALID_ARGUMENT);
+
+        std::ifstream real(repo + "/../shared/mocap/cmu/07/07_01.bvh");
+        if (real) {
+            const cinecam::scene take = cinecam::scene::load_bvh(repo + "/../shared/mocap/cmu/07/07_01.bvh");
+            CHECK(take.frame_count() > 30 && take.direct(nullptr, 1, 1).size() == take.frame_count() * 6);
+        } else {
+            std::printf("skipping the real BVH: ../shared/mocap not present\n");
+        }
+    }
+
+    // G live: at 60 fps (every other push at the model times) within 1 cm / 0.1° of the 30 fps stream.
+    {
+        cinecam::generator_live_stream at30 = g.live_stream(scene.camera(), 1.2f, 4);
+        cinecam::generator_live_stream at60(g, scene.camera(), 1.2f, 4);
+        CHECK(std::fabs(at30.latency() - 1.0 / 30.0) < 1e-15);
+        float worst_pos = 0, worst_angle = 0;
+        for (std::size_t t = 0; t < std::min<std::size_t>(T, 90); t++) {
+            const float* p = frames.data() + t * CINECAM_POSE_FLOATS;
+            const auto a = at30.push(p, CINECAM_POSE_FLOATS, 1.0f / 30.0f);
+            if (t > 0) at60.push(p - CINECAM_POSE_FLOATS, CINECAM_POSE_FLOATS, 1.0f / 60.0f);
+            const auto b = at60.push(p, CINECAM_POSE_FLOATS, 1.0f / 60.0f);
+            for (int k = 0; k < 3; k++) worst_pos = std::max(worst_pos, std::fabs(a[k] - b[k]));
+            for (int k = 3; k < 6; k++) worst_angle = std::max(worst_angle, std::fabs(a[k] - b[k]));
+        }
+        CHECK(worst_pos < 0.01f && worst_angle < 0.1f);
+        auto bad = failure_of([&] { at60.push(frames.data(), CINECAM_POSE_FLOATS, NAN); });
+        CHECK(bad.first == CINECAM_STATUS_NON_FINITE);
+        bad = failure_of([&] { at60.push(frames.data(), CINECAM_POSE_FLOATS, -1.0f); });
+        CHECK(bad.first == CINECAM_STATUS_INVALID_ARGUMENT);
+        at30.reset();
+        std::vector<cinecam::placement> replay;
+        for (int t = 0; t < 20; t++) replay.push_back(at30.push(frames.data() + t * CINECAM_POSE_FLOATS, CINECAM_POSE_FLOATS, 1.0f / 30.0f));
+        at30.reset();
+        bool same = true;
+        for (int t = 0; t < 20; t++) same = same && at30.push(frames.data() + t * CINECAM_POSE_FLOATS, CINECAM_POSE_FLOATS, 1.0f / 30.0f) == replay[t];
+        CHECK(same);
+        const cinecam::placement cam = scene.camera();
+        at30.reset(&cam);
+        bad = failure_of([&] { cinecam::generator_live_stream(g, scene.camera(), -1.0f); });
+        CHECK(bad.first == CINECAM_STATUS_INVALID_ARGUMENT);
+    }
 
     // Threads share one generator (and ψ) bit for bit, each with its own error messages.
     std::vector<std::vector<float>> shots;

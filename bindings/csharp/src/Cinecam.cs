@@ -338,6 +338,60 @@ namespace Cinecam
             cinecam_scene h;
             fixed (byte* p = utf8)
                 CinecamException.Check(NativeMethods.cinecam_scene_from_json(p, CinecamLibrary.Len(utf8.Length), out h));
+            return Wrap(h);
+        }
+
+        /// <summary>A scene from BVH text (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs), retargeted to the 21
+        /// joints, resampled to <paramref name="fps"/>, the floor at y = 0, with a rough full-shot camera.
+        /// A malformed file throws CinecamException(ParseError) naming the line.</summary>
+        public static Scene FromBvh(byte[] bvh, float fps = 30f)
+        {
+            if (bvh == null) throw new ArgumentNullException("bvh");
+            cinecam_scene h;
+            fixed (byte* p = bvh)
+                CinecamException.Check(NativeMethods.cinecam_scene_from_bvh(p, CinecamLibrary.Len(bvh.Length), fps, out h));
+            return Wrap(h);
+        }
+
+        /// <summary>FromBvh on BVH text.</summary>
+        public static Scene FromBvh(string bvh, float fps = 30f)
+        {
+            if (bvh == null) throw new ArgumentNullException("bvh");
+            return FromBvh(Encoding.UTF8.GetBytes(bvh), fps);
+        }
+
+        /// <summary>FromBvh on a .bvh file.</summary>
+        public static Scene LoadBvh(string path, float fps = 30f)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            return FromBvh(System.IO.File.ReadAllBytes(path), fps);
+        }
+
+        /// <summary>Shoots the scene's whole screenplay with G: each segment continues from the last camera or cuts to a
+        /// freshly adjusted placement (by <paramref name="adjustor"/>, ψ, or the exact adjuster when null); one shot when it
+        /// has none. Returns FrameCount × 6 floats.</summary>
+        public float[] Generate(Generator generator, Adjustor adjustor = null, ulong seed = 0)
+        {
+            if (generator == null) throw new ArgumentNullException("generator");
+            var cameras = new float[checked(FrameCount * CinecamLibrary.PlacementFloats)];
+            fixed (float* o = cameras)
+                CinecamException.Check(NativeMethods.cinecam_scene_generate(generator, adjustor ?? cinecam_adjustor.Null, handle, seed,
+                    o, CinecamLibrary.Len(cameras.Length)));
+            return cameras;
+        }
+
+        /// <summary>As Generate, shot by the reference director in <paramref name="style"/> instead of G.</summary>
+        public float[] Direct(Adjustor adjustor = null, DirectorStyle style = DirectorStyle.Steady, ulong seed = 0)
+        {
+            var cameras = new float[checked(FrameCount * CinecamLibrary.PlacementFloats)];
+            fixed (float* o = cameras)
+                CinecamException.Check(NativeMethods.cinecam_scene_direct(adjustor ?? cinecam_adjustor.Null, handle, (uint)style, seed,
+                    o, CinecamLibrary.Len(cameras.Length)));
+            return cameras;
+        }
+
+        static Scene Wrap(cinecam_scene h)
+        {
             HandleCounter.Created();
             try
             {
@@ -607,6 +661,12 @@ namespace Cinecam
             return result;
         }
 
+        /// <summary>G live at any host frame rate from <paramref name="camera"/> (already adjusted); see GeneratorLiveStream.</summary>
+        public GeneratorLiveStream CreateLiveStream(ReadOnlySpan<float> camera, float emotion, ulong seed = 0)
+        {
+            return new GeneratorLiveStream(this, camera, emotion, seed);
+        }
+
         /// <summary>A frame-by-frame stream from <paramref name="startCamera"/> (already adjusted); see GeneratorStream.</summary>
         public GeneratorStream CreateStream(ReadOnlySpan<float> startCamera, float emotion, ulong seed = 0)
         {
@@ -790,6 +850,97 @@ namespace Cinecam
         public bool IsDisposed { get { return handle.IsClosed; } }
 
         public void Dispose() { handle.Dispose(); }
+    }
+
+    /// <summary>G in a game loop at any frame rate, as DirectorStream is the director: push each frame's pose and
+    /// Time.deltaTime, get the camera for that frame (Latency seconds behind). Keeps working after its Generator is
+    /// disposed (the weights are shared). Feed it from one thread.</summary>
+    public sealed unsafe class GeneratorLiveStream : IDisposable
+    {
+        readonly cinecam_generator_live_stream handle;
+
+        /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
+        public GeneratorLiveStream(Generator generator, ReadOnlySpan<float> camera, float emotion, ulong seed = 0)
+        {
+            if (generator == null) throw new ArgumentNullException("generator");
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_new(generator, c, CinecamLibrary.Len(camera.Length),
+                    emotion, seed, out handle));
+            HandleCounter.Created();
+        }
+
+        /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
+        /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts G from it.</summary>
+        public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
+        {
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_push(handle, p, CinecamLibrary.Len(pose.Length), dt,
+                    o, CinecamLibrary.Len(outCamera.Length)));
+        }
+
+        public float[] Push(float[] pose, float dt)
+        {
+            var camera = new float[CinecamLibrary.PlacementFloats];
+            Push(pose, dt, camera);
+            return camera;
+        }
+
+        /// <summary>A cut: the next push starts a new shot from <paramref name="camera"/> (6 floats).</summary>
+        public void Reset(ReadOnlySpan<float> camera)
+        {
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_reset(handle, c, CinecamLibrary.Len(camera.Length)));
+        }
+
+        /// <summary>The next push starts the shot again from the camera the stream was made with.</summary>
+        public void Reset()
+        {
+            CinecamException.Check(NativeMethods.cinecam_generator_live_stream_reset(handle, null, UIntPtr.Zero));
+        }
+
+        /// <summary>Seconds between a push and G's time of the camera it returns (one step, 1/30 s).</summary>
+        public double Latency
+        {
+            get
+            {
+                double l;
+                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_latency(handle, &l));
+                return l;
+            }
+        }
+
+        public bool IsDisposed { get { return handle.IsClosed; } }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+
+    /// <summary>The reference director on raw arrays (no scene, no handle).</summary>
+    public static unsafe class Director
+    {
+        /// <summary>A camera per frame of <paramref name="motion"/> (T × 126 floats) from <paramref name="camera"/> (6 floats,
+        /// used as given) at one emotion; returns T × 6 floats. Deterministic for a seed.</summary>
+        public static float[] Direct(Intrinsics intrinsics, ReadOnlySpan<float> motion, float emotion, ReadOnlySpan<float> camera,
+            DirectorStyle style = DirectorStyle.Steady, ulong seed = 0)
+        {
+            float e = emotion;
+            return Direct(intrinsics, motion, new ReadOnlySpan<float>(&e, 1), camera, style, seed);
+        }
+
+        /// <summary>As above with one emotion per frame (<paramref name="emotion"/> T values, or 1).</summary>
+        public static float[] Direct(Intrinsics intrinsics, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotion, ReadOnlySpan<float> camera,
+            DirectorStyle style = DirectorStyle.Steady, ulong seed = 0)
+        {
+            var cameras = new float[motion.Length / CinecamLibrary.PoseFloats * CinecamLibrary.PlacementFloats];
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* m = &MemoryMarshal.GetReference(motion))
+            fixed (float* e = &MemoryMarshal.GetReference(emotion))
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* o = cameras)
+                CinecamException.Check(NativeMethods.cinecam_direct(&n, m, CinecamLibrary.Len(motion.Length), e, CinecamLibrary.Len(emotion.Length),
+                    c, CinecamLibrary.Len(camera.Length), (uint)style, seed, o, CinecamLibrary.Len(cameras.Length)));
+            return cameras;
+        }
     }
     // --- end live loop ---
 }

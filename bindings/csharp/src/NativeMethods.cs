@@ -198,6 +198,19 @@ namespace Cinecam.Native
         }
     }
 
+    /// <summary>Owns a `cinecam_generator_live_stream *` (G live at any host frame rate); freed by Dispose or, failing that, the finalizer.</summary>
+    public sealed class cinecam_generator_live_stream : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public cinecam_generator_live_stream() : base(true) { }
+
+        protected override bool ReleaseHandle()
+        {
+            NativeMethods.cinecam_generator_live_stream_free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
     /// <summary>Owns a `cinecam_director_stream *`; freed by Dispose or, failing that, the finalizer.</summary>
     public sealed class cinecam_director_stream : SafeHandleZeroOrMinusOneIsInvalid
     {
@@ -402,5 +415,40 @@ namespace Cinecam.Native
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_director_stream_latency(cinecam_director_stream stream, double* out_seconds);
+
+        // Whole shots: BVH import, the reference director on arrays, a scene's screenplay
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_from_bvh(byte* bytes, UIntPtr len, float fps, out cinecam_scene @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_direct(cinecam_intrinsics* intrinsics, float* motion, UIntPtr motion_len,
+            float* emotion, UIntPtr emotion_len, float* camera, UIntPtr camera_len, uint style_code, ulong seed,
+            float* out_cameras, UIntPtr out_cameras_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_generate(cinecam_generator generator, cinecam_adjustor adjustor, cinecam_scene scene,
+            ulong seed, float* out_cameras, UIntPtr out_cameras_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_scene_direct(cinecam_adjustor adjustor, cinecam_scene scene, uint style_code, ulong seed,
+            float* out_cameras, UIntPtr out_cameras_len);
+
+        // Live loop: G streams
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_live_stream_new(cinecam_generator generator, float* camera, UIntPtr camera_len,
+            float emotion, ulong seed, out cinecam_generator_live_stream @out);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern void cinecam_generator_live_stream_free(IntPtr stream);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_live_stream_push(cinecam_generator_live_stream stream, float* pose, UIntPtr pose_len,
+            float dt_s, float* out_camera, UIntPtr out_camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_live_stream_reset(cinecam_generator_live_stream stream, float* camera, UIntPtr camera_len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_live_stream_latency(cinecam_generator_live_stream stream, double* out_seconds);
     }
 }

@@ -309,7 +309,10 @@ class Scene(_Handle):
         data = json.encode("utf-8") if isinstance(json, str) else bytes(json)
         ptr = POINTER(_n.cinecam_scene)()
         _lib.cinecam_scene_from_json(data, len(data), byref(ptr))
-        super().__init__(ptr)
+        self._adopt_ptr(ptr)
+
+    def _adopt_ptr(self, ptr: Any) -> None:
+        _Handle.__init__(self, ptr)
         info = _n.cinecam_scene_info()
         _lib.cinecam_scene_get_info(ptr, byref(info))
         self.frame_count: int = int(info.frame_count)
@@ -328,6 +331,44 @@ class Scene(_Handle):
     def load(cls, path: Union[str, "os.PathLike[str]"]) -> "Scene":
         with open(path, "rb") as f:
             return cls(f.read())
+
+    @classmethod
+    def from_bvh(cls, bvh: Union[bytes, bytearray, memoryview, str, "os.PathLike[str]"], fps: float = 30.0) -> "Scene":
+        """A scene from a BVH file (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs): ``bvh`` is the file's
+        bytes, its path, or its text (a ``str`` starting with ``HIERARCHY``). The motion is retargeted to the
+        21 joints, resampled to ``fps``, put on the floor at y = 0, with a rough full-shot camera. A malformed
+        file raises ``CinecamError(PARSE_ERROR)`` naming the line."""
+        if isinstance(bvh, (bytes, bytearray, memoryview)):
+            data = bytes(bvh)
+        elif isinstance(bvh, str) and bvh.lstrip().startswith("HIERARCHY"):
+            data = bvh.encode("utf-8")
+        else:
+            with open(bvh, "rb") as f:
+                data = f.read()
+        buf = (c_uint8 * max(len(data), 1)).from_buffer_copy(data or b"\0")
+        ptr = POINTER(_n.cinecam_scene)()
+        _lib.cinecam_scene_from_bvh(buf, len(data), float(fps), byref(ptr))
+        self = cls.__new__(cls)
+        self._adopt_ptr(ptr)
+        return self
+
+    def generate(self, generator: "Generator", adjustor: Optional["Adjustor"] = None, seed: int = 0) -> np.ndarray:
+        """Shoots the scene's whole screenplay with G: each segment continues from the last camera or cuts
+        to a freshly adjusted placement (by ``adjustor``, ψ, or the exact adjuster when None); one shot when
+        it has none. Returns (frame_count, 6) float32."""
+        if not isinstance(generator, Generator):
+            raise TypeError(f"generator: expected a cinecam.Generator, got {type(generator).__name__}")
+        out = np.zeros((self.frame_count, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_scene_generate(generator._live(), _adjustor_ptr(adjustor), self._live(), int(seed),
+                                    _ptr(out), out.size)
+        return out
+
+    def direct(self, adjustor: Optional["Adjustor"] = None, style: Optional["DirectorStyle"] = None, seed: int = 0) -> np.ndarray:
+        """As :meth:`generate`, shot by the reference director in ``style`` (default steady) instead of G."""
+        code = DirectorStyle.STEADY if style is None else style
+        out = np.zeros((self.frame_count, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_scene_direct(_adjustor_ptr(adjustor), self._live(), int(code), int(seed), _ptr(out), out.size)
+        return out
 
     def frames(self) -> np.ndarray:
         """The actor's motion, (frame_count, 21, 6) float32."""
@@ -534,6 +575,10 @@ class Generator(_Handle):
         """A frame-by-frame :class:`Stream` from ``camera`` (6,), already adjusted."""
         return Stream(self, camera, emotion, seed)
 
+    def live_stream(self, camera: ArrayLike, emotion: float = 1.0, seed: int = 0) -> "GeneratorLiveStream":
+        """G live at any host frame rate from ``camera`` (6,), already adjusted; see :class:`GeneratorLiveStream`."""
+        return GeneratorLiveStream(self, camera, emotion, seed)
+
 
 class Stream(_Handle):
     """G one frame at a time for a live game: :meth:`push` one pose per model frame (30 fps), get that
@@ -657,5 +702,72 @@ class DirectorStream(_Handle):
         return s.value
 
 
-__all__ += ["BAKED_KEY_FLOATS", "DirectorStream", "DirectorStyle", "Trajectory"]
+class GeneratorLiveStream(_Handle):
+    """G in a game loop at any frame rate, as :class:`DirectorStream` is the director: :meth:`push` each
+    frame's pose and ``dt`` and get the camera for that frame, :attr:`latency` seconds behind. Keeps working
+    after its generator is closed (the weights are shared). Feed it from one thread."""
+
+    _free = _lib.cinecam_generator_live_stream_free
+
+    def __init__(self, generator: Generator, camera: ArrayLike, emotion: float = 1.0, seed: int = 0) -> None:
+        """``camera`` (6,) is the start camera (adjust it onto a third first for the best framing)."""
+        if not isinstance(generator, Generator):
+            raise TypeError(f"generator: expected a cinecam.Generator, got {type(generator).__name__}")
+        c = _floats(camera, _CAMERA, "camera")
+        ptr = POINTER(_n.cinecam_generator_live_stream)()
+        _lib.cinecam_generator_live_stream_new(generator._live(), _ptr(c), c.size, float(emotion), int(seed), byref(ptr))
+        super().__init__(ptr)
+
+    def push(self, pose: ArrayLike, dt: float) -> np.ndarray:
+        """The camera (6,) for this host frame: ``pose`` ((21, 6) or (126,)) and the seconds since the previous
+        push. ``dt == 0`` returns the last camera; a gap over 0.5 s restarts G from it."""
+        p = _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        _lib.cinecam_generator_live_stream_push(self._live(), _ptr(p), p.size, float(dt), _ptr(out), out.size)
+        return out
+
+    def reset(self, camera: Optional[ArrayLike] = None) -> None:
+        """A cut: the next push starts a new shot from ``camera`` (6,), or from the camera the stream was made with."""
+        if camera is None:
+            _lib.cinecam_generator_live_stream_reset(self._live(), None, 0)
+        else:
+            c = _floats(camera, _CAMERA, "camera")
+            _lib.cinecam_generator_live_stream_reset(self._live(), _ptr(c), c.size)
+
+    @property
+    def latency(self) -> float:
+        """Seconds between a push and G's time of the camera it returns (one step, 1/30 s)."""
+        s = ctypes.c_double()
+        _lib.cinecam_generator_live_stream_latency(self._live(), byref(s))
+        return s.value
+
+
+def direct(motion: ArrayLike, emotion: Union[float, ArrayLike], camera: ArrayLike,
+           style: DirectorStyle = DirectorStyle.STEADY, seed: int = 0,
+           intrinsics: Optional[Intrinsics] = None) -> np.ndarray:
+    """The reference director: a camera per frame of ``motion`` ((T, 21, 6) or (T, 126)) under ``emotion``
+    (a float, or (T,) per frame) from ``camera`` (6,), used as given; returns (T, 6) float32.
+    Deterministic for a seed. ``intrinsics`` defaults to :class:`Intrinsics`\\ ()."""
+    m = _floats(motion, _MOTION, "motion")
+    frames = m.shape[0]
+    if np.ndim(emotion) == 0:
+        e = np.array([emotion], np.float32)
+    else:
+        e = np.ascontiguousarray(np.asarray(emotion, dtype=np.float32))
+        if e.shape not in ((frames,), (1,)):
+            raise ValueError(f"emotion: expected a float or shape ({frames},), got {e.shape}")
+    c = _floats(camera, _CAMERA, "camera")
+    out = np.zeros((frames, PLACEMENT_FLOATS), np.float32)
+    _lib.cinecam_direct(byref((intrinsics or Intrinsics())._native()), _ptr(m), m.size, _ptr(e), e.size,
+                        _ptr(c), c.size, int(style), int(seed), _ptr(out), out.size)
+    return out
+
+
+def load_bvh(path: Union[str, "os.PathLike[str]"], fps: float = 30.0) -> Scene:
+    """:meth:`Scene.from_bvh` on a file."""
+    with open(path, "rb") as f:
+        return Scene.from_bvh(f.read(), fps)
+
+
+__all__ += ["BAKED_KEY_FLOATS", "DirectorStream", "DirectorStyle", "GeneratorLiveStream", "Trajectory", "direct", "load_bvh"]
 # --- end live loop ---

@@ -289,3 +289,43 @@ FUNCTIONS.update({
     "cinecam_director_stream_latency": (_STATUS, [POINTER(cinecam_director_stream), POINTER(c_double)]),
 })
 # --- end live loop ---
+
+
+# --- whole shots (BVH import, the director on arrays, a scene's screenplay) ----------------------
+FUNCTIONS.update({
+    "cinecam_scene_from_bvh": (_STATUS, [POINTER(c_uint8), c_size_t, c_float, POINTER(POINTER(cinecam_scene))]),
+    "cinecam_direct": (
+        _STATUS,
+        [POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, _f32p, c_size_t, c_uint32, c_uint64,
+         _f32p, c_size_t],
+    ),
+    "cinecam_scene_generate": (
+        _STATUS, [POINTER(cinecam_generator), POINTER(cinecam_adjustor), POINTER(cinecam_scene), c_uint64, _f32p, c_size_t],
+    ),
+    "cinecam_scene_direct": (
+        _STATUS, [POINTER(cinecam_adjustor), POINTER(cinecam_scene), c_uint32, c_uint64, _f32p, c_size_t],
+    ),
+})
+# --- end whole shots ---
+
+
+# --- live loop: G streams -----------------------------------------------------------------------
+class cinecam_generator_live_stream(Structure):
+    """Opaque: G driven by host frames."""
+
+
+OPAQUE = OPAQUE + (cinecam_generator_live_stream,)
+
+FUNCTIONS.update({
+    "cinecam_generator_live_stream_new": (
+        _STATUS,
+        [POINTER(cinecam_generator), _f32p, c_size_t, c_float, c_uint64, POINTER(POINTER(cinecam_generator_live_stream))],
+    ),
+    "cinecam_generator_live_stream_free": (None, [POINTER(cinecam_generator_live_stream)]),
+    "cinecam_generator_live_stream_push": (
+        _STATUS, [POINTER(cinecam_generator_live_stream), _f32p, c_size_t, c_float, _f32p, c_size_t],
+    ),
+    "cinecam_generator_live_stream_reset": (_STATUS, [POINTER(cinecam_generator_live_stream), _f32p, c_size_t]),
+    "cinecam_generator_live_stream_latency": (_STATUS, [POINTER(cinecam_generator_live_stream), POINTER(c_double)]),
+})
+# --- end live loop: G streams ---

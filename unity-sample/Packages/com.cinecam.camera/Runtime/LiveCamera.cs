@@ -1,5 +1,6 @@
-// Live mode: the generator G drives the camera it is attached to while the game runs, one actor
-// pose per 30 fps model frame through a GeneratorStream (Runtime/Core/Networks.cs). The start
+// Live mode: the generator G drives the camera it is attached to while the game runs, at any frame
+// rate, through a GeneratorLiveStream (Runtime/Core/Networks.cs): G steps at 30 fps and every frame
+// gets the camera on the spline through G's cameras, one G step late. The start
 // camera is this camera's placement, adjusted onto a third by ψ or, without ψ weights, by the
 // exact adjuster. Without a G (no embedded model, no weight file) the component disables itself.
 using Cinecam.Shots;

@@ -1,5 +1,5 @@
 // Runtime/Core with the networks: ψ replaces the exact adjuster when loaded, flag 1 runs G, the
-// loaders fall back, and the live mode pushes one pose per 30 fps model frame. Weight files come
+// loaders fall back, and the live mode is G's live stream (on the spline, one step late). Weight files come
 // from $CINECAM_TEST_WEIGHTS (scripts/test-bindings.sh writes untrained ones).
 using System;
 using System.IO;
@@ -41,19 +41,33 @@ namespace Cinecam.Tests
         [Test]
         static void LoadersFallBackWithoutWeights()
         {
+            bool embedded;
             using (var g = Networks.LoadGenerator(null))
             using (var psi = Networks.LoadAdjustor(""))
             {
                 // Null unless this library embeds trained weights.
                 if (g != null) Assert.True(g.MetadataJson.Contains("\"model\":\"g\""), "embedded G");
                 if (psi != null) Assert.True(psi.MetadataJson.Contains("\"model\":\"psi\""), "embedded ψ");
+                embedded = g != null;
             }
-            var e = Assert.Throws<CinecamException>(() => Networks.LoadGenerator(Paths.Weights("psi.safetensors")), "a ψ file as G");
-            Assert.Equal(Status.ParseError, e.Status, "status");
+            if (embedded)
+            {
+                // The embedded G wins: the weight file is not even read.
+                using (var g = Networks.LoadGenerator(Paths.Weights("psi.safetensors")))
+                    Assert.True(g != null && g.MetadataJson.Contains("\"model\":\"g\""), "the embedded G, not the file");
+            }
+            else
+            {
+                var e = Assert.Throws<CinecamException>(() => Networks.LoadGenerator(Paths.Weights("psi.safetensors")), "a ψ file as G");
+                Assert.Equal(Status.ParseError, e.Status, "status");
+            }
+            // Either way a ψ file is never a G.
+            var bad = Assert.Throws<CinecamException>(() => Generator.FromFile(Paths.Weights("psi.safetensors")), "a ψ file as G");
+            Assert.Equal(Status.ParseError, bad.Status, "status");
         }
 
         [Test]
-        static void LiveGenerationPushesOnePosePerModelFrame()
+        static void LiveGenerationIsGOnTheSplineOneStepLate()
         {
             var take = Load("walking_past");
             using (var exact = new ExactAdjustor())
@@ -65,23 +79,33 @@ namespace Cinecam.Tests
                 using (var live = new LiveGeneration(g, start, 1.2f, 5))
                 {
                     Assert.True(live.Camera.SequenceEqual(start), "the start camera before the first frame");
-                    float worst = 0;
-                    int pushes = 0;
-                    for (int step = 0; step < 2 * take.FrameCount - 1; step++)  // a 60 fps game: a model frame every other step
+                    Assert.Equal(1.0 / 30.0, live.Latency, "one G step late");
+                    float worst = 0, worstBetween = 0;
+                    var previous = new float[6];
+                    for (int step = 0; step < 2 * take.FrameCount - 1; step++)  // a 60 fps game: G's frame n at step 2n
                     {
                         int frame = (step + 1) / 2;
-                        if (live.Advance(step == 0 ? 0f : 1f / 60f, take.Pose(Math.Min(frame, take.FrameCount - 1))))
+                        Assert.True(live.Advance(step == 0 ? 0f : 1f / 60f, take.Pose(Math.Min(frame, take.FrameCount - 1))), "every frame moves the camera");
+                        if (step % 2 == 0)
                         {
-                            pushes++;
-                            for (int k = 0; k < 6; k++) worst = Math.Max(worst, Math.Abs(live.Camera[k] - expected[6 * (live.Frames - 1) + k]));
+                            // At G's frame times the spline passes through G's camera one step back.
+                            int key = Math.Max(step / 2 - 1, 0);
+                            for (int k = 0; k < 6; k++) worst = Math.Max(worst, Math.Abs(live.Camera[k] - expected[6 * key + k]));
                         }
+                        else
+                        {
+                            // Between them it moves on (no zero-order hold) and stays near its neighbours.
+                            for (int k = 0; k < 3; k++) worstBetween = Math.Max(worstBetween, Math.Abs(live.Camera[k] - previous[k]));
+                        }
+                        Array.Copy(live.Camera, previous, 6);
                     }
-                    Assert.Equal(take.FrameCount, live.Frames, "one push per model frame");
-                    Assert.Equal(take.FrameCount, pushes, "Advance reports each push");
-                    Assert.True(worst <= 1e-4f, "live = Generate within 1e-4, worst " + worst);
+                    Assert.Equal(take.FrameCount, live.Frames, "G stepped once per 1/30 s");
+                    Assert.True(worst <= 2e-3f, "live = Generate one step late within 2e-3, worst " + worst);
+                    Assert.True(worstBetween < 0.05f, "small steps between G's frames, worst " + worstBetween);
+                    Assert.True(!live.Advance(0f, take.Pose(0)), "a paused frame (dt = 0) holds the camera");
                     live.Reset();
                     Assert.True(live.Advance(0f, take.Pose(0)) && live.Frames == 1, "Reset starts a new shot");
-                    Assert.True(Math.Abs(live.Camera[0] - expected[0]) <= 1e-4f, "frame 0 again");
+                    for (int k = 0; k < 6; k++) Assert.True(Math.Abs(live.Camera[k] - expected[k]) <= 2e-3f, "frame 0 again");
                     Assert.Throws<ArgumentOutOfRangeException>(() => live.Advance(-1f, take.Pose(0)), "negative dt");
                 }
             }

@@ -1,0 +1,149 @@
+// Whole shots and G live through the C# bindings: BVH import (bindings/testdata/walk.bvh and, where
+// ../shared/mocap is present, a real file), the director on arrays (deterministic per seed), a scene's
+// screenplay by G and by the director, and GeneratorLiveStream at host rates other than G's own.
+using System;
+using System.IO;
+using System.Linq;
+
+namespace Cinecam.Tests
+{
+    public static class ShotTests
+    {
+        static string Walk { get { return Path.Combine(Paths.Repo, "bindings/testdata/walk.bvh"); } }
+
+        static Generator G() { return Generator.FromFile(Paths.Weights("g.safetensors")); }
+
+        static Adjustor Psi() { return Adjustor.FromFile(Paths.Weights("psi.safetensors")); }
+
+        static float[] Pose(float[] frames, int t)
+        {
+            return new ArraySegment<float>(frames, t * CinecamLibrary.PoseFloats, CinecamLibrary.PoseFloats).ToArray();
+        }
+
+        static bool Finite(float[] a) { return a.All(v => !float.IsNaN(v) && !float.IsInfinity(v)); }
+
+        [Test]
+        static void BvhImportsFromTextBytesAndFiles()
+        {
+            long live = CinecamLibrary.LiveHandles;
+            string text = File.ReadAllText(Walk);
+            using (var fromText = Scene.FromBvh(text))
+            using (var fromFile = Scene.LoadBvh(Walk))
+            using (var at60 = Scene.FromBvh(File.ReadAllBytes(Walk), 60f))
+            {
+                Assert.Equal(40, fromText.FrameCount, "40 frames at the file's 30 fps");
+                Assert.Equal(30f, fromText.Fps, "fps");
+                Assert.True(fromText.GetFrames().SequenceEqual(fromFile.GetFrames()), "text and file give the same frames");
+                Assert.True(at60.FrameCount >= 77 && at60.FrameCount <= 79, "resampled to 60 fps: " + at60.FrameCount);
+                var frames = fromText.GetFrames();
+                float minY = Enumerable.Range(0, 21).Min(j => frames[6 * j + 1]);
+                Assert.True(Math.Abs(minY) < 0.05f, "the floor at y = 0, lowest joint at " + minY);
+                Assert.True(Finite(fromText.Camera), "a rough camera");
+            }
+            var e = Assert.Throws<CinecamException>(() => Scene.FromBvh("HIERARCHY\nROOT"), "truncated BVH");
+            Assert.Equal(Status.ParseError, e.Status, "status");
+            Assert.True(e.NativeMessage.Contains("line"), "names the line: " + e.NativeMessage);
+            Assert.Throws<ArgumentNullException>(() => Scene.FromBvh((byte[])null), "null bytes");
+            Assert.Equal(live, CinecamLibrary.LiveHandles, "no handle leaks");
+        }
+
+        [Test]
+        static void RealMocapImportsWherePresent()
+        {
+            string path = Path.Combine(Paths.Repo, "../shared/mocap/cmu/07/07_01.bvh");
+            if (!File.Exists(path)) { Console.WriteLine("     (skipped: " + path + " not present)"); return; }
+            using (var scene = Scene.LoadBvh(path))
+            using (var g = G())
+            {
+                Assert.True(scene.FrameCount > 30, "a real take has frames: " + scene.FrameCount);
+                var cams = scene.Direct(null, DirectorStyle.Handheld, 1);
+                Assert.Equal(scene.FrameCount * 6, cams.Length, "one camera per frame");
+                Assert.True(Finite(cams) && Finite(scene.Generate(g)), "finite cameras");
+            }
+        }
+
+        [Test]
+        static void DirectorIsDeterministicPerSeedAndChecksItsInputs()
+        {
+            using (var scene = Scene.LoadBvh(Walk))
+            {
+                var frames = scene.GetFrames();
+                var a = Director.Direct(scene.Intrinsics, frames, 1.4f, scene.Camera, DirectorStyle.Handheld, 7);
+                var b = Director.Direct(scene.Intrinsics, frames, 1.4f, scene.Camera, DirectorStyle.Handheld, 7);
+                var c = Director.Direct(scene.Intrinsics, frames, 1.4f, scene.Camera, DirectorStyle.Handheld, 8);
+                Assert.Equal(scene.FrameCount * 6, a.Length, "T x 6 floats");
+                Assert.True(a.SequenceEqual(b), "the same seed gives the same cameras");
+                Assert.True(!a.SequenceEqual(c), "another seed moves the handheld camera");
+                var perFrame = Enumerable.Repeat(1.4f, scene.FrameCount).ToArray();
+                Assert.True(Director.Direct(scene.Intrinsics, frames, perFrame, scene.Camera, DirectorStyle.Handheld, 7).SequenceEqual(a),
+                    "a constant per-frame emotion is the constant emotion");
+                var e = Assert.Throws<CinecamException>(() => Director.Direct(scene.Intrinsics, frames, 1f, scene.Camera, (DirectorStyle)9), "style 9");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("style is 9"), e.NativeMessage);
+                e = Assert.Throws<CinecamException>(() => Director.Direct(scene.Intrinsics, frames, new float[] { 1f, 1f }, scene.Camera), "2 emotions");
+                Assert.Equal(Status.InvalidLength, e.Status, "status");
+            }
+        }
+
+        [Test]
+        static void ScenesAreShotWholeByGAndByTheDirector()
+        {
+            long live = CinecamLibrary.LiveHandles;
+            using (var walking = Scene.FromJson(File.ReadAllText(Paths.Example("walking_past"))))
+            using (var bvh = Scene.LoadBvh(Walk))
+            using (var g = G())
+            using (var psi = Psi())
+            {
+                foreach (var scene in new[] { walking, bvh })
+                {
+                    var byG = scene.Generate(g, psi, 3);
+                    Assert.Equal(scene.FrameCount * 6, byG.Length, "G: frame_count x 6");
+                    Assert.True(Finite(byG) && byG.SequenceEqual(scene.Generate(g, psi, 3)), "G: finite and deterministic");
+                    Assert.Equal(scene.FrameCount * 6, scene.Generate(g).Length, "G with the exact adjuster");
+                    var byDirector = scene.Direct(null, DirectorStyle.Steady, 3);
+                    Assert.Equal(scene.FrameCount * 6, byDirector.Length, "director: frame_count x 6");
+                    Assert.True(Finite(byDirector) && byDirector.SequenceEqual(scene.Direct(null, DirectorStyle.Steady, 3)), "director: deterministic");
+                    Assert.Equal(scene.FrameCount * 6, scene.Direct(psi, DirectorStyle.Crane, 1).Length, "director with ψ cuts");
+                }
+                var e = Assert.Throws<CinecamException>(() => walking.Direct(null, (DirectorStyle)6), "style 6");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.Throws<ArgumentNullException>(() => walking.Generate(null), "null generator");
+            }
+            Assert.Equal(live, CinecamLibrary.LiveHandles, "no handle leaks");
+        }
+
+        [Test]
+        static void GeneratorLiveStreamAgreesAcrossFrameRates()
+        {
+            long live = CinecamLibrary.LiveHandles;
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("walking_past"))))
+            using (var g = G())
+            using (var at30 = g.CreateLiveStream(scene.Camera, 1.2f, 4))
+            using (var at60 = new GeneratorLiveStream(g, scene.Camera, 1.2f, 4))
+            {
+                Assert.Equal(1.0 / 30.0, at30.Latency, "latency");
+                var frames = scene.GetFrames();
+                for (int t = 0; t < 60; t++)
+                {
+                    var a = at30.Push(Pose(frames, t), 1f / 30f);
+                    if (t > 0) at60.Push(Pose(frames, t - 1), 1f / 60f);  // the frame in between holds the pose
+                    var b = at60.Push(Pose(frames, t), 1f / 60f);
+                    for (int k = 0; k < 3; k++) Assert.True(Math.Abs(a[k] - b[k]) < 0.01f, "position within 1 cm at frame " + t);
+                    for (int k = 3; k < 6; k++) Assert.True(Math.Abs(a[k] - b[k]) < 0.1f, "angles within 0.1° at frame " + t);
+                }
+                var e = Assert.Throws<CinecamException>(() => at60.Push(Pose(frames, 60), float.NaN), "NaN dt");
+                Assert.Equal(Status.NonFinite, e.Status, "status");
+                var first = Enumerable.Range(0, 10).Select(t => at30.Push(Pose(frames, t), 1f / 30f)).ToArray();
+                at30.Reset();
+                var again = Enumerable.Range(0, 40).Select(t => at30.Push(Pose(frames, t), 1f / 30f)).ToArray();
+                at30.Reset();
+                Assert.True(Enumerable.Range(0, 40).All(t => at30.Push(Pose(frames, t), 1f / 30f).SequenceEqual(again[t])), "Reset() replays the shot");
+                at30.Reset(scene.Camera);
+                Assert.True(first.Length == 10, "pushed");
+                e = Assert.Throws<CinecamException>(() => new GeneratorLiveStream(g, scene.Camera, -1f), "negative emotion");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+            }
+            Assert.Equal(live, CinecamLibrary.LiveHandles, "no handle leaks");
+        }
+    }
+}
