@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -23,14 +24,25 @@ G_NAMES = ("pretrain", "g_no_feat_shp", "g_no_shp", "g", "emocam", "plaincam")
 # each); `paper` is the paper's schedule (ψ 35 epochs of batch 1024; G 100 + 45 epochs of batch 10).
 PRESETS: Dict[str, Dict[str, Dict]] = {
     "cpu": {
-        "psi": {"steps": 800, "variant_steps": 300, "train_limit": 0, "test_limit": 20000},
-        "g": {"pretrain_steps": 600, "ae_steps": 300, "adv_steps": 150, "batch": 16, "train_limit": 4096,
-              "test_limit": 1024},
+        "psi": {"steps": 4000, "variant_steps": 600, "train_limit": 0, "test_limit": 20000,
+                "milestones": (0.6, 0.85), "distill_weight": 0.1, "distill_lr": 0.01},
+        "g": {"pretrain_steps": 1200, "ae_steps": 1000, "adv_steps": 250, "batch": 32, "train_limit": 0,
+              "test_limit": 1024, "pretrain_lr": 0.002, "pretrain_milestones": (0.6, 0.85),
+              "plain_pretrain_steps": 600, "plain_adv_steps": 150},
+    },
+    # A minute's check of the whole `all` pipeline (not for shipping).
+    "tiny": {
+        "psi": {"steps": 20, "variant_steps": 10, "train_limit": 2048, "test_limit": 512,
+                "milestones": (0.6, 0.85), "distill_weight": 0.1, "distill_lr": 0.01},
+        "g": {"pretrain_steps": 10, "ae_steps": 10, "adv_steps": 5, "batch": 8, "train_limit": 64,
+              "test_limit": 32, "pretrain_lr": 0.002, "pretrain_milestones": (0.6, 0.85),
+              "plain_pretrain_steps": 5, "plain_adv_steps": 5},
     },
     "paper": {
-        "psi": {"steps": 35 * 156, "variant_steps": 35 * 156, "train_limit": 0, "test_limit": 0},
+        "psi": {"steps": 35 * 156, "variant_steps": 35 * 156, "train_limit": 0, "test_limit": 0,
+                "milestones": (10 / 35, 20 / 35, 30 / 35), "distill_weight": 0.1, "distill_lr": 0.002},
         "g": {"pretrain_steps": 100 * 1741, "ae_steps": 20000, "adv_steps": 45 * 1741, "batch": 10,
-              "train_limit": 0, "test_limit": 0},
+              "train_limit": 0, "test_limit": 0, "pretrain_lr": 0.005, "pretrain_milestones": (0.25, 0.5, 0.75)},
     },
 }
 
@@ -51,7 +63,8 @@ def cmd_psi(a: argparse.Namespace) -> Dict:
     _threads(a.threads)
     p = PRESETS[a.preset]["psi"]
     return train_psi.train_variants(Path(a.data), Path(a.out), Path(a.cache), p["steps"], p["variant_steps"],
-                                    p["train_limit"], p["test_limit"], tuple(a.variants))
+                                    p["train_limit"], p["test_limit"], tuple(a.variants), p["milestones"],
+                                    p["distill_weight"], p["distill_lr"])
 
 
 def cmd_g(a: argparse.Namespace) -> Dict:
@@ -80,19 +93,24 @@ def _child_env() -> Dict[str, str]:
 
 
 def cmd_all(a: argparse.Namespace) -> None:
-    """ψ and G side by side (one thread each), then their weights into `--models`."""
+    """ψ and G side by side (one thread each; the machine has two cores): one process trains ψ and
+    its variants and then PlainCam, the other G's pretraining and adversarial variants. Then the
+    weights go into `--models` (only once everything finished)."""
     runs = Path(a.runs) / time.strftime("all-%Y%m%d-%H%M%S")
     common = ["--preset", a.preset, "--cache", a.cache, "--threads", "1"]
-    jobs = {
-        "psi": [sys.executable, "-m", "cinecam_train", "psi", "--data", a.data_psi, "--out", str(runs / "psi"), *common],
-        "g": [sys.executable, "-m", "cinecam_train", "g", "--data", a.data_g, "--out", str(runs / "g"), *common],
+    g_cmd = [sys.executable, "-m", "cinecam_train", "g", "--data", a.data_g, *common]
+    lanes = {
+        "psi": [[sys.executable, "-m", "cinecam_train", "psi", "--data", a.data_psi, "--out", str(runs / "psi"), *common],
+                [*g_cmd, "--out", str(runs / "plaincam"), "--variants", "plaincam"]],
+        "g": [[*g_cmd, "--out", str(runs / "g"), "--variants", *[n for n in G_NAMES if n != "plaincam"]]],
     }
     started = time.time()
     runs.mkdir(parents=True, exist_ok=True)
-    procs = {k: subprocess.Popen(cmd, stdout=open(runs / f"{k}.out", "w"), stderr=subprocess.STDOUT,
-                                 env=_child_env())
-             for k, cmd in jobs.items()}
-    print(f"training ψ and G side by side; progress in {runs}/psi.out and {runs}/g.out")
+    # Each lane is one shell running its commands in turn, so at most two trainings run at once.
+    procs = {k: subprocess.Popen(" && ".join(shlex.join(c) for c in cmds), shell=True, executable="/bin/bash",
+                                 stdout=open(runs / f"{k}.out", "w"), stderr=subprocess.STDOUT, env=_child_env())
+             for k, cmds in lanes.items()}
+    print(f"training ψ (then PlainCam) and G side by side; progress in {runs}/psi.out and {runs}/g.out")
     failed = [k for k, p in procs.items() if p.wait() != 0]
     if failed:
         sys.exit(f"training failed: {failed} (see {runs})")
@@ -104,10 +122,14 @@ def cmd_all(a: argparse.Namespace) -> None:
         shutil.copy(runs / "psi" / name / f"{name}.safetensors", models / "variants" / f"{name}.safetensors")
     for name in G_NAMES:
         if name != "g":
-            shutil.copy(runs / "g" / f"{name}.safetensors", models / "variants" / f"{name}.safetensors")
-    summary = {"wall_s": round(time.time() - started, 1), "runs": str(runs),
+            src = runs / ("plaincam" if name == "plaincam" else "g") / f"{name}.safetensors"
+            shutil.copy(src, models / "variants" / f"{name}.safetensors")
+    g_metrics = json.loads((runs / "g" / "metrics.json").read_text())["variants"]
+    g_metrics.update(json.loads((runs / "plaincam" / "metrics.json").read_text())["variants"])
+    summary = {"wall_s": round(time.time() - started, 1), "runs": str(runs), "preset": a.preset,
+               "models": str(models), "command": " ".join(sys.argv),
                "psi": {n: json.loads((runs / "psi" / n / "metrics.json").read_text()) for n in PSI_NAMES},
-               "g": json.loads((runs / "g" / "metrics.json").read_text())["variants"]}
+               "g": g_metrics}
     (runs / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary, indent=2))
 

@@ -86,17 +86,21 @@ def synthetic_g(out: Path, n: int, seed: int, frames: int = 150) -> Path:
 
 
 def run(out: Path, data_psi: Optional[str], data_g: Optional[str]) -> Dict[str, Dict]:
-    """Trains ψ (200 steps) and G (120 pretraining + 60 adversarial steps), exports
-    `psi.safetensors` and `g.safetensors` into `out`, reloads them and checks their metadata."""
-    torch.set_num_threads(2)
+    """Trains ψ (120 steps of batch 128) and G (30 pretraining + 15 adversarial steps, batch 4, 24
+    windows of 60 frames), exports `psi.safetensors` and `g.safetensors` into `out`, reloads them
+    and checks their metadata. One thread (on a shared, loaded 2-core machine two threads fight
+    the other jobs and run several times slower); sized to finish well under 2 minutes there."""
+    torch.set_num_threads(1)
     if out.exists():
         shutil.rmtree(out)
-    psi_dir = Path(data_psi) if data_psi else synthetic_psi(out / "data" / "psi", 2048, 1)
-    g_dir = Path(data_g) if data_g else synthetic_g(out / "data" / "g", 48, 2)
-    tr, te = train_psi.load_sets(psi_dir, 2048, 512, distill=False, cache=None)
-    cfg = train_psi.PsiConfig(variant="psi", steps=200, batch=256, train_limit=2048, test_limit=512)
+    psi_dir = Path(data_psi) if data_psi else synthetic_psi(out / "data" / "psi", 1024, 1)
+    g_dir = Path(data_g) if data_g else synthetic_g(out / "data" / "g", 24, 2, frames=60)
+    tr, te = train_psi.load_sets(psi_dir, 1024, 256, distill=False, cache=None)
+    cfg = train_psi.PsiConfig(variant="psi", steps=120, batch=128, train_limit=1024, test_limit=256,
+                              milestones=(0.6, 0.85))
     _, psi_metrics = train_psi.train(cfg, psi_dir, out / "psi", tr, te)
-    g_cfg = train_g.GConfig(pretrain_steps=120, ae_steps=60, adv_steps=60, batch=8, train_limit=48, test_limit=12)
+    g_cfg = train_g.GConfig(pretrain_steps=30, ae_steps=15, adv_steps=15, batch=4, train_limit=24, test_limit=6,
+                            pretrain_milestones=(0.6, 0.85))
     g_metrics = train_g.train_all(g_cfg, g_dir, out / "g", None, ("pretrain", "g"))
     shutil.copy(out / "psi" / "psi.safetensors", out / "psi.safetensors")
     shutil.copy(out / "g" / "g.safetensors", out / "g.safetensors")

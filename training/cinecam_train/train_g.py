@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Dict, Optional, Tuple
 
+import numpy as np
 import torch
 from torch import Tensor
 from tqdm import tqdm
@@ -34,11 +35,17 @@ class GConfig:
     adv_steps: int = 600
     ae_steps: int = 800
     batch: int = 16
-    pretrain_lr: float = 0.005
+    pretrain_lr: float = 0.002
+    # ÷10 at these fractions of the pretraining (the paper: every 25 of 100 epochs, i.e. 0.25,
+    # 0.5, 0.75; at a CPU budget the early decays starve the run, so `cpu` decays later).
+    pretrain_milestones: Tuple[float, ...] = (0.25, 0.5, 0.75)
     adv_lr: float = 1e-4
     noise_std: float = 0.05
-    train_limit: int = 4096
+    train_limit: int = 4096  # 0: every training window
     test_limit: int = 1024
+    # PlainCam (E = 1 windows only): its own, shorter schedule (0: the same as G's).
+    plain_pretrain_steps: int = 0
+    plain_adv_steps: int = 0
     seed: int = 0
 
 
@@ -99,12 +106,13 @@ def predict(model: G, d: Dict[str, Tensor]) -> Tuple[Tensor, Tensor]:
     return torch.cat(outs), torch.cat(targets)
 
 
-def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: str) -> None:
-    """L_mse + TV, Adam lr 0.005 ÷10 every quarter of the run (the paper: every 25 of 100 epochs)."""
+def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: str, steps: Optional[int] = None) -> None:
+    """L_mse + TV, Adam `pretrain_lr` ÷10 at `pretrain_milestones` (fractions of the run)."""
+    steps = steps if steps is not None else cfg.pretrain_steps
     opt = torch.optim.Adam(model.parameters(), lr=cfg.pretrain_lr)
-    sched = torch.optim.lr_scheduler.StepLR(opt, step_size=max(1, cfg.pretrain_steps // 4), gamma=0.1)
+    sched = torch.optim.lr_scheduler.MultiStepLR(opt, [max(1, round(f * steps)) for f in cfg.pretrain_milestones], 0.1)
     batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed), torch.Generator().manual_seed(cfg.seed + 1)
-    bar = tqdm(range(cfg.pretrain_steps), desc=f"pretrain {name}", unit="step")
+    bar = tqdm(range(steps), desc=f"pretrain {name}", unit="step")
     for step in bar:
         x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
         y_hat = model(x)
@@ -114,7 +122,7 @@ def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: s
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
         opt.step()
         sched.step()
-        if step % 50 == 0 or step == cfg.pretrain_steps - 1:
+        if step % 50 == 0 or step == steps - 1:
             bar.set_postfix(loss=f"{loss.item():.4f}")
             run.info(f"pretrain {name} step {step} loss {loss.item():.5f} mse {losses.mse(y_hat, y).item():.5f}")
 
@@ -122,6 +130,7 @@ def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: s
 def train_ae(cfg: GConfig, train: Dict[str, Tensor], out_std: Tensor, run: Run) -> TrajectoryAE:
     """The trajectory autoencoder on ground-truth trajectories; returned frozen."""
     frames = train["delta"].shape[1]
+    torch.manual_seed(cfg.seed + 5)  # its own seed: G's process and PlainCam's train the same AE
     ae = TrajectoryAE(frames)
     opt = torch.optim.Adam(ae.parameters(), lr=1e-3)
     y_all = train["delta"] / out_std
@@ -143,14 +152,15 @@ def train_ae(cfg: GConfig, train: Dict[str, Tensor], out_std: Tensor, run: Run) 
 
 
 def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tensor], uses: Dict[str, bool],
-                run: Run, name: str) -> None:
+                run: Run, name: str, steps: Optional[int] = None) -> None:
     """G against the Siamese D with L_g = 10·L_mse + 0.5·L_feat + 1·L_shp + 0.2·L_adv (terms per variant)."""
     disc = Discriminator(train["delta"].shape[1])
     opt_g = torch.optim.Adam(model.parameters(), lr=cfg.adv_lr)
     opt_d = torch.optim.Adam(disc.parameters(), lr=cfg.adv_lr)
     batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed + 3), torch.Generator().manual_seed(cfg.seed + 4)
     lam = losses.G_LAMBDA
-    bar = tqdm(range(cfg.adv_steps), desc=f"adversarial {name}", unit="step")
+    steps = steps if steps is not None else cfg.adv_steps
+    bar = tqdm(range(steps), desc=f"adversarial {name}", unit="step")
     for step in bar:
         x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
         y_hat = model(x)
@@ -168,7 +178,7 @@ def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tenso
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
         opt_g.step()
-        if step % 50 == 0 or step == cfg.adv_steps - 1:
+        if step % 50 == 0 or step == steps - 1:
             bar.set_postfix(g=f"{loss.item():.4f}", d=f"{loss_d.item():.3f}")
             run.info(f"adv {name} step {step} d {loss_d.item():.4f} " + " ".join(f"{k} {v.item():.5f}" for k, v in terms.items()))
 
@@ -185,27 +195,63 @@ def save(model: G, path: Path, cfg: GConfig, dataset: Path, name: str, steps: in
     export.save(model, path, trained=True, noise_std=cfg.noise_std, provenance=provenance)
 
 
+AMP_LEVELS = (0.5, 0.75, 1.0, 1.5, 2.0)
+
+
+def amplitude_by_emotion(y_hat: Tensor, y: Tensor, emotion: Tensor) -> Dict[str, object]:
+    """Whether G has learnt the emotion-dependent amplitude (Table III's question, on the test
+    windows): the exact f_amp summed over the six axes (normalised units) of the generated and the
+    director's trajectories, averaged per E bin (each window's E to the nearest of Table III's
+    levels in log space); `amp_pcc_e` is the Pearson correlation of the generated bin means with
+    E, `amp_ratio` the generated mean over the director's (1 = as much shake as the director) and
+    `amp_pcc_windows` the per-window correlation of generated and director amplitudes."""
+    amp_hat = losses.hard_amplitude(y_hat.numpy()).sum(-1)
+    amp = losses.hard_amplitude(y.numpy()).sum(-1)
+    levels = np.array(AMP_LEVELS)
+    bins = np.abs(np.log(emotion.numpy())[:, None] - np.log(levels)[None]).argmin(1)
+    used = [i for i in range(len(levels)) if (bins == i).any()]
+    gen = [float(amp_hat[bins == i].mean()) for i in used]
+    ref = [float(amp[bins == i].mean()) for i in used]
+
+    def pcc(a: np.ndarray, b: np.ndarray) -> float:
+        return float(np.corrcoef(a, b)[0, 1]) if len(a) > 1 and np.std(a) > 0 and np.std(b) > 0 else float("nan")
+
+    return {"amp_e": [float(levels[i]) for i in used], "amp_windows": [int((bins == i).sum()) for i in used],
+            "amp_gen": gen, "amp_ref": ref, "amp_pcc_e": pcc(levels[used], np.array(gen)),
+            "amp_ratio": float(amp_hat.mean() / max(amp.mean(), 1e-12)), "amp_pcc_windows": pcc(amp_hat, amp)}
+
+
+def _limit(n: int) -> Optional[int]:
+    return n or None
+
+
 def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], variants: Tuple[str, ...]) -> Dict[str, Dict]:
     """Pretrain once, train the AE, branch the adversarial variants (and PlainCam) from it.
 
     Writes `<out>/<variant>.safetensors` and `<out>/metrics.json`; EmoCam is G w/o L_shp by the
-    paper's definition, so `emocam` is that same model saved under its own name."""
+    paper's definition, so `emocam` is that same model saved under its own name. PlainCam shares
+    nothing with the other variants but the normalisation's `out_std` and the (deterministic) AE,
+    so `variants=("plaincam",)` trains it alone, without G's pretraining (`all` runs it in a
+    second process once ψ is done)."""
     run = Run(out, dict(asdict(cfg), dataset=str(dataset), variants=list(variants)))
     seed_everything(cfg.seed)
-    train = data.load_g(dataset, "train", cfg.train_limit, cache)
-    test = data.load_g(dataset, "test", cfg.test_limit, cache)
+    train = data.load_g(dataset, "train", _limit(cfg.train_limit), cache)
+    test = data.load_g(dataset, "test", _limit(cfg.test_limit), cache)
     run.info(f"train windows {train['m'].shape[0]}, test windows {test['m'].shape[0]}")
     results: Dict[str, Dict] = {}
     base = G()
     fit_norm(base, train)
     start_still(base)
-    pretrain(cfg, base, train, run, "pretrain")
+    if any(v != "plaincam" for v in variants):
+        pretrain(cfg, base, train, run, "pretrain")
     ae = train_ae(cfg, train, base.norm.out_std, run)
     torch.save(ae.state_dict(), out / "trajectory_ae.pt")
+    run.info(f"trajectory AE checksum {sum(float(p.double().sum()) for p in ae.parameters()):.10e}")
 
     def finish(model: G, name: str, steps: int, eval_set: Dict[str, Tensor]) -> None:
         y_hat, y = predict(model, eval_set)
-        results[name] = dict(losses.g_metrics(ae, y_hat, y), steps=steps, test_windows=int(y.shape[0]))
+        results[name] = dict(losses.g_metrics(ae, y_hat, y), steps=steps, test_windows=int(y.shape[0]),
+                             **amplitude_by_emotion(y_hat, y, eval_set["emotion"]))
         run.info(f"{name}: {results[name]}")
         save(model, out / f"{name}.safetensors", cfg, dataset, name, steps, results[name])
 
@@ -224,11 +270,13 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
         model = G()
         start_still(model)
         plain_train = plain(train)
+        del train
         fit_norm(model, plain_train)
         model.norm.out_std.copy_(base.norm.out_std)
         run.info(f"plaincam: {plain_train['m'].shape[0]} windows with E = 1")
-        pretrain(cfg, model, plain_train, run, "plaincam")
-        adversarial(cfg, model, ae, plain_train, ADV_VARIANTS["g"], run, "plaincam")
-        finish(model, "plaincam", cfg.pretrain_steps + cfg.adv_steps, test)
+        p_steps, a_steps = cfg.plain_pretrain_steps or cfg.pretrain_steps, cfg.plain_adv_steps or cfg.adv_steps
+        pretrain(cfg, model, plain_train, run, "plaincam", p_steps)
+        adversarial(cfg, model, ae, plain_train, ADV_VARIANTS["g"], run, "plaincam", a_steps)
+        finish(model, "plaincam", p_steps + a_steps, test)
     run.finish({"variants": results})
     return results

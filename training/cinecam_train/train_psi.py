@@ -25,8 +25,9 @@ VARIANTS: Dict[str, Dict[str, bool]] = {
     "psi_distill": {"cmp": True, "adj": True, "vis": True},
 }
 # Weight of the distillation term (a departure from the paper, docs/TRAINING.md): squared error
-# between ψ's raw output and the exact adjuster's Δ in the same units.
-DISTILL_WEIGHT = 1.0
+# between ψ's raw output and the exact adjuster's Δ in the same units. 1.0 in the first round;
+# 0.1 measured better (500 steps: 58.5 px vs 72.6 px; 0.03: 57.7 px with AdjDis 0.021 m, 0.01: 60.7 px).
+DISTILL_WEIGHT = 0.1
 
 
 @dataclass
@@ -35,7 +36,11 @@ class PsiConfig:
     steps: int = 3000
     batch: int = 1024
     lr: float = 0.002
-    decays: int = 3
+    # ÷10 at these fractions of the run. The paper's schedule is every 10 of 35 epochs (10/35,
+    # 20/35, 30/35); at a CPU budget of a few epochs that leaves most steps at lr ≤ 2e-4, so the
+    # `cpu` preset decays at 0.6 and 0.85 (measured: 500 steps reach 72.6 px instead of 87.4 px).
+    milestones: Tuple[float, ...] = (10 / 35, 20 / 35, 30 / 35)
+    distill_weight: float = DISTILL_WEIGHT
     train_limit: int = 0   # 0: every training sample
     test_limit: int = 20000
     seed: int = 0
@@ -83,8 +88,7 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
     torch.nn.init.zeros_(model.fuse2.weight)
     torch.nn.init.zeros_(model.fuse2.bias)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-    every = max(1, round(cfg.steps * 10 / 35))
-    sched = torch.optim.lr_scheduler.StepLR(opt, step_size=every, gamma=0.1)
+    sched = torch.optim.lr_scheduler.MultiStepLR(opt, [max(1, round(f * cfg.steps)) for f in cfg.milestones], 0.1)
     n = train_set["c0"].shape[0]
     gen = torch.Generator().manual_seed(cfg.seed)
     perm, at = torch.randperm(n, generator=gen), 0
@@ -99,7 +103,7 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
                                  pj.Intrinsics(train_set["focal"][idx]), train_set["visible0"][idx])
         loss = losses.psi_loss(terms, cfg.uses)
         if cfg.distill:
-            loss = loss + DISTILL_WEIGHT * ((y - train_set["y_exact"][idx]) ** 2).sum(-1).mean()
+            loss = loss + cfg.distill_weight * ((y - train_set["y_exact"][idx]) ** 2).sum(-1).mean()
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -152,14 +156,19 @@ def load_sets(dataset: Path, train_limit: int, test_limit: int, distill: bool,
 
 
 def train_variants(dataset: Path, out: Path, cache: Optional[Path], steps: int, variant_steps: int,
-                   train_limit: int, test_limit: int, variants: Tuple[str, ...]) -> Dict[str, Dict]:
+                   train_limit: int, test_limit: int, variants: Tuple[str, ...],
+                   milestones: Tuple[float, ...] = (10 / 35, 20 / 35, 30 / 35),
+                   distill_weight: float = DISTILL_WEIGHT, distill_lr: float = 0.002) -> Dict[str, Dict]:
     """The shipped ψ (`psi_distill`: L_aes plus distillation, `steps` steps) and the paper's
     ablation variants (`psi`, `psi_no_vis`, `psi_no_adj_vis`: self-supervised with the L_aes terms
-    the paper keeps, `variant_steps` steps each). Each writes `<out>/<name>/<name>.safetensors`."""
+    the paper keeps and the paper's lr 0.002, `variant_steps` steps each). Each writes
+    `<out>/<name>/<name>.safetensors`."""
     train_set, test_set = load_sets(dataset, train_limit, test_limit, "psi_distill" in variants, cache)
     results: Dict[str, Dict] = {}
     for name in variants:
         cfg = PsiConfig(variant=name, steps=steps if name == "psi_distill" else variant_steps,
-                        train_limit=train_limit, test_limit=test_limit, distill=name == "psi_distill")
+                        train_limit=train_limit, test_limit=test_limit, distill=name == "psi_distill",
+                        milestones=tuple(milestones), distill_weight=distill_weight,
+                        lr=distill_lr if name == "psi_distill" else 0.002)
         _, results[name] = train(cfg, dataset, out / name, train_set, test_set)
     return results
