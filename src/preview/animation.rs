@@ -68,7 +68,7 @@ pub fn animated_gif(scene: &Scene, cameras: &[Placement], options: &PreviewOptio
     let (step, delay) = gif_timing(scene.frames.len(), scene.fps, options.gif_fps);
     let mut previous: Option<Vec<u8>> = None;
     for t in (0..scene.frames.len()).step_by(step) {
-        let pixels = indexed(&render_view(&scene.frames[t], &cameras[t], &scene.intrinsics, t, options)?);
+        let pixels = indexed(&render_view(scene.focused_pose(t), &cameras[t], &scene.intrinsics, t, options)?);
         let mut frame = match &previous {
             None => Frame::from_indexed_pixels(w16, h16, pixels.clone(), None),
             Some(prev) => {

@@ -134,7 +134,7 @@ pub fn contact_sheet(scene: &Scene, name: &str, cameras: &[Placement], every_k: 
     let mut p = draw::canvas(w, h, page::SHEET)?;
     header(&mut p, &layout, &title);
     for (i, &t) in frames.iter().enumerate() {
-        let cell = render_view(&scene.frames[t], &cameras[t], &scene.intrinsics, t, options)?;
+        let cell = render_view(scene.focused_pose(t), &cameras[t], &scene.intrinsics, t, options)?;
         paste(&mut p, &cell, layout.origin(i / columns, i % columns));
     }
     Ok(Sheet { image: p, layout, frames })
@@ -162,7 +162,7 @@ pub fn side_by_side(scene: &Scene, trajectories: &[(&str, &[Placement])], every_
         let label = format!("{name}: {}", summary(scene, cameras, options));
         draw::text(&mut p, x as f32, (y - layout.row_label) as f32 + ts as f32, &label, ts, page::SHEET_TEXT);
         for (col, &t) in frames.iter().enumerate() {
-            let cell = render_view(&scene.frames[t], &cameras[t], &scene.intrinsics, t, options)?;
+            let cell = render_view(scene.focused_pose(t), &cameras[t], &scene.intrinsics, t, options)?;
             paste(&mut p, &cell, layout.origin(row, col));
         }
     }
