@@ -67,7 +67,7 @@ step_miri() {
 step_fuzz() {
   local secs=${FUZZ_SECONDS:-0}
   [ "$secs" -gt 0 ] || { echo "FUZZ_SECONDS=0: skipped (set e.g. FUZZ_SECONDS=600)"; return 0; }
-  (cd fuzz && for t in scene_json bvh_import ffi_calls; do
+  (cd fuzz && for t in scene_json bvh_import ffi_calls weights; do
      mkdir -p "$OUT/corpus/$t"
      nice -n 10 cargo +nightly fuzz run "$t" "$OUT/corpus/$t" "corpus/$t" -- -max_total_time="$secs" -max_len=16384 -print_final_stats=1 || exit 1
    done)

@@ -6,8 +6,11 @@
 //! - every kernel agrees with the scalar reference within 1e-5 on every ISA path this
 //!   CPU has (`Isa::available()`), and each path is bit-identical with itself run to run;
 //! - at the kernel level, the GRU run step by step (streaming) matches the whole-sequence
-//!   forward (batch) within 1e-5. The end-to-end streaming-vs-batch claim for the
-//!   generator G is to be added with the generator's C API.
+//!   forward (batch) within 1e-5;
+//! - the generator G (C ABI, the embedded trained model): the same seed gives the same bits
+//!   (twice, on 8 threads, in a second process), different seeds differ; `cinecam_stream`
+//!   pushed frame by frame matches `cinecam_generate` within 1e-5; ψ and G on every ISA path
+//!   agree with the scalar path within 1e-4 and are bit-identical with themselves.
 
 use std::process::Command;
 
@@ -91,7 +94,7 @@ fn dataset_free_outputs(seed: u64) -> Vec<u64> {
 }
 
 fn everything(seed: u64) -> Vec<u64> {
-    let mut v = vec![hash_f32(adjust_outputs(seed)), hash_f32(director_outputs(seed, 2.0))];
+    let mut v = vec![hash_f32(adjust_outputs(seed)), hash_f32(director_outputs(seed, 2.0)), hash_f32(generator_outputs(seed))];
     v.extend(dataset_free_outputs(seed));
     v
 }
@@ -276,4 +279,164 @@ fn gru_streaming_matches_batch_within_1e5_on_every_path() {
         }
         close("gru final state", isa, &hs, &h);
     }
+}
+
+// ---------------------------------------------------------------------------
+// G and ψ (the embedded trained models).
+
+struct Shot {
+    intr: cinecam_intrinsics,
+    camera: [f32; 6],
+    motion: Vec<f32>,
+    frames: usize,
+    rust_motion: Vec<cinecam::Pose>,
+    rust_camera: cinecam::Placement,
+    rust_intr: cinecam::Intrinsics,
+}
+
+fn shot() -> Shot {
+    let s = cinecam::demo::demo_scene("walking_past").unwrap();
+    let frames = s.frames.len().min(90);
+    let motion: Vec<f32> = s.frames[..frames].iter().flat_map(|p| p.to_flat()).collect();
+    Shot {
+        intr: (&s.intrinsics).into(),
+        camera: s.camera.to_array(),
+        motion,
+        frames,
+        rust_motion: s.frames[..frames].to_vec(),
+        rust_camera: s.camera,
+        rust_intr: s.intrinsics,
+    }
+}
+
+fn default_g() -> *mut cinecam_generator {
+    let mut g = std::ptr::null_mut();
+    assert_eq!(unsafe { cinecam_generator_new_default(&mut g) }, CINECAM_STATUS_OK);
+    g
+}
+
+/// `cinecam_generate` on the shot with a per-frame emotion curve and seed `seed`.
+fn generate_c(g: *const cinecam_generator, s: &Shot, seed: u64, flags: u32) -> Vec<f32> {
+    let emotion: Vec<f32> = (0..s.frames).map(|t| 0.4 + 2.0 * t as f32 / s.frames as f32).collect();
+    let mut out = vec![0.0f32; s.frames * 6];
+    let st = unsafe {
+        cinecam_generate(g, std::ptr::null(), &s.intr, s.motion.as_ptr(), s.motion.len(), emotion.as_ptr(), emotion.len(), s.camera.as_ptr(), 6, seed, flags, out.as_mut_ptr(), out.len())
+    };
+    assert_eq!(st, CINECAM_STATUS_OK);
+    out
+}
+
+fn generator_outputs(seed: u64) -> Vec<f32> {
+    let s = shot();
+    let g = default_g();
+    let mut out = generate_c(g, &s, seed, 0);
+    out.extend(generate_c(g, &s, seed, CINECAM_GENERATE_ADJUST));
+    unsafe { cinecam_generator_free(g) };
+    out
+}
+
+#[test]
+fn generator_is_bit_identical_for_a_seed_across_runs_and_threads_and_differs_across_seeds() {
+    let reference = generator_outputs(21);
+    assert!(reference.iter().all(|v| v.is_finite()));
+    let h = hash_f32(reference.iter().copied());
+    assert_eq!(hash_f32(generator_outputs(21)), h);
+    let threads: Vec<_> = (0..8).map(|_| std::thread::spawn(|| hash_f32(generator_outputs(21)))).collect();
+    for t in threads {
+        assert_eq!(t.join().unwrap(), h);
+    }
+    // With noise (noise_std > 0 in the metadata, 0.05 for the shipped G) another seed gives
+    // another trajectory; without, the seed has no effect.
+    let noise_std = cinecam::nn::defaults::default_generator().unwrap().metadata["noise_std"].as_f64().unwrap_or(0.0);
+    assert_eq!(hash_f32(generator_outputs(22)) != h, noise_std > 0.0, "noise_std {noise_std}");
+    // The batch export: shot k uses seed + k, the same bits as cinecam_generate with that seed,
+    // whatever the number of threads.
+    let s = shot();
+    let g = default_g();
+    let one = |seed: u64| {
+        let mut out = vec![0.0f32; s.frames * 6];
+        let st = unsafe { cinecam_generate(g, std::ptr::null(), &s.intr, s.motion.as_ptr(), s.motion.len(), [1.5f32].as_ptr(), 1, s.camera.as_ptr(), 6, seed, 0, out.as_mut_ptr(), out.len()) };
+        assert_eq!(st, CINECAM_STATUS_OK);
+        out
+    };
+    let batch = 3;
+    let motion: Vec<f32> = (0..batch).flat_map(|_| s.motion.iter().copied()).collect();
+    let cams: Vec<f32> = (0..batch).flat_map(|_| s.camera).collect();
+    let expected: Vec<f32> = (0..batch as u64).flat_map(|k| one(40 + k)).collect();
+    for threads in [1u32, 2, 3] {
+        let mut out = vec![0.0f32; batch * s.frames * 6];
+        let st = unsafe {
+            cinecam_generate_batch(g, std::ptr::null(), &s.intr, batch, s.frames, motion.as_ptr(), motion.len(), [1.5f32; 3].as_ptr(), 3, cams.as_ptr(), cams.len(), 40, 0, threads, out.as_mut_ptr(), out.len())
+        };
+        assert_eq!(st, CINECAM_STATUS_OK);
+        assert_eq!(hash_f32(out), hash_f32(expected.iter().copied()), "generate_batch on {threads} threads");
+    }
+    unsafe { cinecam_generator_free(g) };
+}
+
+#[test]
+fn generator_streaming_matches_batch_within_1e5() {
+    let s = shot();
+    let g = default_g();
+    for seed in [0u64, 5] {
+        for e in [0.3f32, 1.0, 2.7] {
+            let mut batch = vec![0.0f32; s.frames * 6];
+            let st = unsafe { cinecam_generate(g, std::ptr::null(), &s.intr, s.motion.as_ptr(), s.motion.len(), [e].as_ptr(), 1, s.camera.as_ptr(), 6, seed, 0, batch.as_mut_ptr(), batch.len()) };
+            assert_eq!(st, CINECAM_STATUS_OK);
+            let mut stream = std::ptr::null_mut();
+            assert_eq!(unsafe { cinecam_stream_new(g, s.camera.as_ptr(), 6, e, seed, &mut stream) }, CINECAM_STATUS_OK);
+            for pass in 0..2 {
+                for t in 0..s.frames {
+                    let mut c = [0.0f32; 6];
+                    assert_eq!(unsafe { cinecam_stream_push(stream, s.motion[t * 126..].as_ptr(), 126, c.as_mut_ptr(), 6) }, CINECAM_STATUS_OK);
+                    for (a, b) in c.iter().zip(&batch[t * 6..t * 6 + 6]) {
+                        assert!((a - b).abs() <= 1e-5 * (1.0 + b.abs()), "seed {seed} E {e} pass {pass} frame {t}: stream {a} vs batch {b}");
+                    }
+                }
+                // After a reset the stream is a new shot with the same seed: the same again.
+                assert_eq!(unsafe { cinecam_stream_reset(stream) }, CINECAM_STATUS_OK);
+            }
+            unsafe { cinecam_stream_free(stream) };
+        }
+    }
+    unsafe { cinecam_generator_free(g) };
+    // The same claim on every ISA path through the Rust API.
+    let model = std::sync::Arc::new(cinecam::nn::defaults::default_generator().unwrap());
+    for isa in Isa::available() {
+        let batch = model.generate(isa, &s.rust_motion, &Emotion::Constant(1.3), &s.rust_camera, 9).unwrap();
+        let mut stream = cinecam::nn::GeneratorStream::new(model.clone(), isa, s.rust_camera, 1.3, 9).unwrap();
+        for (t, (p, b)) in s.rust_motion.iter().zip(&batch).enumerate() {
+            let c = stream.push(p).unwrap().to_array();
+            for (a, b) in c.iter().zip(b.to_array()) {
+                assert!((a - b).abs() <= 1e-5 * (1.0 + b.abs()), "{} frame {t}: stream {a} vs batch {b}", isa.path());
+            }
+        }
+    }
+}
+
+#[test]
+fn generator_and_adjustor_agree_across_isa_paths_within_1e4() {
+    let s = shot();
+    let g = cinecam::nn::defaults::default_generator().unwrap();
+    let psi = cinecam::nn::defaults::default_psi().unwrap();
+    let paths = Isa::available();
+    assert!(paths.contains(&Isa::SCALAR) && paths.contains(&Isa::PORTABLE));
+    let run = |isa: Isa| -> Vec<f32> {
+        let mut out: Vec<f32> = g.generate(isa, &s.rust_motion, &Emotion::Constant(1.7), &s.rust_camera, 3).unwrap().iter().flat_map(|c| c.to_array()).collect();
+        for p in s.rust_motion.iter().step_by(10) {
+            out.extend(psi.adjust(isa, p, &s.rust_camera, &s.rust_intr).to_array());
+        }
+        out
+    };
+    let reference = run(Isa::SCALAR);
+    assert!(reference.iter().all(|v| v.is_finite()));
+    for isa in paths {
+        let a = run(isa);
+        for (i, (x, r)) in a.iter().zip(&reference).enumerate() {
+            assert!((x - r).abs() <= 1e-4 * (1.0 + r.abs()), "{} [{i}]: {x} vs scalar {r}", isa.path());
+        }
+        let b = run(isa);
+        assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{} is not bit-identical run to run", isa.path());
+    }
+    println!("ISA paths checked: {:?}", Isa::available().iter().map(|i| i.path()).collect::<Vec<_>>());
 }

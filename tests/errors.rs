@@ -1,7 +1,8 @@
 //! The bad-input contract of docs/ERRORS.md, one test per row, through the C ABI
 //! (the `pub unsafe extern "C"` functions of `cinecam::ffi`, called as a C host would).
 //! Also: the forced-panic proof (feature `test-hooks`), the 108,000-frame limit, the
-//! memory-per-frame bound, the BVH rows (Rust API only: no C import yet), and a replay
+//! memory-per-frame bound, the BVH rows (Rust API and `cinecam_scene_from_bvh`), the neural
+//! API, shots and live loop (weights from tests/common), and a replay
 //! of the committed fuzz corpora plus seeded random inputs through the fuzz entry points.
 
 use std::ffi::CStr;
@@ -538,6 +539,20 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
     let a = adjustor();
     let (_, scene) = parse(&f.scene_json);
     let cams: Vec<f32> = (0..f.frames).flat_map(|_| f.camera).collect();
+    let m = models();
+    let mo = motion(&f, f.frames);
+    let e = [1.0f32];
+    let g_bytes = common::random_g(0.0, 1);
+    let psi_bytes = common::random_psi(1);
+    let bvh = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/bvh_import/cmu_6frames.bvh")).unwrap()[1..].to_vec();
+    let path = std::ffi::CString::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/g.safetensors")).unwrap();
+    let (mut traj, mut ds, mut gs, mut ls) = (std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut());
+    unsafe {
+        assert_eq!(cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut traj), CINECAM_STATUS_OK);
+        assert_eq!(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 0, 1, 0.0, &mut ds), CINECAM_STATUS_OK);
+        assert_eq!(cinecam_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, &mut gs), CINECAM_STATUS_OK);
+        assert_eq!(cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, &mut ls), CINECAM_STATUS_OK);
+    }
     // Keep the hook quiet for the forced panics only (the hook is process-wide and other
     // tests run in parallel, so it stays installed and forwards every other panic).
     let hook = std::panic::take_hook();
@@ -566,6 +581,43 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             ("cinecam_scene_get_info", Box::new(|| { let mut i = std::mem::zeroed(); cinecam_scene_get_info(scene, &mut i) })),
             ("cinecam_scene_get_frames", Box::new(|| { let mut v = vec![0.0; f.frames * 126]; cinecam_scene_get_frames(scene, v.as_mut_ptr(), v.len()) })),
             ("cinecam_trajectory_to_json", Box::new(|| { let mut n = 0; cinecam_trajectory_to_json(scene, cams.as_ptr(), cams.len(), std::ptr::null_mut(), 0, &mut n) })),
+            // ψ and G (src/ffi/models.rs); constructors must leave *out untouched (NULL here).
+            ("cinecam_adjustor_new_default", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_adjustor_new_default(&mut h); assert!(h.is_null()); s })),
+            ("cinecam_adjustor_new_from_bytes", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_adjustor_new_from_bytes(psi_bytes.as_ptr(), psi_bytes.len(), &mut h); assert!(h.is_null()); s })),
+            ("cinecam_adjustor_new_from_file", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_adjustor_new_from_file(path.as_ptr(), &mut h); assert!(h.is_null()); s })),
+            ("cinecam_adjustor_metadata_json", Box::new(|| { let mut n = 0; cinecam_adjustor_metadata_json(m.psi, std::ptr::null_mut(), 0, &mut n) })),
+            ("cinecam_adjust", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, o.as_mut_ptr(), 6, std::ptr::null_mut()) })),
+            ("cinecam_adjust_batch", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_adjust_batch(m.psi, &f.intr, 1, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, o.as_mut_ptr(), 6) })),
+            ("cinecam_generator_new_default", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_default(&mut h); assert!(h.is_null()); s })),
+            ("cinecam_generator_new_from_bytes", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_from_bytes(g_bytes.as_ptr(), g_bytes.len(), &mut h); assert!(h.is_null()); s })),
+            ("cinecam_generator_new_from_file", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_from_file(path.as_ptr(), &mut h); assert!(h.is_null()); s })),
+            ("cinecam_generator_metadata_json", Box::new(|| { let mut n = 0; cinecam_generator_metadata_json(m.g, std::ptr::null_mut(), 0, &mut n) })),
+            ("cinecam_generate", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; generate(m.g, &f, &mo, &e, 0, &mut o) })),
+            ("cinecam_generate_batch", Box::new(|| {
+                let mut o = vec![0.0f32; f.frames * 6];
+                cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 1, f.frames, mo.as_ptr(), mo.len(), e.as_ptr(), 1, f.camera.as_ptr(), 6, 1, 0, 2, o.as_mut_ptr(), o.len())
+            })),
+            ("cinecam_stream_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, &mut h); assert!(h.is_null()); s })),
+            ("cinecam_stream_push", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_stream_push(gs, f.pose.as_ptr(), 126, o.as_mut_ptr(), 6) })),
+            ("cinecam_stream_reset", Box::new(|| cinecam_stream_reset(gs))),
+            // Whole shots (src/ffi/shots.rs).
+            ("cinecam_scene_from_bvh", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_scene_from_bvh(bvh.as_ptr(), bvh.len(), 0.0, &mut h); assert!(h.is_null()); s })),
+            ("cinecam_direct", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), e.as_ptr(), 1, f.camera.as_ptr(), 6, 0, 1, o.as_mut_ptr(), o.len()) })),
+            ("cinecam_scene_generate", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_scene_generate(m.g, m.psi, scene, 1, o.as_mut_ptr(), o.len()) })),
+            ("cinecam_scene_direct", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_scene_direct(std::ptr::null(), scene, 0, 1, o.as_mut_ptr(), o.len()) })),
+            // The live loop (src/ffi.rs, src/ffi/live_generator.rs).
+            ("cinecam_trajectory_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut h); assert!(h.is_null()); s })),
+            ("cinecam_trajectory_duration", Box::new(|| { let mut d = 0.0; cinecam_trajectory_duration(traj, &mut d) })),
+            ("cinecam_trajectory_sample", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_trajectory_sample(traj, 0.01, o.as_mut_ptr(), 6) })),
+            ("cinecam_trajectory_bake", Box::new(|| { let mut n = 0; cinecam_trajectory_bake(traj, 30.0, 0.001, 0.05, std::ptr::null_mut(), 0, &mut n) })),
+            ("cinecam_director_stream_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 0, 1, 0.0, &mut h); assert!(h.is_null()); s })),
+            ("cinecam_director_stream_push", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_director_stream_push(ds, f.pose.as_ptr(), 126, 0.02, o.as_mut_ptr(), 6) })),
+            ("cinecam_director_stream_reset", Box::new(|| cinecam_director_stream_reset(ds, std::ptr::null(), 0))),
+            ("cinecam_director_stream_latency", Box::new(|| { let mut d = 0.0; cinecam_director_stream_latency(ds, &mut d) })),
+            ("cinecam_generator_live_stream_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, &mut h); assert!(h.is_null()); s })),
+            ("cinecam_generator_live_stream_push", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_generator_live_stream_push(ls, f.pose.as_ptr(), 126, 0.02, o.as_mut_ptr(), 6) })),
+            ("cinecam_generator_live_stream_reset", Box::new(|| cinecam_generator_live_stream_reset(ls, std::ptr::null(), 0))),
+            ("cinecam_generator_live_stream_latency", Box::new(|| { let mut d = 0.0; cinecam_generator_live_stream_latency(ls, &mut d) })),
         ]
     };
     for (name, call) in &calls {
@@ -575,12 +627,21 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
         assert_eq!(m, format!("{name}: internal error (please report): forced panic in {name} (test hook)"));
     }
     cinecam_debug_force_panic(0);
-    // The library is fully usable after a caught panic.
+    // The library is fully usable after a caught panic, streams included (a panic before
+    // the body ran left them untouched).
     expect(cinecam_check_abi(CINECAM_ABI_VERSION), CINECAM_STATUS_OK, "", "");
     expect(adjust(a, &f.intr, &f.camera, &f.pose).0, CINECAM_STATUS_OK, "", "");
-    // The guard list above covers every export in the header except the six unguarded
-    // ones audited in docs/ERRORS.md (version, abi_version, last_error_message, two frees,
-    // and this hook); the count catches an export added without a row here.
+    unsafe {
+        let mut o = [0.0f32; 6];
+        expect(cinecam_stream_push(gs, f.pose.as_ptr(), 126, o.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_director_stream_push(ds, f.pose.as_ptr(), 126, 0.0, o.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_generator_live_stream_push(ls, f.pose.as_ptr(), 126, 0.0, o.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+        let mut o = vec![0.0f32; f.frames * 6];
+        expect(generate(m.g, &f, &mo, &e, 0, &mut o), CINECAM_STATUS_OK, "", "");
+    }
+    // The guard list above covers every export in the header except the unguarded ones
+    // audited in docs/ERRORS.md (version, abi_version, last_error_message, the frees, and
+    // this hook, which is not in the header); an export in neither list fails the test.
     let header = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/include/cinecam.h")).unwrap();
     let functions: Vec<&str> = header
         .lines()
@@ -590,20 +651,22 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
         .map(|name| name.trim_start_matches('*'))
         .filter(|name| name.starts_with("cinecam_"))
         .collect();
-    let unguarded = ["cinecam_version", "cinecam_abi_version", "cinecam_last_error_message", "cinecam_exact_adjustor_free", "cinecam_scene_free"];
-    // Exports of the neural/streaming API, landing while this harness was written: each must
-    // move into `calls` above (frees into `unguarded`, with a line in the audit table of
-    // docs/ERRORS.md) as its rows are added. Anything exported and in none of the lists fails.
-    const NOT_YET_COVERED: &[&str] = &[
-        "cinecam_trajectory_new", "cinecam_trajectory_free", "cinecam_trajectory_duration", "cinecam_trajectory_sample",
-        "cinecam_trajectory_bake", "cinecam_director_stream_new", "cinecam_director_stream_free", "cinecam_director_stream_push",
-        "cinecam_director_stream_reset", "cinecam_director_stream_latency", "cinecam_adjustor_new_default",
-        "cinecam_adjustor_new_from_bytes", "cinecam_adjustor_new_from_file", "cinecam_adjustor_free",
-        "cinecam_adjustor_metadata_json", "cinecam_adjust", "cinecam_adjust_batch", "cinecam_generator_new_default",
-        "cinecam_generator_new_from_bytes", "cinecam_generator_new_from_file", "cinecam_generator_free",
-        "cinecam_generator_metadata_json", "cinecam_generate", "cinecam_generate_batch", "cinecam_stream_new",
-        "cinecam_stream_push", "cinecam_stream_reset", "cinecam_stream_free",
+    assert!(functions.len() >= 40, "the header walk found only {functions:?}");
+    let unguarded = [
+        "cinecam_version",
+        "cinecam_abi_version",
+        "cinecam_last_error_message",
+        "cinecam_exact_adjustor_free",
+        "cinecam_scene_free",
+        "cinecam_adjustor_free",
+        "cinecam_generator_free",
+        "cinecam_stream_free",
+        "cinecam_trajectory_free",
+        "cinecam_director_stream_free",
+        "cinecam_generator_live_stream_free",
     ];
+    // Exports still waiting for their row here (empty: keep it so).
+    const NOT_YET_COVERED: &[&str] = &[];
     for name in &functions {
         if NOT_YET_COVERED.contains(name) {
             println!("not yet in the forced-panic sweep: {name}");
@@ -614,9 +677,14 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             "{name} is exported but not in the forced-panic list: add it (and a row to docs/ERRORS.md)"
         );
     }
+    drop(calls);
     unsafe {
         cinecam_scene_free(scene);
         cinecam_exact_adjustor_free(a);
+        cinecam_trajectory_free(traj);
+        cinecam_director_stream_free(ds);
+        cinecam_stream_free(gs);
+        cinecam_generator_live_stream_free(ls);
     }
 }
 
@@ -812,5 +880,786 @@ fn fuzz_replay_ffi_calls() {
     }
     for m in mutations(&seeds, 1500, 4) {
         fuzz_logic::ffi_calls(&m);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The neural API (ψ `cinecam_adjustor_*`, G `cinecam_generator_*`, `cinecam_stream_*`), the
+// shot exports (`cinecam_scene_from_bvh`, `cinecam_direct`, `cinecam_scene_generate`,
+// `cinecam_scene_direct`) and the live loop (`cinecam_trajectory_*`,
+// `cinecam_director_stream_*`). Weight files come from tests/common (random, untrained).
+
+mod common;
+
+fn load_psi(bytes: &[u8]) -> (cinecam_status, *mut cinecam_adjustor) {
+    let mut a = std::ptr::dangling_mut();
+    let s = unsafe { cinecam_adjustor_new_from_bytes(bytes.as_ptr(), bytes.len(), &mut a) };
+    if s != CINECAM_STATUS_OK {
+        assert!(a.is_null(), "a failed load writes NULL to *out");
+    }
+    (s, a)
+}
+
+fn load_g(bytes: &[u8]) -> (cinecam_status, *mut cinecam_generator) {
+    let mut g = std::ptr::dangling_mut();
+    let s = unsafe { cinecam_generator_new_from_bytes(bytes.as_ptr(), bytes.len(), &mut g) };
+    if s != CINECAM_STATUS_OK {
+        assert!(g.is_null(), "a failed load writes NULL to *out");
+    }
+    (s, g)
+}
+
+/// A weight file with the tensors of `tensors` edited by `edit` (name, shape, f32 values).
+fn edited_file(model: &str, sizes: serde_json::Value, tensors: &[(String, Vec<usize>)], edit: impl Fn(&mut Vec<(String, Vec<usize>, Vec<u8>, safetensors::Dtype)>), meta: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    let valid = common::weight_file(model, sizes, tensors, 0.0, 5);
+    let st = safetensors::SafeTensors::deserialize(&valid).unwrap();
+    let (_, header) = safetensors::SafeTensors::read_metadata(&valid).unwrap();
+    let mut m: serde_json::Value = serde_json::from_str(&header.metadata().as_ref().unwrap()["cinecam"]).unwrap();
+    meta(&mut m);
+    let mut data: Vec<(String, Vec<usize>, Vec<u8>, safetensors::Dtype)> =
+        st.tensors().into_iter().map(|(n, v)| (n, v.shape().to_vec(), v.data().to_vec(), v.dtype())).collect();
+    data.sort_by(|a, b| a.0.cmp(&b.0));
+    edit(&mut data);
+    let views: Vec<(String, safetensors::tensor::TensorView)> =
+        data.iter().map(|(n, s, b, d)| (n.clone(), safetensors::tensor::TensorView::new(*d, s.clone(), b).unwrap())).collect();
+    let info = std::collections::HashMap::from([("cinecam".to_string(), m.to_string())]);
+    safetensors::tensor::serialize(views, Some(info)).unwrap()
+}
+
+fn g_sizes() -> serde_json::Value {
+    let s = common::SMALL_G;
+    serde_json::json!({"P": s.p, "L": s.l, "H": s.h, "K": s.k})
+}
+
+fn g_file(edit: impl Fn(&mut Vec<(String, Vec<usize>, Vec<u8>, safetensors::Dtype)>), meta: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    edited_file("g", g_sizes(), &common::g_tensors(&common::SMALL_G), edit, meta)
+}
+
+fn psi_file(edit: impl Fn(&mut Vec<(String, Vec<usize>, Vec<u8>, safetensors::Dtype)>), meta: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    edited_file("psi", serde_json::json!({"A": 12, "B": 8, "F": 16}), &common::psi_tensors(12, 8, 16), edit, meta)
+}
+
+/// Both loaders on `bytes` (as ψ and as G) fail with `status` and `needle`.
+#[track_caller]
+fn refuse_weights(bytes: &[u8], status: cinecam_status, needle: &str, psi: bool, g: bool) {
+    if psi {
+        let (s, _) = load_psi(bytes);
+        expect(s, status, "cinecam_adjustor_new_from_bytes", needle);
+    }
+    if g {
+        let (s, _) = load_g(bytes);
+        expect(s, status, "cinecam_generator_new_from_bytes", needle);
+    }
+}
+
+#[test]
+fn row_weight_files_truncated_or_corrupted() {
+    let (g, psi) = (common::random_g(0.1, 1), common::random_psi(2));
+    // The valid files load (and the harness's edit round-trips).
+    let (s, h) = load_g(&g);
+    expect(s, CINECAM_STATUS_OK, "", "");
+    unsafe { cinecam_generator_free(h) };
+    let (s, a) = load_psi(&psi);
+    expect(s, CINECAM_STATUS_OK, "", "");
+    unsafe { cinecam_adjustor_free(a) };
+    let (s, h) = load_g(&g_file(|_| {}, |_| {}));
+    expect(s, CINECAM_STATUS_OK, "", "");
+    unsafe { cinecam_generator_free(h) };
+    // Empty, a few bytes, cut inside the header, cut inside the data, one byte short.
+    for file in [&g, &psi] {
+        let header_len = u64::from_le_bytes(file[..8].try_into().unwrap()) as usize;
+        for cut in [0, 3, 8, 8 + header_len / 2, 8 + header_len + 10, file.len() - 1] {
+            let (s, _) = load_g(&file[..cut]);
+            assert_eq!(s, CINECAM_STATUS_PARSE_ERROR, "cut at {cut}: {}", message());
+            assert!(message().contains("truncated"), "{}", message());
+            let (s, _) = load_psi(&file[..cut]);
+            assert_eq!(s, CINECAM_STATUS_PARSE_ERROR, "cut at {cut}: {}", message());
+        }
+    }
+    // A corrupted header: a flipped byte in the JSON, a header length beyond the file.
+    let mut flipped = g.clone();
+    flipped[9] ^= 0x20; // `{"` -> `{\x02`
+    refuse_weights(&flipped, CINECAM_STATUS_PARSE_ERROR, "not a valid safetensors file", true, true);
+    let mut long = g.clone();
+    long[..8].copy_from_slice(&(g.len() as u64 * 4).to_le_bytes());
+    refuse_weights(&long, CINECAM_STATUS_PARSE_ERROR, "truncated", true, true);
+    // Not a safetensors file at all; a safetensors file that is not cinecam's.
+    refuse_weights(b"this is not a weight file", CINECAM_STATUS_PARSE_ERROR, "not a valid safetensors file", true, true);
+    let foreign = safetensors::tensor::serialize(Vec::<(String, safetensors::tensor::TensorView)>::new(), None).unwrap();
+    refuse_weights(&foreign, CINECAM_STATUS_PARSE_ERROR, "no \"cinecam\" entry", true, true);
+    let not_json = edited_file("g", g_sizes(), &common::g_tensors(&common::SMALL_G), |_| {}, |m| *m = serde_json::json!("x"));
+    refuse_weights(&not_json, CINECAM_STATUS_PARSE_ERROR, "expected format \"cinecam-weights\" version 1", true, true);
+}
+
+#[test]
+fn row_weight_files_mismatched() {
+    use safetensors::Dtype;
+    // Wrong format version, wrong format name.
+    refuse_weights(&g_file(|_| {}, |m| m["version"] = 2.into()), CINECAM_STATUS_PARSE_ERROR, "expected format \"cinecam-weights\" version 1, got \"cinecam-weights\" 2", false, true);
+    refuse_weights(&psi_file(|_| {}, |m| m["format"] = "onnx".into()), CINECAM_STATUS_PARSE_ERROR, "expected format \"cinecam-weights\" version 1, got \"onnx\" 1", true, false);
+    // The wrong model kind: a G file given to ψ and the other way round.
+    refuse_weights(&common::random_g(0.0, 1), CINECAM_STATUS_PARSE_ERROR, "this file holds model \"g\", expected \"psi\"", true, false);
+    refuse_weights(&common::random_psi(1), CINECAM_STATUS_PARSE_ERROR, "this file holds model \"psi\", expected \"g\"", false, true);
+    // Wrong dtype (F16 bytes under an F32 name).
+    let f16 = |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| {
+        let t = d.iter_mut().find(|t| t.0 == "g.dec.head2.bias").unwrap();
+        t.2.truncate(t.2.len() / 2);
+        t.3 = Dtype::F16;
+    };
+    refuse_weights(&g_file(f16, |_| {}), CINECAM_STATUS_PARSE_ERROR, "tensor g.dec.head2.bias is F16, expected F32", false, true);
+    // Wrong shape (the right number of values, transposed).
+    let transposed = |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| {
+        let t = d.iter_mut().find(|t| t.0 == "psi.fuse2.weight").unwrap();
+        t.1.reverse();
+    };
+    refuse_weights(&psi_file(transposed, |_| {}), CINECAM_STATUS_PARSE_ERROR, "tensor psi.fuse2.weight has shape [16, 6], expected [6, 16]", true, false);
+    // Metadata sizes that do not match the tensors.
+    refuse_weights(&g_file(|_| {}, |m| m["sizes"]["H"] = 13.into()), CINECAM_STATUS_PARSE_ERROR, "has shape", false, true);
+    refuse_weights(&g_file(|_| {}, |m| m["sizes"]["H"] = 0.into()), CINECAM_STATUS_PARSE_ERROR, "metadata sizes.H is missing or out of range", false, true);
+    // A missing tensor, an extra tensor.
+    refuse_weights(&g_file(|d| d.retain(|t| t.0 != "g.dec.gru.bias_hh_l0"), |_| {}), CINECAM_STATUS_PARSE_ERROR, "tensor g.dec.gru.bias_hh_l0 is missing", false, true);
+    let extra = |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| d.push(("psi.extra".into(), vec![1], vec![0; 4], Dtype::F32));
+    refuse_weights(&psi_file(extra, |_| {}), CINECAM_STATUS_PARSE_ERROR, "unexpected tensor psi.extra (1 unused); the file does not match this architecture", true, false);
+    // Non-finite weights (NaN, +Inf) anywhere.
+    for (bits, what) in [(f32::NAN, "NaN"), (f32::INFINITY, "Inf")] {
+        let poison = move |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| {
+            let t = d.iter_mut().find(|t| t.0.ends_with("fuse1.linear.weight") || t.0 == "g.dec.gru.weight_hh_l0").unwrap();
+            t.2[8..12].copy_from_slice(&bits.to_le_bytes());
+        };
+        refuse_weights(&psi_file(poison, |_| {}), CINECAM_STATUS_NON_FINITE, "tensor psi.fuse1.linear.weight holds a non-finite value at index 2", true, false);
+        refuse_weights(&g_file(poison, |_| {}), CINECAM_STATUS_NON_FINITE, "tensor g.dec.gru.weight_hh_l0 holds a non-finite value at index 2", false, true);
+        let _ = what;
+    }
+    // A normalisation std that is not positive (a division by zero later).
+    let zero_std = |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| {
+        let t = d.iter_mut().find(|t| t.0 == "g.norm.c_std").unwrap();
+        t.2[..4].copy_from_slice(&0.0f32.to_le_bytes());
+    };
+    refuse_weights(&g_file(zero_std, |_| {}), CINECAM_STATUS_PARSE_ERROR, "a normalisation std in g.norm is not positive", false, true);
+}
+
+#[test]
+fn row_weight_files_from_disk() {
+    let dir = std::env::temp_dir().join(format!("cinecam-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("g.safetensors");
+    std::fs::write(&good, common::random_g(0.0, 3)).unwrap();
+    let bad = dir.join("cut.safetensors");
+    std::fs::write(&bad, &common::random_psi(3)[..40]).unwrap();
+    let c = |p: &std::path::Path| std::ffi::CString::new(p.to_str().unwrap()).unwrap();
+    unsafe {
+        let (mut g, mut a) = (std::ptr::dangling_mut(), std::ptr::dangling_mut());
+        expect(cinecam_generator_new_from_file(c(&good).as_ptr(), &mut g), CINECAM_STATUS_OK, "", "");
+        cinecam_generator_free(g);
+        expect(cinecam_adjustor_new_from_file(c(&bad).as_ptr(), &mut a), CINECAM_STATUS_PARSE_ERROR, "cinecam_adjustor_new_from_file", "truncated");
+        assert!(a.is_null());
+        let missing = dir.join("missing.safetensors");
+        expect(cinecam_generator_new_from_file(c(&missing).as_ptr(), &mut g), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_new_from_file", "cannot read");
+        assert!(g.is_null());
+        expect(cinecam_adjustor_new_from_file(c(&dir).as_ptr(), &mut a), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_adjustor_new_from_file", "cannot read");
+        expect(cinecam_adjustor_new_from_file(std::ptr::null(), &mut a), CINECAM_STATUS_NULL_POINTER, "cinecam_adjustor_new_from_file", "path is NULL");
+        expect(cinecam_generator_new_from_file(c"\xff\xfe.bin".as_ptr(), &mut g), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_new_from_file", "path is not UTF-8");
+        expect(cinecam_generator_new_from_file(c(&good).as_ptr(), std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_new_from_file", "out is NULL");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+struct Models {
+    g: *mut cinecam_generator,
+    psi: *mut cinecam_adjustor,
+}
+
+impl Drop for Models {
+    fn drop(&mut self) {
+        unsafe {
+            cinecam_generator_free(self.g);
+            cinecam_adjustor_free(self.psi);
+        }
+    }
+}
+
+fn models() -> Models {
+    let (s, g) = load_g(&common::random_g(0.05, 11));
+    assert_eq!(s, CINECAM_STATUS_OK);
+    let (s, psi) = load_psi(&common::random_psi(12));
+    assert_eq!(s, CINECAM_STATUS_OK);
+    Models { g, psi }
+}
+
+fn motion(f: &Fixture, frames: usize) -> Vec<f32> {
+    (0..frames).flat_map(|_| f.pose.iter().copied()).collect()
+}
+
+unsafe fn generate(g: *const cinecam_generator, f: &Fixture, motion: &[f32], emotion: &[f32], flags: u32, out: &mut [f32]) -> cinecam_status {
+    unsafe {
+        cinecam_generate(g, std::ptr::null(), &f.intr, motion.as_ptr(), motion.len(), emotion.as_ptr(), emotion.len(), f.camera.as_ptr(), 6, 7, flags, out.as_mut_ptr(), out.len())
+    }
+}
+
+#[test]
+fn row_neural_null_handles_and_pointers() {
+    let f = fixture();
+    let m = models();
+    let mo = motion(&f, 4);
+    let e = [1.0f32];
+    let mut out = vec![0.0f32; 24];
+    let mut cam = [0.0f32; 6];
+    let mut n = 0usize;
+    let null_g = std::ptr::null::<cinecam_generator>();
+    let null_a = std::ptr::null::<cinecam_adjustor>();
+    unsafe {
+        for make in [cinecam_adjustor_new_default as unsafe extern "C" fn(*mut *mut cinecam_adjustor) -> cinecam_status] {
+            expect(make(std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_adjustor_new_default", "out is NULL");
+        }
+        expect(cinecam_generator_new_default(std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_new_default", "out is NULL");
+        let mut h = std::ptr::dangling_mut();
+        expect(cinecam_generator_new_from_bytes(std::ptr::null(), 10, &mut h), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_new_from_bytes", "bytes is NULL");
+        let mut a = std::ptr::dangling_mut();
+        expect(cinecam_adjustor_new_from_bytes(std::ptr::null(), 0, &mut a), CINECAM_STATUS_PARSE_ERROR, "cinecam_adjustor_new_from_bytes", "truncated");
+        assert!(a.is_null());
+        expect(cinecam_adjust(null_a, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_adjust", "adjustor is NULL");
+        expect(cinecam_adjust(m.psi, std::ptr::null(), f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_adjust", "intrinsics is NULL");
+        expect(cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, std::ptr::null_mut(), 6, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_adjust", "out_camera is NULL");
+        expect(cinecam_adjust_batch(null_a, &f.intr, 0, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null_mut(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_adjust_batch", "adjustor is NULL");
+        expect(cinecam_adjust_batch(m.psi, &f.intr, 1, std::ptr::null(), 6, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_adjust_batch", "cameras is NULL");
+        expect(generate(null_g, &f, &mo, &e, 0, &mut out), CINECAM_STATUS_NULL_POINTER, "cinecam_generate", "generator is NULL");
+        expect(cinecam_generate(m.g, null_a, &f.intr, std::ptr::null(), 126, e.as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_generate", "motion is NULL");
+        expect(cinecam_generate(m.g, null_a, &f.intr, mo.as_ptr(), 126, std::ptr::null(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_generate", "emotion is NULL");
+        expect(cinecam_generate(m.g, null_a, &f.intr, mo.as_ptr(), 126, e.as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, std::ptr::null_mut(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_generate", "out_cameras is NULL");
+        // A NULL adjustor is documented as optional (the exact adjuster adjusts the start).
+        expect(cinecam_generate(m.g, null_a, &f.intr, mo.as_ptr(), 126, e.as_ptr(), 1, f.camera.as_ptr(), 6, 7, CINECAM_GENERATE_ADJUST, out.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_generate_batch(null_g, null_a, &f.intr, 1, 1, mo.as_ptr(), 126, e.as_ptr(), 1, f.camera.as_ptr(), 6, 1, 0, 1, out.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_generate_batch", "generator is NULL");
+        expect(cinecam_generator_metadata_json(null_g, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_metadata_json", "generator is NULL");
+        expect(cinecam_adjustor_metadata_json(m.psi, std::ptr::null_mut(), 0, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_adjustor_metadata_json", "out_len is NULL");
+        let mut st = std::ptr::dangling_mut();
+        expect(cinecam_stream_new(null_g, f.camera.as_ptr(), 6, 1.0, 1, &mut st), CINECAM_STATUS_NULL_POINTER, "cinecam_stream_new", "generator is NULL");
+        expect(cinecam_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_stream_new", "out is NULL");
+        expect(cinecam_stream_push(std::ptr::null_mut(), f.pose.as_ptr(), 126, cam.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_stream_push", "stream is NULL");
+        expect(cinecam_stream_reset(std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_stream_reset", "stream is NULL");
+        expect(cinecam_scene_generate(null_g, null_a, std::ptr::null(), 1, out.as_mut_ptr(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_generate", "generator is NULL");
+        expect(cinecam_scene_generate(m.g, null_a, std::ptr::null(), 1, out.as_mut_ptr(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_generate", "scene is NULL");
+        expect(cinecam_scene_direct(null_a, std::ptr::null(), 0, 1, out.as_mut_ptr(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_direct", "scene is NULL");
+        expect(cinecam_direct(std::ptr::null(), mo.as_ptr(), 126, e.as_ptr(), 1, f.camera.as_ptr(), 6, 0, 1, out.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_direct", "intrinsics is NULL");
+        let mut t = std::ptr::dangling_mut();
+        expect(cinecam_trajectory_new(std::ptr::null(), 6, 30.0, &mut t), CINECAM_STATUS_NULL_POINTER, "cinecam_trajectory_new", "cameras is NULL");
+        assert!(t.is_null());
+        let mut d = 0.0f64;
+        expect(cinecam_trajectory_duration(std::ptr::null(), &mut d), CINECAM_STATUS_NULL_POINTER, "cinecam_trajectory_duration", "trajectory is NULL");
+        expect(cinecam_trajectory_sample(std::ptr::null(), 0.0, cam.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_trajectory_sample", "trajectory is NULL");
+        expect(cinecam_trajectory_bake(std::ptr::null(), 30.0, 0.001, 0.05, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_NULL_POINTER, "cinecam_trajectory_bake", "trajectory is NULL");
+        let mut ds = std::ptr::dangling_mut();
+        expect(cinecam_director_stream_new(std::ptr::null(), f.camera.as_ptr(), 6, 1.0, 0, 1, 0.0, &mut ds), CINECAM_STATUS_NULL_POINTER, "cinecam_director_stream_new", "intrinsics is NULL");
+        assert!(ds.is_null());
+        expect(cinecam_director_stream_push(std::ptr::null(), f.pose.as_ptr(), 126, 0.03, cam.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_director_stream_push", "stream is NULL");
+        expect(cinecam_director_stream_reset(std::ptr::null(), std::ptr::null(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_director_stream_reset", "stream is NULL");
+        expect(cinecam_director_stream_latency(std::ptr::null(), &mut d), CINECAM_STATUS_NULL_POINTER, "cinecam_director_stream_latency", "stream is NULL");
+        let mut bs = std::ptr::dangling_mut();
+        expect(cinecam_scene_from_bvh(std::ptr::null(), 5, 0.0, &mut bs), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_from_bvh", "bytes is NULL");
+        assert!(bs.is_null());
+        // Frees ignore NULL.
+        cinecam_adjustor_free(std::ptr::null_mut());
+        cinecam_generator_free(std::ptr::null_mut());
+        cinecam_stream_free(std::ptr::null_mut());
+        cinecam_trajectory_free(std::ptr::null_mut());
+        cinecam_director_stream_free(std::ptr::null_mut());
+        // Metadata: size query, then fill; unknown flags bits are refused.
+        expect(cinecam_generator_metadata_json(m.g, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_BUFFER_TOO_SMALL, "cinecam_generator_metadata_json", "are needed (JSON plus NUL)");
+        let mut buf = vec![0u8; n + 1];
+        expect(cinecam_generator_metadata_json(m.g, buf.as_mut_ptr().cast(), buf.len(), &mut n), CINECAM_STATUS_OK, "", "");
+        let v: serde_json::Value = serde_json::from_slice(&buf[..n]).unwrap();
+        assert_eq!(v["model"], "g");
+        expect(generate(m.g, &f, &mo, &e, 6, &mut out), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate", "flags has unknown bits 0x6");
+    }
+}
+
+#[test]
+fn row_neural_wrong_lengths() {
+    let f = fixture();
+    let m = models();
+    let mo = motion(&f, 4);
+    let mut out = vec![0.0f32; 25];
+    let mut cam = [0.0f32; 7];
+    unsafe {
+        expect(cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 5, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_INVALID_LENGTH, "cinecam_adjust", "camera: expected 6 floats");
+        expect(cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 125, cam.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_INVALID_LENGTH, "cinecam_adjust", "pose: expected 126 floats");
+        expect(cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 7, std::ptr::null_mut()), CINECAM_STATUS_INVALID_LENGTH, "cinecam_adjust", "out_camera: expected 6 floats, got 7");
+        expect(cinecam_adjust_batch(m.psi, &f.intr, 2, f.camera.as_ptr(), 6, mo.as_ptr(), 252, out.as_mut_ptr(), 12), CINECAM_STATUS_INVALID_LENGTH, "cinecam_adjust_batch", "cameras: expected 12 floats (count x 6), got 6");
+        expect(cinecam_adjust_batch(m.psi, &f.intr, usize::MAX, f.camera.as_ptr(), 6, mo.as_ptr(), 252, out.as_mut_ptr(), 12), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_adjust_batch", "is too large");
+        // count = 0 is an empty batch (inputs may be NULL with length 0; the output pointer is required).
+        expect(cinecam_adjust_batch(m.psi, &f.intr, 0, std::ptr::null(), 0, std::ptr::null(), 0, out.as_mut_ptr(), 0), CINECAM_STATUS_OK, "", "");
+        expect(generate(m.g, &f, &mo[..500], &[1.0], 0, &mut out[..24]), CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", "motion: expected T x 126 floats with T >= 1, got 500");
+        expect(generate(m.g, &f, &mo, &[1.0], 0, &mut out[..25]), CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", "out_cameras: expected 24 floats (T x 6), got 25");
+        let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 7, 7, 0, out.as_mut_ptr(), 24);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", "camera: expected 6 floats");
+        let e = [1.0f32; 2];
+        let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 2, 2, mo.as_ptr(), mo.len(), e.as_ptr(), 1, f.camera.as_ptr(), 6, 1, 0, 1, out.as_mut_ptr(), 24);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate_batch", "emotions: expected 2 values (one per shot), got 1");
+        let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, usize::MAX, 2, mo.as_ptr(), mo.len(), e.as_ptr(), 2, f.camera.as_ptr(), 6, 1, 0, 1, out.as_mut_ptr(), 24);
+        expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate_batch", "is too large");
+        let mut st = std::ptr::null_mut();
+        expect(cinecam_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 1, &mut st), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_stream_push(st, f.pose.as_ptr(), 127, cam.as_mut_ptr(), 6), CINECAM_STATUS_INVALID_LENGTH, "cinecam_stream_push", "pose: expected 126 floats");
+        expect(cinecam_stream_push(st, f.pose.as_ptr(), 126, cam.as_mut_ptr(), 7), CINECAM_STATUS_INVALID_LENGTH, "cinecam_stream_push", "out_camera: expected 6 floats, got 7");
+        cinecam_stream_free(st);
+        let s = cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), e.as_ptr(), 2, f.camera.as_ptr(), 6, 0, 1, out.as_mut_ptr(), 24);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_direct", "emotion: expected 1 value or one per frame (4), got 2");
+        let (_, scene) = parse(&f.scene_json);
+        expect(cinecam_scene_generate(m.g, m.psi, scene, 1, out.as_mut_ptr(), 17), CINECAM_STATUS_INVALID_LENGTH, "cinecam_scene_generate", "out_cameras: expected 18 floats (frame_count x 6), got 17");
+        expect(cinecam_scene_direct(m.psi, scene, 0, 1, out.as_mut_ptr(), 19), CINECAM_STATUS_INVALID_LENGTH, "cinecam_scene_direct", "out_cameras: expected 18 floats (frame_count x 6), got 19");
+        expect(cinecam_scene_direct(m.psi, scene, 6, 1, out.as_mut_ptr(), 18), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_scene_direct", "style is 6; expected 0..=5");
+        expect(cinecam_scene_generate(m.g, m.psi, scene, 1, out.as_mut_ptr(), 18), CINECAM_STATUS_OK, "", "");
+        assert!(out[..18].iter().all(|v| v.is_finite()));
+        cinecam_scene_free(scene);
+    }
+}
+
+#[test]
+fn row_neural_emotion_out_of_range_or_wrong_length() {
+    let f = fixture();
+    let m = models();
+    let mo = motion(&f, 4);
+    let mut out = vec![0.0f32; 24];
+    unsafe {
+        // A curve of the wrong length (neither 1 nor T values).
+        for n in [0usize, 2, 3, 5] {
+            let e = vec![1.0f32; n];
+            let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), if n == 0 { std::ptr::null() } else { e.as_ptr() }, n, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 24);
+            expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", &format!("emotion: expected 1 value or one per frame (4), got {n}"));
+        }
+        // Values outside the model's range (its metadata says 0.05 <= E <= 3), NaN, ±Inf.
+        for (k, bad) in [(0usize, 0.0f32), (3, -1.0), (2, 3.0001), (1, 0.04), (0, f32::NAN), (3, f32::INFINITY)] {
+            let mut e = vec![1.0f32; 4];
+            e[k] = bad;
+            expect(generate(m.g, &f, &mo, &e, 0, &mut out), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate", &format!("emotion[{k}] is {bad}; this model accepts 0.05 <= E <= 3"));
+            expect(generate(m.g, &f, &mo, &[bad], 0, &mut out), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate", "this model accepts 0.05 <= E <= 3");
+            let mut st = std::ptr::dangling_mut();
+            expect(cinecam_stream_new(m.g, f.camera.as_ptr(), 6, bad, 1, &mut st), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_stream_new", &format!("emotion is {bad}; this model accepts 0.05 <= E <= 3"));
+            assert!(st.is_null());
+            let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 2, 2, mo.as_ptr(), mo.len(), [1.0, bad].as_ptr(), 2, [f.camera, f.camera].as_flattened().as_ptr(), 12, 1, 0, 2, out.as_mut_ptr(), 24);
+            expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate_batch", "shot 1");
+            // The director's own range is 0 < E <= 3 (row 7), wider than this G's.
+            let director_ok = bad > 0.0 && bad <= 3.0;
+            let s = cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), e.as_ptr(), 4, f.camera.as_ptr(), 6, 0, 1, out.as_mut_ptr(), 24);
+            assert_eq!(s, if director_ok { CINECAM_STATUS_OK } else { CINECAM_STATUS_INVALID_ARGUMENT }, "{bad}: {}", message());
+            let mut ds = std::ptr::dangling_mut();
+            let s = cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, bad, 0, 1, 0.0, &mut ds);
+            if director_ok {
+                assert_eq!(s, CINECAM_STATUS_OK);
+                cinecam_director_stream_free(ds);
+            } else {
+                assert_eq!(s, CINECAM_STATUS_INVALID_ARGUMENT, "{bad}: {}", message());
+                assert!(ds.is_null());
+            }
+        }
+        // Every value at the ends of the range is accepted.
+        expect(generate(m.g, &f, &mo, &[0.05, 3.0, 1.0, 0.05], 0, &mut out), CINECAM_STATUS_OK, "", "");
+    }
+}
+
+#[test]
+fn row_neural_zero_and_too_many_frames() {
+    let f = fixture();
+    let m = models();
+    let mut out = vec![0.0f32; 6];
+    unsafe {
+        // T = 0: no motion.
+        let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, std::ptr::null(), 0, [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, std::ptr::null_mut(), 0);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", "motion: expected T x 126 floats with T >= 1, got 0");
+        let s = cinecam_direct(&f.intr, std::ptr::null(), 0, [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 0, 1, std::ptr::null_mut(), 0);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_direct", "motion: expected T x 126 floats with T >= 1, got 0");
+        // A batch of shots with 0 frames each; an empty batch is OK.
+        let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 1, 0, std::ptr::null(), 0, [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 1, 0, 1, out.as_mut_ptr(), 0);
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate_batch", "frames: expected at least one frame per shot, got 0");
+        let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 0, 5, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), 0, 1, 0, 4, out.as_mut_ptr(), 0);
+        expect(s, CINECAM_STATUS_OK, "", "");
+        // T = 108,001 (above scene::MAX_FRAMES) is refused before anything runs.
+        let t = cinecam::scene::MAX_FRAMES + 1;
+        let mo: Vec<f32> = motion(&f, t);
+        out.resize(t * 6, 0.0);
+        let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), out.len());
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate", "motion: 108001 frames is more than the maximum of 108000");
+        let s = cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 0, 1, out.as_mut_ptr(), out.len());
+        assert_eq!(s, CINECAM_STATUS_INVALID_LENGTH, "{}", message());
+        assert!(message().contains("108000"), "{}", message());
+        // Trajectories: no cameras, more than the maximum.
+        let mut tr = std::ptr::dangling_mut();
+        expect(cinecam_trajectory_new(std::ptr::null(), 0, 30.0, &mut tr), CINECAM_STATUS_INVALID_LENGTH, "cinecam_trajectory_new", "T >= 1, got 0");
+        let cams: Vec<f32> = (0..t).flat_map(|_| f.camera).collect();
+        expect(cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut tr), CINECAM_STATUS_INVALID_LENGTH, "cinecam_trajectory_new", "expected 1..=108000 cameras, got 108001");
+        assert!(tr.is_null());
+    }
+}
+
+#[test]
+fn row_neural_non_finite_inputs() {
+    let f = fixture();
+    let m = models();
+    let mut bad_pose = f.pose.clone();
+    bad_pose[20 * 6 + 5] = f32::NAN;
+    let mut bad_cam = f.camera;
+    bad_cam[1] = f32::INFINITY;
+    let mut out = vec![0.0f32; 12];
+    unsafe {
+        expect(cinecam_adjust(m.psi, &f.intr, f.camera.as_ptr(), 6, bad_pose.as_ptr(), 126, out.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_NON_FINITE, "cinecam_adjust", "pose[20] (RightToes)[5] (roll) is NaN");
+        expect(cinecam_adjust(m.psi, &f.intr, bad_cam.as_ptr(), 6, f.pose.as_ptr(), 126, out.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_NON_FINITE, "cinecam_adjust", "is inf");
+        let mo: Vec<f32> = f.pose.iter().chain(&bad_pose).copied().collect();
+        let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 12);
+        expect(s, CINECAM_STATUS_NON_FINITE, "cinecam_generate", "motion[1][20] (RightToes)[5] (roll) is NaN");
+        let s = cinecam_adjust_batch(m.psi, &f.intr, 2, [f.camera, bad_cam].as_flattened().as_ptr(), 12, motion(&f, 2).as_ptr(), 252, out.as_mut_ptr(), 12);
+        expect(s, CINECAM_STATUS_NON_FINITE, "cinecam_adjust_batch", "cameras[1]");
+        let mut st = std::ptr::dangling_mut();
+        expect(cinecam_stream_new(m.g, bad_cam.as_ptr(), 6, 1.0, 1, &mut st), CINECAM_STATUS_NON_FINITE, "cinecam_stream_new", "is inf");
+        assert!(st.is_null());
+        let mut tr = std::ptr::dangling_mut();
+        expect(cinecam_trajectory_new(bad_cam.as_ptr(), 6, 30.0, &mut tr), CINECAM_STATUS_NON_FINITE, "cinecam_trajectory_new", "cameras[0]");
+    }
+}
+
+/// G's stream: a NaN pose is refused and changes nothing; reset starts over; a stream
+/// outlives its generator handle (it shares the weights).
+#[test]
+fn row_stream_misuse() {
+    let f = fixture();
+    let m = models();
+    let frames = 5;
+    let mo = motion(&f, frames);
+    let mut batch = vec![0.0f32; frames * 6];
+    unsafe {
+        let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.5f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, batch.as_mut_ptr(), batch.len());
+        expect(s, CINECAM_STATUS_OK, "", "");
+        // A second generator from the same file, freed while its stream runs.
+        let (_, g2) = load_g(&common::random_g(0.05, 11));
+        let mut st = std::ptr::null_mut();
+        expect(cinecam_stream_new(g2, f.camera.as_ptr(), 6, 1.5, 7, &mut st), CINECAM_STATUS_OK, "", "");
+        cinecam_generator_free(g2);
+        let mut nan_pose = f.pose.clone();
+        nan_pose[0] = f32::NAN;
+        let mut streamed = vec![0.0f32; frames * 6];
+        for pass in 0..2 {
+            for t in 0..frames {
+                let mut cam = [7.0f32; 6];
+                expect(cinecam_stream_push(st, nan_pose.as_ptr(), 126, cam.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_stream_push", "pose[0] (Hips)[0] (x) is NaN");
+                assert_eq!(cam, [7.0; 6], "a refused push writes nothing");
+                expect(cinecam_stream_push(st, mo[t * 126..].as_ptr(), 126, streamed[t * 6..].as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+            }
+            // Streaming equals batch (within 1e-5), around the refused pushes, before and after a reset.
+            for (a, b) in streamed.iter().zip(&batch) {
+                assert!((a - b).abs() <= 1e-5 * (1.0 + b.abs()), "pass {pass}: stream {a} vs batch {b}");
+            }
+            expect(cinecam_stream_reset(st), CINECAM_STATUS_OK, "", "");
+        }
+        cinecam_stream_free(st);
+    }
+}
+
+/// The director stream: bad dt (NaN/Inf: NON_FINITE, negative: INVALID_ARGUMENT, nothing
+/// changes), bad style, duration or emotion at creation, reset with a bad camera.
+#[test]
+fn row_director_stream_bad_dt_and_arguments() {
+    let f = fixture();
+    let mut cam = [0.0f32; 6];
+    unsafe {
+        let mut ds = std::ptr::dangling_mut();
+        expect(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 6, 1, 0.0, &mut ds), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_director_stream_new", "style is 6; expected 0..=5");
+        assert!(ds.is_null());
+        for d in [f32::NAN, -1.0, f32::INFINITY] {
+            expect(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 0, 1, d, &mut ds), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_director_stream_new", &format!("duration_s is {d}"));
+        }
+        expect(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 5, 1.0, 0, 1, 0.0, &mut ds), CINECAM_STATUS_INVALID_LENGTH, "cinecam_director_stream_new", "camera: expected 6 floats");
+        expect(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 1, 3, 2.0, &mut ds), CINECAM_STATUS_OK, "", "");
+        let mut reference_run = Vec::new();
+        let mut ds2 = std::ptr::null_mut();
+        expect(cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 1, 3, 2.0, &mut ds2), CINECAM_STATUS_OK, "", "");
+        for t in 0..6 {
+            let dt = if t == 0 { 0.0 } else { 1.0 / 45.0 };
+            expect(cinecam_director_stream_push(ds2, f.pose.as_ptr(), 126, dt, cam.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+            reference_run.push(cam);
+        }
+        for t in 0..6 {
+            let dt = if t == 0 { 0.0 } else { 1.0 / 45.0 };
+            for (bad, status, needle) in [
+                (f32::NAN, CINECAM_STATUS_NON_FINITE, "dt is NaN; expected the frame's duration in seconds"),
+                (f32::NEG_INFINITY, CINECAM_STATUS_NON_FINITE, "dt is -inf"),
+                (-0.01, CINECAM_STATUS_INVALID_ARGUMENT, "dt is -0.01; time cannot run backwards"),
+            ] {
+                if t > 0 {
+                    let mut c = [9.0f32; 6];
+                    expect(cinecam_director_stream_push(ds, f.pose.as_ptr(), 126, bad, c.as_mut_ptr(), 6), status, "cinecam_director_stream_push", needle);
+                    assert_eq!(c, [9.0; 6]);
+                }
+            }
+            let mut nan_pose = f.pose.clone();
+            nan_pose[7] = f32::NAN;
+            expect(cinecam_director_stream_push(ds, nan_pose.as_ptr(), 126, dt, cam.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_director_stream_push", "is NaN");
+            expect(cinecam_director_stream_push(ds, f.pose.as_ptr(), 126, dt, cam.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+            // The refused pushes changed nothing: the same cameras as the clean run.
+            assert_eq!(cam.map(f32::to_bits), reference_run[t].map(f32::to_bits), "frame {t}");
+        }
+        let mut bad = f.camera;
+        bad[3] = f32::NAN;
+        expect(cinecam_director_stream_reset(ds, bad.as_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_director_stream_reset", "is NaN");
+        expect(cinecam_director_stream_reset(ds, f.camera.as_ptr(), 5), CINECAM_STATUS_INVALID_LENGTH, "cinecam_director_stream_reset", "camera: expected 6 floats");
+        expect(cinecam_director_stream_reset(ds, std::ptr::null(), 0), CINECAM_STATUS_OK, "", "");
+        let mut lat = 0.0f64;
+        expect(cinecam_director_stream_latency(ds, &mut lat), CINECAM_STATUS_OK, "", "");
+        assert!(lat > 0.0 && lat.is_finite());
+        cinecam_director_stream_free(ds);
+        cinecam_director_stream_free(ds2);
+    }
+}
+
+#[test]
+fn row_trajectory_bad_arguments() {
+    let f = fixture();
+    let cams: Vec<f32> = (0..4).flat_map(|_| f.camera).collect();
+    let mut cam = [0.0f32; 6];
+    let mut n = 0usize;
+    unsafe {
+        let mut t = std::ptr::dangling_mut();
+        for fps in [0.0f32, -30.0, f32::NAN, 1000.5] {
+            expect(cinecam_trajectory_new(cams.as_ptr(), cams.len(), fps, &mut t), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_trajectory_new", "expected 0 < fps <= 1000");
+            assert!(t.is_null());
+        }
+        expect(cinecam_trajectory_new(cams.as_ptr(), 23, 30.0, &mut t), CINECAM_STATUS_INVALID_LENGTH, "cinecam_trajectory_new", "cameras: expected T x 6 floats with T >= 1, got 23");
+        expect(cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut t), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_trajectory_sample(t, f64::NAN, cam.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_trajectory_sample", "NaN");
+        expect(cinecam_trajectory_sample(t, 1e300, cam.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+        // Held at the last camera (to rounding: rotations go through quaternions).
+        assert!(cam.iter().zip(&cams[18..]).all(|(a, b)| (a - b).abs() < 1e-4), "held at the last camera: {cam:?}");
+        expect(cinecam_trajectory_sample(t, 0.0, cam.as_mut_ptr(), 5), CINECAM_STATUS_INVALID_LENGTH, "cinecam_trajectory_sample", "out_camera: expected 6 floats, got 5");
+        for rate in [0.0f32, f32::NAN, 1001.0] {
+            expect(cinecam_trajectory_bake(t, rate, 0.001, 0.05, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_trajectory_bake", "expected 0 < rate <= 1000");
+        }
+        expect(cinecam_trajectory_bake(t, 30.0, -1.0, 0.05, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_trajectory_bake", "expected a finite value >= 0");
+        expect(cinecam_trajectory_bake(t, 30.0, 0.001, 0.05, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_BUFFER_TOO_SMALL, "cinecam_trajectory_bake", "out_keys holds 0 floats");
+        cinecam_trajectory_free(t);
+    }
+}
+
+/// Found by the ffi_calls replay (op 15): a batch of shots with 0 frames each made
+/// `chunks_exact_mut(0)` panic inside `cinecam_generate_batch` (INTERNAL_ERROR, caught by
+/// `guard`). It is now an `INVALID_LENGTH`.
+#[test]
+fn regression_generate_batch_with_zero_frames_per_shot() {
+    let f = fixture();
+    let m = models();
+    let mut out = [0.0f32; 1];
+    for (batch, threads) in [(1usize, 1u32), (3, 2)] {
+        let e = vec![1.0f32; batch];
+        let cams: Vec<f32> = (0..batch).flat_map(|_| f.camera).collect();
+        let s = unsafe { cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, batch, 0, std::ptr::null(), 0, e.as_ptr(), batch, cams.as_ptr(), cams.len(), 1, 0, threads, out.as_mut_ptr(), 0) };
+        expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_generate_batch", "frames: expected at least one frame per shot, got 0");
+    }
+}
+
+/// Found by the ffi_calls replay (op 17): `cinecam_director_stream_new` with a huge finite
+/// `duration_s` (1e30) overflowed `frames + 1` (INTERNAL_ERROR in a debug build, a wrapped
+/// frame count in release). Durations above 3600 s (108,000 frames) are now refused.
+#[test]
+fn regression_director_stream_with_a_huge_duration() {
+    let f = fixture();
+    for d in [1e30f32, f32::MAX, 3600.5] {
+        let mut ds = std::ptr::dangling_mut();
+        let s = unsafe { cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 2, 1, d, &mut ds) };
+        expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_director_stream_new", "expected 0 <= duration_s <= 3600 (0 for 5 s)");
+        assert!(ds.is_null());
+    }
+    let mut ds = std::ptr::null_mut();
+    expect(unsafe { cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 2, 1, 3600.0, &mut ds) }, CINECAM_STATUS_OK, "", "");
+    unsafe { cinecam_director_stream_free(ds) };
+}
+
+/// Found by the weights fuzzer (fuzz/corpus/weights/regression_overflow_psi.bin): finite
+/// weights near f32::MAX loaded fine, and ψ then returned NaN cameras with OK. ψ and G now
+/// refuse a non-finite camera with NON_FINITE, in every export that runs them.
+#[test]
+fn regression_finite_but_huge_weights_never_give_non_finite_cameras() {
+    use safetensors::Dtype;
+    let f = fixture();
+    let huge = |names: &'static [&'static str]| {
+        move |d: &mut Vec<(String, Vec<usize>, Vec<u8>, Dtype)>| {
+            for t in d.iter_mut().filter(|t| names.contains(&t.0.as_str())) {
+                for c in t.2.chunks_exact_mut(4) {
+                    c.copy_from_slice(&3e38f32.to_le_bytes());
+                }
+            }
+        }
+    };
+    let (s, psi) = load_psi(&psi_file(huge(&["psi.fuse1.linear.weight", "psi.fuse2.weight"]), |_| {}));
+    expect(s, CINECAM_STATUS_OK, "", "");
+    let (s, g) = load_g(&g_file(huge(&["g.dec.head1.weight", "g.dec.head2.weight"]), |_| {}));
+    expect(s, CINECAM_STATUS_OK, "", "");
+    let mo = motion(&f, 3);
+    let mut out = vec![0.0f32; 18];
+    unsafe {
+        expect(cinecam_adjust(psi, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, out.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_NON_FINITE, "cinecam_adjust", "ψ produced a non-finite camera");
+        expect(cinecam_adjust_batch(psi, &f.intr, 1, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, out.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_adjust_batch", "ψ produced a non-finite camera");
+        let s = cinecam_generate(g, psi, &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, CINECAM_GENERATE_ADJUST, out.as_mut_ptr(), 18);
+        expect(s, CINECAM_STATUS_NON_FINITE, "cinecam_generate", "ψ produced a non-finite camera");
+        let s = cinecam_generate(g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 18);
+        expect(s, CINECAM_STATUS_NON_FINITE, "cinecam_generate", "G produced a non-finite camera at frame 0");
+        let mut st = std::ptr::null_mut();
+        expect(cinecam_stream_new(g, f.camera.as_ptr(), 6, 1.0, 7, &mut st), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_stream_push(st, f.pose.as_ptr(), 126, out.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_stream_push", "G produced a non-finite camera at frame 0");
+        cinecam_stream_free(st);
+        let (_, scene) = parse(&f.scene_json);
+        expect(cinecam_scene_generate(g, std::ptr::null(), scene, 1, out.as_mut_ptr(), 18), CINECAM_STATUS_NON_FINITE, "cinecam_scene_generate", "G produced a non-finite camera");
+        cinecam_scene_free(scene);
+        cinecam_generator_free(g);
+        cinecam_adjustor_free(psi);
+    }
+    fuzz_logic::weights(&std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/weights/regression_overflow_psi.bin")).unwrap());
+}
+
+/// Found while writing the trajectory op of the ffi_calls fuzzer: a trajectory at a tiny fps
+/// lasts up to ~1e30 s, and baking it tried to allocate one sample per 1/rate s (a hang, then
+/// an abort on allocation failure, which `guard` cannot catch). Bake now refuses more than
+/// `live::MAX_BAKE_SAMPLES` samples before allocating anything.
+#[test]
+fn regression_bake_of_a_very_long_trajectory_is_refused_not_attempted() {
+    let f = fixture();
+    let cams: Vec<f32> = (0..2).flat_map(|_| f.camera).collect();
+    let mut n = 0usize;
+    unsafe {
+        for fps in [1e-30f32, 1e-4] {
+            let mut t = std::ptr::null_mut();
+            expect(cinecam_trajectory_new(cams.as_ptr(), cams.len(), fps, &mut t), CINECAM_STATUS_OK, "", "");
+            expect(cinecam_trajectory_bake(t, 1000.0, 0.001, 0.05, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_trajectory_bake", "samples, more than the maximum");
+            cinecam_trajectory_free(t);
+        }
+    }
+}
+
+#[test]
+fn row_malformed_bvh_through_the_c_abi() {
+    // The bvh_import seeds start with the fuzz target's options byte.
+    let good = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/bvh_import/cmu_6frames.bvh")).unwrap()[1..].to_vec();
+    let cases: [&[u8]; 6] = [
+        b"",
+        b"HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n",
+        b"HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 99999999999\nFrame Time: 0.033\n",
+        b"\xff\xfe\x00garbage",
+        b"HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.033\n0 0 0\n",
+        &good[..good.len() / 2],
+    ];
+    unsafe {
+        for text in cases {
+            let mut s = std::ptr::dangling_mut();
+            let st = cinecam_scene_from_bvh(text.as_ptr(), text.len(), 0.0, &mut s);
+            assert_eq!(st, CINECAM_STATUS_PARSE_ERROR, "{}", message());
+            assert!(message().starts_with("cinecam_scene_from_bvh: "), "{}", message());
+            assert!(s.is_null());
+        }
+        let mut s = std::ptr::dangling_mut();
+        for fps in [-1.0f32, f32::NAN, 1001.0] {
+            expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), fps, &mut s), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_scene_from_bvh", "target fps must be in (0, 1000]");
+            assert!(s.is_null());
+        }
+        expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), 0.0, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_from_bvh", "out is NULL");
+        // A good file gives a scene with finite frames.
+        expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), 0.0, &mut s), CINECAM_STATUS_OK, "", "");
+        let mut info: cinecam_scene_info = std::mem::zeroed();
+        expect(cinecam_scene_get_info(s, &mut info), CINECAM_STATUS_OK, "", "");
+        assert!(info.frame_count >= 1 && info.fps == 30.0);
+        cinecam_scene_free(s);
+    }
+}
+
+/// The weights fuzz seeds (fuzz/corpus/weights): a tiny valid ψ and G in tests/common's
+/// layout, a truncated one and one with a flipped header byte. `CINECAM_WRITE_SEEDS=1`
+/// rewrites them.
+#[test]
+fn fuzz_weights_seeds_and_replay() {
+    let tiny = common::Sizes { p: 1, l: 2, h: 2, k: 1 };
+    let g = common::weight_file("g", serde_json::json!({"P": tiny.p, "L": tiny.l, "H": tiny.h, "K": tiny.k}), &common::g_tensors(&tiny), 0.1, 1);
+    let psi = common::weight_file("psi", serde_json::json!({"A": 1, "B": 1, "F": 2}), &common::psi_tensors(1, 1, 2), 0.0, 2);
+    let mut flipped = psi.clone();
+    flipped[12] ^= 0x01;
+    let seeds: [(&str, Vec<u8>); 4] =
+        [("tiny_g.safetensors", g.clone()), ("tiny_psi.safetensors", psi.clone()), ("truncated_psi.bin", psi[..psi.len() - 7].to_vec()), ("flipped_header_psi.bin", flipped)];
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/weights");
+    if std::env::var_os("CINECAM_WRITE_SEEDS").is_some() {
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, bytes) in &seeds {
+            std::fs::write(dir.join(name), bytes).unwrap();
+        }
+    }
+    assert!(cinecam::nn::Generator::from_bytes(&g).is_ok() && cinecam::nn::Psi::from_bytes(&psi).is_ok());
+    let committed = corpus("weights");
+    for (_, bytes) in &seeds {
+        assert!(committed.contains(bytes), "fuzz/corpus/weights is stale: rerun with CINECAM_WRITE_SEEDS=1");
+    }
+    for s in &committed {
+        fuzz_logic::weights(s);
+    }
+    for m in mutations(&committed, 400, 5) {
+        fuzz_logic::weights(&m);
+    }
+}
+
+/// Found by the ffi_calls fuzzer (fuzz/corpus/ffi_calls/regression_bake_non_finite.bin): a
+/// trajectory whose first camera has roll = f32::MAX baked to keys with a slope of -inf,
+/// returned with OK. Bake now refuses keys that are not finite (NON_FINITE).
+#[test]
+fn regression_bake_of_huge_angles_never_gives_non_finite_keys() {
+    fuzz_logic::ffi_calls(&std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/ffi_calls/regression_bake_non_finite.bin")).unwrap());
+    let f = fixture();
+    let mut cams: Vec<f32> = (0..7).flat_map(|_| f.camera).collect();
+    cams[5] = f32::MAX;
+    let mut n = 0usize;
+    unsafe {
+        let mut t = std::ptr::null_mut();
+        expect(cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut t), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_trajectory_bake(t, 30.0, f32::MAX, f32::MAX, std::ptr::null_mut(), 0, &mut n), CINECAM_STATUS_NON_FINITE, "cinecam_trajectory_bake", "is not finite: the trajectory's values are too large to bake");
+        cinecam_trajectory_free(t);
+    }
+}
+
+/// G's live stream (`cinecam_generator_live_stream_*`): the director stream's frame-time
+/// rules (rows 23a), G's emotion range (row 20a), NULL handles (row 19), *out = NULL.
+#[test]
+fn row_generator_live_stream_misuse() {
+    let f = fixture();
+    let m = models();
+    let mut cam = [0.0f32; 6];
+    unsafe {
+        let mut ls = std::ptr::dangling_mut();
+        expect(cinecam_generator_live_stream_new(std::ptr::null(), f.camera.as_ptr(), 6, 1.0, 1, &mut ls), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_live_stream_new", "generator is NULL");
+        assert!(ls.is_null());
+        expect(cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 6, 3.5, 1, &mut ls), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_live_stream_new", "emotion is 3.5; this model accepts 0.05 <= E <= 3");
+        assert!(ls.is_null());
+        expect(cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 5, 1.0, 1, &mut ls), CINECAM_STATUS_INVALID_LENGTH, "cinecam_generator_live_stream_new", "camera: expected 6 floats");
+        expect(cinecam_generator_live_stream_push(std::ptr::null(), f.pose.as_ptr(), 126, 0.0, cam.as_mut_ptr(), 6), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_live_stream_push", "stream is NULL");
+        expect(cinecam_generator_live_stream_reset(std::ptr::null(), std::ptr::null(), 0), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_live_stream_reset", "stream is NULL");
+        let mut d = 0.0f64;
+        expect(cinecam_generator_live_stream_latency(std::ptr::null(), &mut d), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_live_stream_latency", "stream is NULL");
+        cinecam_generator_live_stream_free(std::ptr::null_mut());
+        let (mut a, mut b) = (std::ptr::null_mut(), std::ptr::null_mut());
+        expect(cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 4, &mut a), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_generator_live_stream_new(m.g, f.camera.as_ptr(), 6, 1.0, 4, &mut b), CINECAM_STATUS_OK, "", "");
+        let mut nan_pose = f.pose.clone();
+        nan_pose[3] = f32::NAN;
+        for t in 0..8 {
+            let dt = if t == 0 { 0.0 } else { 1.0 / 50.0 };
+            let mut want = [0.0f32; 6];
+            expect(cinecam_generator_live_stream_push(b, f.pose.as_ptr(), 126, dt, want.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+            if t > 0 {
+                let mut c = [9.0f32; 6];
+                expect(cinecam_generator_live_stream_push(a, f.pose.as_ptr(), 126, f32::NAN, c.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_generator_live_stream_push", "dt is NaN");
+                expect(cinecam_generator_live_stream_push(a, f.pose.as_ptr(), 126, -1.0, c.as_mut_ptr(), 6), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_live_stream_push", "time cannot run backwards");
+                assert_eq!(c, [9.0; 6]);
+            }
+            expect(cinecam_generator_live_stream_push(a, nan_pose.as_ptr(), 126, dt, cam.as_mut_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_generator_live_stream_push", "is NaN");
+            expect(cinecam_generator_live_stream_push(a, f.pose.as_ptr(), 126, dt, cam.as_mut_ptr(), 6), CINECAM_STATUS_OK, "", "");
+            assert_eq!(cam.map(f32::to_bits), want.map(f32::to_bits), "frame {t}: the refused pushes changed nothing");
+        }
+        let mut bad = f.camera;
+        bad[0] = f32::INFINITY;
+        expect(cinecam_generator_live_stream_reset(a, bad.as_ptr(), 6), CINECAM_STATUS_NON_FINITE, "cinecam_generator_live_stream_reset", "is inf");
+        expect(cinecam_generator_live_stream_reset(a, std::ptr::null(), 0), CINECAM_STATUS_OK, "", "");
+        expect(cinecam_generator_live_stream_latency(a, &mut d), CINECAM_STATUS_OK, "", "");
+        assert!(d.is_finite() && d >= 0.0);
+        cinecam_generator_live_stream_free(a);
+        cinecam_generator_live_stream_free(b);
     }
 }

@@ -122,7 +122,7 @@ unsafe fn trajectory(scene: *const cinecam_scene, cams: &[f32]) -> Option<String
 }
 
 // ---------------------------------------------------------------------------
-// BVH import (Rust only: the C ABI has no BVH import yet).
+// BVH import: the Rust importer, then `cinecam_scene_from_bvh` on the same bytes.
 
 pub fn bvh_import(data: &[u8]) {
     let Some((&b, text)) = data.split_first() else { return };
@@ -146,6 +146,7 @@ pub fn bvh_import(data: &[u8]) {
         }
         Err(e) => assert!(!e.message.is_empty()),
     }
+    scene_from_bvh(data);
 }
 
 // ---------------------------------------------------------------------------
@@ -246,7 +247,7 @@ pub fn ffi_calls(data: &[u8]) {
         if input.0.is_empty() {
             break;
         }
-        let op = input.byte() % 11;
+        let op = input.byte() % 19;
         // Which pointer (if any) this call passes as NULL: 0 = none.
         let null_mask = if input.byte() % 8 == 0 { 1u32 << (input.byte() % 6) } else { 0 };
         let null = |k: u32| null_mask & (1 << k) != 0;
@@ -442,6 +443,7 @@ pub fn ffi_calls(data: &[u8]) {
                 let ok = check(cinecam_check_abi(v), "cinecam_check_abi");
                 assert_eq!(ok, v == cinecam_abi_version());
             }
+            11..=18 => neural_op(op, &mut input, null_mask, &pose, &camera, &intrinsics),
             _ => {
                 // Reset to the plausible base so later calls reach the solver again.
                 pose.copy_from_slice(&b.pose);
@@ -464,5 +466,312 @@ fn check_composition(c: &cinecam_composition) {
         assert!(c.rotsft_px.is_finite() && c.rotsft_px >= 0.0, "rotsft {}", c.rotsft_px);
     } else {
         assert_eq!(c.rotsft_px, -1.0);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Weight files: the loaders of ψ and G, in Rust and through the C ABI, on the same bytes.
+
+/// ψ and G from `data`: Rust and C must agree, a failure must carry a message, and a model
+/// that loads must give finite cameras (or a clean error) for a plausible request.
+pub fn weights(data: &[u8]) {
+    let b = base();
+    let psi = cinecam::nn::Psi::from_bytes(data);
+    let g = cinecam::nn::Generator::from_bytes(data);
+    if let Err(e) = &psi {
+        assert!(!e.message.is_empty());
+    }
+    if let Err(e) = &g {
+        assert!(!e.message.is_empty());
+    }
+    // SAFETY: data is valid for its length; every buffer below matches the length passed.
+    unsafe {
+        let mut a = std::ptr::dangling_mut::<cinecam_adjustor>();
+        let ok = check(cinecam_adjustor_new_from_bytes(data.as_ptr(), data.len(), &mut a), "cinecam_adjustor_new_from_bytes");
+        assert_eq!(ok, psi.is_ok(), "Rust and C disagree on ψ: {:?}", psi.as_ref().err());
+        assert_eq!(ok, !a.is_null(), "a failed load must write NULL to *out");
+        if ok {
+            let mut out = [0.0f32; 6];
+            let s = cinecam_adjust(a, &b.intrinsics, b.camera.as_ptr(), 6, b.pose.as_ptr(), 126, out.as_mut_ptr(), 6, std::ptr::null_mut());
+            if check(s, "cinecam_adjust") {
+                assert!(finite(&out), "ψ from a loaded file gave {out:?} with OK");
+            }
+            cinecam_adjustor_free(a);
+        }
+        let mut h = std::ptr::dangling_mut::<cinecam_generator>();
+        let ok = check(cinecam_generator_new_from_bytes(data.as_ptr(), data.len(), &mut h), "cinecam_generator_new_from_bytes");
+        assert_eq!(ok, g.is_ok(), "Rust and C disagree on G: {:?}", g.as_ref().err());
+        assert_eq!(ok, !h.is_null(), "a failed load must write NULL to *out");
+        if ok {
+            let motion: Vec<f32> = (0..3).flat_map(|_| b.pose.iter().copied()).collect();
+            let mut out = [0.0f32; 18];
+            let e = [1.0f32];
+            let s = cinecam_generate(h, std::ptr::null(), &b.intrinsics, motion.as_ptr(), motion.len(), e.as_ptr(), 1, b.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), 18);
+            if check(s, "cinecam_generate") {
+                assert!(finite(&out), "G from a loaded file gave {out:?} with OK");
+            }
+            let mut st = std::ptr::null_mut();
+            if check(cinecam_stream_new(h, b.camera.as_ptr(), 6, 1.0, 7, &mut st), "cinecam_stream_new") {
+                let mut c = [0.0f32; 6];
+                if check(cinecam_stream_push(st, b.pose.as_ptr(), 126, c.as_mut_ptr(), 6), "cinecam_stream_push") {
+                    assert!(finite(&c), "G's stream gave {c:?} with OK");
+                }
+                cinecam_stream_free(st);
+            }
+            cinecam_generator_free(h);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// ffi_calls: the neural, shot and live-loop exports.
+
+struct Models {
+    psi: usize,
+    g: usize,
+}
+
+/// The embedded ψ and G, made once (handles are shareable; never freed).
+fn models() -> &'static Models {
+    static M: OnceLock<Models> = OnceLock::new();
+    M.get_or_init(|| {
+        let (mut a, mut g) = (std::ptr::null_mut(), std::ptr::null_mut());
+        // SAFETY: writable out pointers.
+        unsafe {
+            assert!(check(cinecam_adjustor_new_default(&mut a), "cinecam_adjustor_new_default"));
+            assert!(check(cinecam_generator_new_default(&mut g), "cinecam_generator_new_default"));
+        }
+        Models { psi: a as usize, g: g as usize }
+    })
+}
+
+fn emotion_value(input: &mut Bytes) -> f32 {
+    match input.byte() % 4 {
+        0 => input.f32(),
+        1 => 3.0 + input.byte() as f32 / 64.0,
+        _ => 0.05 + input.byte() as f32 / 90.0,
+    }
+}
+
+fn neural_op(op: u8, input: &mut Bytes, null_mask: u32, pose: &[f32], camera: &[f32; 6], intrinsics: &cinecam_intrinsics) {
+    let m = models();
+    let null = |k: u32| null_mask & (1 << k) != 0;
+    let psi = if null(0) { std::ptr::null() } else { m.psi as *const cinecam_adjustor };
+    let g = if null(0) { std::ptr::null() } else { m.g as *const cinecam_generator };
+    let intr = ptr_or_null(std::slice::from_ref(intrinsics), null(1));
+    // SAFETY (all blocks): every pointer is NULL or valid for the length passed with it.
+    unsafe {
+        match op {
+            11 => {
+                let (cl, pl, ol) = (input.len(6), input.len(126), input.len(6));
+                let (cam, p) = (buffer(camera, cl), buffer(pose, pl));
+                let mut out = vec![0.0f32; ol];
+                let mut report: cinecam_adjust_report = std::mem::zeroed();
+                let s = cinecam_adjust(psi, intr, ptr_or_null(&cam, null(2)), cl, ptr_or_null(&p, null(3)), pl, mut_ptr_or_null(&mut out, null(4)), ol, if null(5) { std::ptr::null_mut() } else { &mut report });
+                if check(s, "cinecam_adjust") {
+                    assert!(finite(&out), "ψ gave {out:?}");
+                    if !null(5) {
+                        assert_eq!(report.method, CINECAM_ADJUST_METHOD_NETWORK);
+                        assert!(report.adjdis_m.is_finite() && (0.0..=100.0).contains(&report.visacc_pct));
+                    }
+                }
+            }
+            12 => {
+                let count = input.byte() as usize % 4;
+                let (cl, pl, ol) = (input.len(count * 6), input.len(count * 126), input.len(count * 6));
+                let (cam, p) = (buffer(camera, cl), buffer(pose, pl));
+                let mut out = vec![0.0f32; ol];
+                let s = cinecam_adjust_batch(psi, intr, count, ptr_or_null(&cam, null(2)), cl, ptr_or_null(&p, null(3)), pl, mut_ptr_or_null(&mut out, null(4)), ol);
+                if check(s, "cinecam_adjust_batch") {
+                    assert!(finite(&out));
+                }
+            }
+            13 | 14 => {
+                let frames = input.byte() as usize % (MAX_FUZZ_FRAMES + 1);
+                let (ml, cl, ol) = (input.len(frames * 126), input.len(6), input.len(frames * 6));
+                let el = match input.byte() % 4 {
+                    0 => frames,
+                    1 => input.byte() as usize % 10,
+                    _ => 1,
+                };
+                let emotion: Vec<f32> = (0..el).map(|_| emotion_value(input)).collect();
+                let (mo, cam) = (buffer(pose, ml), buffer(camera, cl));
+                let mut out = vec![0.0f32; ol];
+                let seed = input.u32() as u64;
+                let flags = input.byte() as u32 % 4;
+                let with_psi = input.byte() & 1 == 0;
+                if op == 13 {
+                    let s = cinecam_generate(g, if with_psi { m.psi as *const _ } else { std::ptr::null() }, intr, ptr_or_null(&mo, null(2)), ml, ptr_or_null(&emotion, null(3)), el, ptr_or_null(&cam, null(4)), cl, seed, flags, mut_ptr_or_null(&mut out, null(5)), ol);
+                    if check(s, "cinecam_generate") {
+                        assert!(finite(&out), "G gave {out:?}");
+                    }
+                } else {
+                    let s = cinecam_direct(intr, ptr_or_null(&mo, null(2)), ml, ptr_or_null(&emotion, null(3)), el, ptr_or_null(&cam, null(4)), cl, input.byte() as u32 % 8, seed, mut_ptr_or_null(&mut out, null(5)), ol);
+                    if check(s, "cinecam_direct") {
+                        assert!(finite(&out), "the director gave {out:?}");
+                    }
+                }
+            }
+            15 => {
+                let batch = input.byte() as usize % 3;
+                let frames = input.byte() as usize % 4;
+                let (ml, el, cl, ol) = (input.len(batch * frames * 126), input.len(batch), input.len(batch * 6), input.len(batch * frames * 6));
+                let emotion: Vec<f32> = (0..el).map(|_| emotion_value(input)).collect();
+                let (mo, cam) = (buffer(pose, ml), buffer(camera, cl));
+                let mut out = vec![0.0f32; ol];
+                let (flags, threads) = (input.byte() as u32 % 4, input.byte() as u32 % 4);
+                let s = cinecam_generate_batch(g, std::ptr::null(), intr, batch, frames, ptr_or_null(&mo, null(2)), ml, ptr_or_null(&emotion, null(3)), el, ptr_or_null(&cam, null(4)), cl, 3, flags, threads, mut_ptr_or_null(&mut out, null(5)), ol);
+                if check(s, "cinecam_generate_batch") {
+                    assert!(finite(&out));
+                }
+            }
+            16 => {
+                // G's stream: new, a few pushes (poses possibly NaN), reset, push, free.
+                let cl = input.len(6);
+                let cam = buffer(camera, cl);
+                let e = emotion_value(input);
+                let mut st = std::ptr::dangling_mut::<cinecam_stream>();
+                let ok = check(cinecam_stream_new(g, ptr_or_null(&cam, null(2)), cl, e, 5, &mut st), "cinecam_stream_new");
+                assert_eq!(ok, !st.is_null());
+                if !ok {
+                    let mut c = [0.0f32; 6];
+                    check(cinecam_stream_push(std::ptr::null_mut(), pose.as_ptr(), 126, c.as_mut_ptr(), 6), "cinecam_stream_push");
+                    return;
+                }
+                for _ in 0..1 + input.byte() % 4 {
+                    let mut p = pose.to_vec();
+                    if input.byte() % 4 == 0 {
+                        let i = input.byte() as usize % 126;
+                        p[i] = input.f32();
+                    }
+                    let (pl, ol) = (input.len(126), input.len(6));
+                    let p = buffer(&p, pl);
+                    let mut c = vec![0.0f32; ol];
+                    if input.byte() % 8 == 0 {
+                        check(cinecam_stream_reset(st), "cinecam_stream_reset");
+                    }
+                    if check(cinecam_stream_push(st, ptr_or_null(&p, null(3)), pl, mut_ptr_or_null(&mut c, null(4)), ol), "cinecam_stream_push") {
+                        assert!(finite(&c), "G's stream gave {c:?}");
+                    }
+                }
+                cinecam_stream_free(st);
+            }
+            17 => {
+                // The director stream with fuzzed dt (NaN, negative, 0, > 0.5 s) and resets.
+                let cl = input.len(6);
+                let cam = buffer(camera, cl);
+                let (e, style, duration) = (emotion_value(input), input.byte() as u32 % 8, input.f32());
+                let mut st = std::ptr::dangling_mut::<cinecam_director_stream>();
+                let ok = check(cinecam_director_stream_new(intr, ptr_or_null(&cam, null(2)), cl, e, style, 9, duration, &mut st), "cinecam_director_stream_new");
+                assert_eq!(ok, !st.is_null());
+                if !ok {
+                    return;
+                }
+                for _ in 0..1 + input.byte() % 6 {
+                    let dt = match input.byte() % 4 {
+                        0 => input.f32(),
+                        1 => 1.0 / 60.0,
+                        _ => input.byte() as f32 / 256.0,
+                    };
+                    let (pl, ol) = (input.len(126), input.len(6));
+                    let p = buffer(pose, pl);
+                    let mut c = vec![0.0f32; ol];
+                    if check(cinecam_director_stream_push(st, ptr_or_null(&p, null(3)), pl, dt, mut_ptr_or_null(&mut c, null(4)), ol), "cinecam_director_stream_push") {
+                        assert!(finite(&c), "the director stream gave {c:?}");
+                    }
+                    if input.byte() % 6 == 0 {
+                        let rl = input.len(6);
+                        let rc = buffer(camera, rl);
+                        check(cinecam_director_stream_reset(st, ptr_or_null(&rc, null(5)), rl), "cinecam_director_stream_reset");
+                    }
+                }
+                let mut lat = -1.0f64;
+                if check(cinecam_director_stream_latency(st, &mut lat), "cinecam_director_stream_latency") {
+                    assert!(lat.is_finite() && lat >= 0.0);
+                }
+                cinecam_director_stream_free(st);
+            }
+            _ => {
+                // Trajectories: fuzzed cameras and fps, sampling at fuzzed times, baking.
+                let n = 1 + input.byte() as usize % MAX_FUZZ_FRAMES;
+                let cl = input.len(n * 6);
+                let mut cams = buffer(camera, cl);
+                if input.byte() % 4 == 0 && !cams.is_empty() {
+                    let i = input.byte() as usize % cams.len();
+                    cams[i] = input.f32();
+                }
+                let fps = match input.byte() % 3 {
+                    0 => input.f32(),
+                    _ => 30.0,
+                };
+                let mut t = std::ptr::dangling_mut::<cinecam_trajectory>();
+                let ok = check(cinecam_trajectory_new(ptr_or_null(&cams, null(2)), cl, fps, &mut t), "cinecam_trajectory_new");
+                assert_eq!(ok, !t.is_null());
+                if !ok {
+                    return;
+                }
+                let mut d = -1.0f64;
+                assert!(check(cinecam_trajectory_duration(t, &mut d), "cinecam_trajectory_duration"));
+                assert!(d.is_finite() && d >= 0.0);
+                for _ in 0..1 + input.byte() % 3 {
+                    let time = input.f32() as f64;
+                    let ol = input.len(6);
+                    let mut c = vec![0.0f32; ol];
+                    if check(cinecam_trajectory_sample(t, time, mut_ptr_or_null(&mut c, null(3)), ol), "cinecam_trajectory_sample") {
+                        assert!(finite(&c), "sample at {time} gave {c:?}");
+                    }
+                }
+                let rate = match input.byte() % 3 {
+                    0 => input.f32(),
+                    _ => 30.0,
+                };
+                let (pt, at) = (input.f32(), input.f32());
+                let mut count = usize::MAX;
+                let s = cinecam_trajectory_bake(t, rate, pt, at, std::ptr::null_mut(), 0, &mut count);
+                if s == CINECAM_STATUS_BUFFER_TOO_SMALL {
+                    let _ = check(s, "cinecam_trajectory_bake");
+                    let mut keys = vec![0.0f32; count * 13];
+                    let s = cinecam_trajectory_bake(t, rate, pt, at, keys.as_mut_ptr(), keys.len(), &mut count);
+                    assert!(check(s, "cinecam_trajectory_bake"));
+                    assert!(finite(&keys), "fps {fps} rate {rate} tol {pt} {at} cams {cams:?}: keys {keys:?}");
+                } else {
+                    assert!(!check(s, "cinecam_trajectory_bake") || count == 0);
+                }
+                cinecam_trajectory_free(t);
+            }
+        }
+    }
+}
+
+/// `cinecam_scene_from_bvh` on fuzzed bytes (the first byte picks the fps), then the scene's
+/// screenplay shot by G and by the director.
+pub fn scene_from_bvh(data: &[u8]) {
+    let Some((&b, text)) = data.split_first() else { return };
+    let fps = [0.0, 24.0, 60.0, f32::NAN, -1.0, 1e9, 7.5, 30.0][(b & 7) as usize];
+    let mut scene = std::ptr::dangling_mut::<cinecam_scene>();
+    // SAFETY: text is valid for its length; the out pointers are writable.
+    unsafe {
+        let ok = check(cinecam_scene_from_bvh(text.as_ptr(), text.len(), fps, &mut scene), "cinecam_scene_from_bvh");
+        assert_eq!(ok, !scene.is_null());
+        if !ok {
+            return;
+        }
+        let mut info: cinecam_scene_info = std::mem::zeroed();
+        assert!(check(cinecam_scene_get_info(scene, &mut info), "cinecam_scene_get_info"));
+        let n = info.frame_count * CINECAM_POSE_FLOATS as usize;
+        let mut frames = vec![0.0f32; n];
+        assert!(check(cinecam_scene_get_frames(scene, frames.as_mut_ptr(), n), "cinecam_scene_get_frames"));
+        assert!(finite(&frames) && finite(&info.camera));
+        if info.frame_count <= 64 {
+            let m = models();
+            let mut out = vec![0.0f32; info.frame_count * 6];
+            if check(cinecam_scene_generate(m.g as *const _, m.psi as *const _, scene, 1, out.as_mut_ptr(), out.len()), "cinecam_scene_generate") {
+                assert!(finite(&out));
+            }
+            if check(cinecam_scene_direct(std::ptr::null(), scene, b as u32 % 6, 1, out.as_mut_ptr(), out.len()), "cinecam_scene_direct") {
+                assert!(finite(&out));
+            }
+        }
+        cinecam_scene_free(scene);
     }
 }
