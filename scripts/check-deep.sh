@@ -32,7 +32,7 @@ step_asan() {
       tests/c/test_abi.c -I include -L "$LIB_DIR" -lcinecam -lpthread -lm -o "$exe" || return 1
   ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  LD_LIBRARY_PATH=$LIB_DIR "$exe" examples/standing_talk.json
+  LD_LIBRARY_PATH=$LIB_DIR "$exe" examples/standing_talk.json models/g.safetensors models/psi.safetensors
 }
 
 step_valgrind() {
@@ -41,7 +41,7 @@ step_valgrind() {
   gcc -std=c11 -O1 -g tests/c/test_abi.c -I include -L "$LIB_DIR" -lcinecam -lpthread -lm -o "$exe" || return 1
   LD_LIBRARY_PATH=$LIB_DIR valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
       --errors-for-leak-kinds=definite --show-leak-kinds=definite --track-origins=yes -q \
-      "$exe" examples/standing_talk.json
+      "$exe" examples/standing_talk.json models/g.safetensors models/psi.safetensors
 }
 
 step_miri() {
