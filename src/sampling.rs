@@ -74,8 +74,9 @@ pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) 
     Placement::looking_at(position, centre)
 }
 
-/// Draws situations until one has its body centre on frame (the paper's
-/// "invalid shots filtered out").
+/// Draws situations until one has its body centre on frame and the camera at
+/// least 0.25 m from every joint (the paper's "invalid shots filtered out"; the
+/// adjuster refuses a camera inside the actor).
 pub fn random_situation(rng: &mut Rng) -> Situation {
     loop {
         let kind = random_kind(rng);
@@ -86,7 +87,8 @@ pub fn random_situation(rng: &mut Rng) -> Situation {
         let on_frame = c.body_centre.is_some_and(|b| {
             b.x >= 0.0 && b.y >= 0.0 && b.x <= intrinsics.width_px as f32 && b.y <= intrinsics.height_px as f32
         });
-        if on_frame {
+        let clear = pose.joints.iter().all(|j| (j.position - camera.position).length() >= 0.25);
+        if on_frame && clear {
             return Situation { pose, kind, camera, intrinsics };
         }
     }
