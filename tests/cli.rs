@@ -88,7 +88,7 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
 
 #[test]
 fn help_has_examples() {
-    for args in [&["--help"][..], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["dataset", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+    for args in [&["--help"][..], &["shoot", "--help"], &["generate", "--help"], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["dataset", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
         let o = cinecam(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");
@@ -204,4 +204,29 @@ fn preview_writes_pictures_for_a_directed_shot() {
     std::fs::write(&broken, r#"{"format": "cinecam-trajectory", "cameras": [[0, 1, 2, 3, 4]]}"#).unwrap();
     let o = cinecam(&["preview", "examples/lying.json", "--trajectory", broken.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(!o.status.success() && stderr(&o).contains("cameras[0]: expected 6 numbers, got 5"), "{}", stderr(&o));
+}
+
+#[test]
+fn shoot_runs_the_papers_system_with_the_embedded_models() {
+    let dir = temp_dir("shoot");
+    let o = cinecam(&["shoot", "examples/sitting.json", "--seed", "2", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(dir.join("trajectory.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["source"], "psi+generator");
+    assert_eq!(v["cameras"].as_array().unwrap().len(), 150);
+    assert!(v["cameras"].as_array().unwrap().iter().flat_map(|c| c.as_array().unwrap()).all(|x| x.as_f64().unwrap().is_finite()));
+    for name in ["sheet.png", "shot.gif", "topdown.png"] {
+        assert!(dir.join(name).exists(), "{name}");
+    }
+    let o = cinecam(&["shoot", "examples/sitting.json", "--seed", "2", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(again["cameras"], v["cameras"], "same scene and seed, same trajectory");
+    let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--director", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rule_based: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(rule_based["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.9);
+    let o = cinecam(&["shoot", "examples/sitting.json", "--model", "no/such.safetensors", "--json"]);
+    assert!(!o.status.success() && stderr(&o).contains("cannot read no/such.safetensors"), "{}", stderr(&o));
 }
