@@ -322,6 +322,20 @@ pub struct cinecam_scene_info {
     pub intrinsics: cinecam_intrinsics,
 }
 
+impl cinecam_adjust_report {
+    fn new(m: &crate::metrics::AdjustmentMetrics, method: u32, solved: bool) -> Self {
+        cinecam_adjust_report {
+            rotsft_before_px: m.rotsft_before_px.unwrap_or(-1.0),
+            rotsft_after_px: m.rotsft_after_px.unwrap_or(-1.0),
+            adjdis_m: m.adjdis_m,
+            visacc_pct: m.visacc_pct,
+            aesthetic_loss: m.l_aes,
+            method,
+            solved: solved as u8,
+        }
+    }
+}
+
 /// Opaque: the exact rule-of-thirds adjuster.
 pub struct cinecam_exact_adjustor {
     inner: ExactAdjuster,
@@ -595,19 +609,7 @@ pub unsafe extern "C" fn cinecam_exact_adjust(
         let a = adjustor.inner.adjust(&pose, &c0, &i)?;
         output(out_camera, 6, "out_camera")?.copy_from_slice(&a.placement.to_array());
         if !out_report.is_null() {
-            write(
-                out_report,
-                cinecam_adjust_report {
-                    rotsft_before_px: a.metrics.rotsft_before_px.unwrap_or(-1.0),
-                    rotsft_after_px: a.metrics.rotsft_after_px.unwrap_or(-1.0),
-                    adjdis_m: a.metrics.adjdis_m,
-                    visacc_pct: a.metrics.visacc_pct,
-                    aesthetic_loss: a.metrics.l_aes,
-                    method: a.method as u32,
-                    solved: a.solved as u8,
-                },
-                "out_report",
-            )?;
+            write(out_report, cinecam_adjust_report::new(&a.metrics, a.method as u32, a.solved), "out_report")?;
         }
         Ok(())
     })
@@ -755,13 +757,53 @@ unsafe fn read_cameras(cameras: *const f32, cameras_len: usize) -> std::result::
         .collect::<Result<Vec<_>>>()?)
 }
 
-fn lock_stream(
-    stream: &cinecam_director_stream,
-) -> std::result::Result<std::sync::MutexGuard<'_, crate::live::LiveStream<crate::live::DirectorModel>>, FfiError> {
-    stream
-        .inner
-        .lock()
-        .map_err(|_| FfiError(CINECAM_STATUS_INTERNAL_ERROR, "an earlier call on this stream failed inside cinecam; free it and make a new one".into()))
+/// The shared bodies of the live-stream exports (`cinecam_director_stream_*` here,
+/// `cinecam_generator_live_stream_*` in ffi/live_generator.rs): one lock, one set of checks.
+mod live_stream {
+    use std::sync::{Mutex, MutexGuard};
+
+    use super::{CINECAM_STATUS_INTERNAL_ERROR, FfiError, expect_len, output, read_camera, read_pose, write};
+    use crate::live::{CameraModel, LiveStream};
+
+    type Shared<M> = Mutex<LiveStream<M>>;
+
+    fn lock<M: CameraModel>(stream: &Shared<M>) -> std::result::Result<MutexGuard<'_, LiveStream<M>>, FfiError> {
+        stream
+            .lock()
+            .map_err(|_| FfiError(CINECAM_STATUS_INTERNAL_ERROR, "an earlier call on this stream failed inside cinecam; free it and make a new one".into()))
+    }
+
+    /// # Safety
+    /// `pose` valid for `pose_len` floats, `out_camera` for `out_camera_len`.
+    pub(super) unsafe fn push<M: CameraModel>(
+        stream: &Shared<M>,
+        pose: *const f32,
+        pose_len: usize,
+        dt_s: f32,
+        out_camera: *mut f32,
+        out_camera_len: usize,
+    ) -> std::result::Result<(), FfiError> {
+        let pose = unsafe { read_pose(pose, pose_len) }?;
+        expect_len(out_camera_len, 6, "out_camera", "floats")?;
+        let out = unsafe { output(out_camera, 6, "out_camera") }?;
+        let camera = lock(stream)?.push(&pose, dt_s)?;
+        out.copy_from_slice(&camera.to_array());
+        Ok(())
+    }
+
+    /// # Safety
+    /// `camera` NULL or valid for `camera_len` floats.
+    pub(super) unsafe fn reset<M: CameraModel>(stream: &Shared<M>, camera: *const f32, camera_len: usize) -> std::result::Result<(), FfiError> {
+        let camera = if camera.is_null() { None } else { Some(unsafe { read_camera(camera, camera_len) }?) };
+        Ok(lock(stream)?.reset(camera.as_ref())?)
+    }
+
+    /// # Safety
+    /// `out_seconds` writable.
+    pub(super) unsafe fn latency<M: CameraModel>(stream: &Shared<M>, out_seconds: *mut f64) -> std::result::Result<(), FfiError> {
+        let latency = lock(stream)?.latency();
+        unsafe { write(out_seconds, latency, "out_seconds") }
+    }
 }
 
 /// Makes a trajectory from `cameras` (T × 6 floats, T >= 1) spaced 1/`fps` seconds apart.
@@ -948,13 +990,7 @@ pub unsafe extern "C" fn cinecam_director_stream_push(
     out_camera_len: usize,
 ) -> cinecam_status {
     guard("cinecam_director_stream_push", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let pose = read_pose(pose, pose_len)?;
-        expect_len(out_camera_len, 6, "out_camera", "floats")?;
-        let out = output(out_camera, 6, "out_camera")?;
-        let camera = lock_stream(stream)?.push(&pose, dt_s)?;
-        out.copy_from_slice(&camera.to_array());
-        Ok(())
+        live_stream::push(&reference(stream, "stream")?.inner, pose, pose_len, dt_s, out_camera, out_camera_len)
     })
 }
 
@@ -969,11 +1005,7 @@ pub unsafe extern "C" fn cinecam_director_stream_reset(
     camera: *const f32,
     camera_len: usize,
 ) -> cinecam_status {
-    guard("cinecam_director_stream_reset", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let camera = if camera.is_null() { None } else { Some(read_camera(camera, camera_len)?) };
-        Ok(lock_stream(stream)?.reset(camera.as_ref())?)
-    })
+    guard("cinecam_director_stream_reset", || unsafe { live_stream::reset(&reference(stream, "stream")?.inner, camera, camera_len) })
 }
 
 /// How far the returned camera lags the host's time, seconds: one director step (1/30 s).
@@ -982,11 +1014,7 @@ pub unsafe extern "C" fn cinecam_director_stream_reset(
 /// `stream` must be a live stream; `out_seconds` writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_director_stream_latency(stream: *const cinecam_director_stream, out_seconds: *mut f64) -> cinecam_status {
-    guard("cinecam_director_stream_latency", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let latency = lock_stream(stream)?.latency();
-        write(out_seconds, latency, "out_seconds")
-    })
+    guard("cinecam_director_stream_latency", || unsafe { live_stream::latency(&reference(stream, "stream")?.inner, out_seconds) })
 }
 
 #[cfg(test)]

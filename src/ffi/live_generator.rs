@@ -2,10 +2,10 @@
 //! generator driven from host frames of any length, exactly as
 //! `cinecam_director_stream_*` drives the director (docs/LIVE.md).
 
-use std::sync::{Mutex, MutexGuard};
+use std::sync::Mutex;
 
 use super::models::cinecam_generator;
-use super::{CINECAM_STATUS_INTERNAL_ERROR, FfiError, cinecam_status, expect_len, guard, output, read_camera, read_pose, reference, write};
+use super::{cinecam_status, guard, live_stream, output, read_camera, reference};
 use crate::kernels::Isa;
 use crate::live::LiveStream;
 use crate::live::model::GeneratorModel;
@@ -14,13 +14,6 @@ use crate::live::model::GeneratorModel;
 /// lock; feed it from one thread, since frames must come in order.
 pub struct cinecam_generator_live_stream {
     inner: Mutex<LiveStream<GeneratorModel>>,
-}
-
-fn lock(stream: &cinecam_generator_live_stream) -> std::result::Result<MutexGuard<'_, LiveStream<GeneratorModel>>, FfiError> {
-    stream
-        .inner
-        .lock()
-        .map_err(|_| FfiError(CINECAM_STATUS_INTERNAL_ERROR, "an earlier call on this stream failed inside cinecam; free it and make a new one".into()))
 }
 
 /// Makes G live: push one host frame at a time with `cinecam_generator_live_stream_push`.
@@ -84,13 +77,7 @@ pub unsafe extern "C" fn cinecam_generator_live_stream_push(
     out_camera_len: usize,
 ) -> cinecam_status {
     guard("cinecam_generator_live_stream_push", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let pose = read_pose(pose, pose_len)?;
-        expect_len(out_camera_len, 6, "out_camera", "floats")?;
-        let out = output(out_camera, 6, "out_camera")?;
-        let camera = lock(stream)?.push(&pose, dt_s)?;
-        out.copy_from_slice(&camera.to_array());
-        Ok(())
+        live_stream::push(&reference(stream, "stream")?.inner, pose, pose_len, dt_s, out_camera, out_camera_len)
     })
 }
 
@@ -105,11 +92,7 @@ pub unsafe extern "C" fn cinecam_generator_live_stream_reset(
     camera: *const f32,
     camera_len: usize,
 ) -> cinecam_status {
-    guard("cinecam_generator_live_stream_reset", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let camera = if camera.is_null() { None } else { Some(read_camera(camera, camera_len)?) };
-        Ok(lock(stream)?.reset(camera.as_ref())?)
-    })
+    guard("cinecam_generator_live_stream_reset", || unsafe { live_stream::reset(&reference(stream, "stream")?.inner, camera, camera_len) })
 }
 
 /// How far the returned camera lags the host's time, seconds: one G step (1/30 s).
@@ -118,9 +101,5 @@ pub unsafe extern "C" fn cinecam_generator_live_stream_reset(
 /// `stream` must be a live stream; `out_seconds` writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_generator_live_stream_latency(stream: *const cinecam_generator_live_stream, out_seconds: *mut f64) -> cinecam_status {
-    guard("cinecam_generator_live_stream_latency", || unsafe {
-        let stream = reference(stream, "stream")?;
-        let latency = lock(stream)?.latency();
-        write(out_seconds, latency, "out_seconds")
-    })
+    guard("cinecam_generator_live_stream_latency", || unsafe { live_stream::latency(&reference(stream, "stream")?.inner, out_seconds) })
 }

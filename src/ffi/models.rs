@@ -182,16 +182,8 @@ pub unsafe extern "C" fn cinecam_adjust(
             let params = CompositionParams::default();
             let (before, after) = (composition::evaluate(&pose, &c0, &i, &params), composition::evaluate(&pose, &c1, &i, &params));
             let m = adjustment_metrics(&c0, &before, &c1, &after, i.width_px);
-            let report = cinecam_adjust_report {
-                rotsft_before_px: m.rotsft_before_px.unwrap_or(-1.0),
-                rotsft_after_px: m.rotsft_after_px.unwrap_or(-1.0),
-                adjdis_m: m.adjdis_m,
-                visacc_pct: m.visacc_pct,
-                aesthetic_loss: m.l_aes,
-                method: CINECAM_ADJUST_METHOD_NETWORK,
-                solved: (m.rotsft_after_px.is_some_and(|d| d <= 1.0) && before.visible == after.visible) as u8,
-            };
-            write(out_report, report, "out_report")?;
+            let solved = m.rotsft_after_px.is_some_and(|d| d <= 1.0) && before.visible == after.visible;
+            write(out_report, cinecam_adjust_report::new(&m, CINECAM_ADJUST_METHOD_NETWORK, solved), "out_report")?;
         }
         Ok(())
     })

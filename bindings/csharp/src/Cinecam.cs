@@ -248,6 +248,21 @@ namespace Cinecam
 
         internal static UIntPtr Len(int length) { return (UIntPtr)(uint)length; }
 
+        internal delegate cinecam_status SizedCall(byte* buffer, UIntPtr length, UIntPtr* needed);
+
+        /// <summary>A UTF-8 string from a function with the ABI's size-query convention: called once to
+        /// size the buffer, then again to fill it.</summary>
+        internal static string Utf8(SizedCall call)
+        {
+            UIntPtr needed;
+            var status = call(null, UIntPtr.Zero, &needed);
+            if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
+            var buffer = new byte[(int)(ulong)needed + 1];
+            fixed (byte* b = buffer)
+                CinecamException.Check(call(b, Len(buffer.Length), &needed));
+            return Encoding.UTF8.GetString(buffer, 0, (int)(ulong)needed);
+        }
+
         /// <summary>NUL-terminated UTF-8 (for paths).</summary>
         internal static byte[] CString(string s) { return Encoding.UTF8.GetBytes(s + "\0"); }
 
@@ -490,16 +505,7 @@ namespace Cinecam
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
         public string MetadataJson
         {
-            get
-            {
-                UIntPtr needed;
-                var status = NativeMethods.cinecam_adjustor_metadata_json(this, null, UIntPtr.Zero, &needed);
-                if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
-                var buffer = new byte[(int)(ulong)needed + 1];
-                fixed (byte* b = buffer)
-                    CinecamException.Check(NativeMethods.cinecam_adjustor_metadata_json(this, b, CinecamLibrary.Len(buffer.Length), &needed));
-                return Encoding.UTF8.GetString(buffer, 0, (int)(ulong)needed);
-            }
+            get { return CinecamLibrary.Utf8((b, n, needed) => NativeMethods.cinecam_adjustor_metadata_json(this, b, n, needed)); }
         }
 
         /// <summary>ψ's adjustment of <paramref name="camera"/> (6 floats) for <paramref name="pose"/> (126 floats) into
@@ -591,16 +597,7 @@ namespace Cinecam
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
         public string MetadataJson
         {
-            get
-            {
-                UIntPtr needed;
-                var status = NativeMethods.cinecam_generator_metadata_json(this, null, UIntPtr.Zero, &needed);
-                if (status != cinecam_status.CINECAM_STATUS_BUFFER_TOO_SMALL) CinecamException.Check(status);
-                var buffer = new byte[(int)(ulong)needed + 1];
-                fixed (byte* b = buffer)
-                    CinecamException.Check(NativeMethods.cinecam_generator_metadata_json(this, b, CinecamLibrary.Len(buffer.Length), &needed));
-                return Encoding.UTF8.GetString(buffer, 0, (int)(ulong)needed);
-            }
+            get { return CinecamLibrary.Utf8((b, n, needed) => NativeMethods.cinecam_generator_metadata_json(this, b, n, needed)); }
         }
 
         static uint Flags(bool adjust) { return adjust ? NativeMethods.CINECAM_GENERATE_ADJUST : 0u; }

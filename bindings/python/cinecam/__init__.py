@@ -424,6 +424,196 @@ def _weights(data: Union[bytes, bytearray, memoryview]) -> Tuple[Any, int, Any]:
     return buf, len(data), ctypes.cast(buf, POINTER(c_uint8)) if buf is not None else None
 
 
+class _Network(_Handle):
+    """A network loaded from a weight file (``Cls(path)``), its bytes (:meth:`from_bytes`) or the trained
+    default compiled into the library (:meth:`default`); subclasses name their native functions."""
+
+    _native_type: Any = None
+    _new_from_file: Any = None
+    _new_from_bytes: Any = None
+    _new_default: Any = None
+    _metadata_json: Any = None
+
+    def __init__(self, path: Union[str, "os.PathLike[str]"]) -> None:
+        ptr = POINTER(self._native_type)()
+        type(self)._new_from_file(_path_bytes(path), byref(ptr))
+        super().__init__(ptr)
+
+    @classmethod
+    def _adopt(cls, ptr: Any) -> Any:
+        self = cls.__new__(cls)
+        _Handle.__init__(self, ptr)
+        return self
+
+    @classmethod
+    def from_bytes(cls, data: Union[bytes, bytearray, memoryview]) -> Any:
+        """The network from the bytes of a weight file."""
+        _, n, p = _weights(data)
+        ptr = POINTER(cls._native_type)()
+        cls._new_from_bytes(p, n, byref(ptr))
+        return cls._adopt(ptr)
+
+    @classmethod
+    def default(cls) -> Any:
+        """The trained network compiled into the library; ``CinecamError(NOT_AVAILABLE)`` if this build has none."""
+        ptr = POINTER(cls._native_type)()
+        cls._new_default(byref(ptr))
+        return cls._adopt(ptr)
+
+    @property
+    def metadata(self) -> Dict[str, Any]:
+        """The weight file's metadata (``model``, ``sizes``, ``trained``, ``provenance``, ...)."""
+        return _metadata(type(self)._metadata_json, self._live())
+
+
+class Adjustor(_Network):
+    """The aesthetic adjustor network ψ: ``Adjustor(path)`` loads a weight file; see also
+    :meth:`from_bytes` and :meth:`default`."""
+
+    _free = _lib.cinecam_adjustor_free
+    _native_type = _n.cinecam_adjustor
+    _new_from_file = _lib.cinecam_adjustor_new_from_file
+    _new_from_bytes = _lib.cinecam_adjustor_new_from_bytes
+    _new_default = _lib.cinecam_adjustor_new_default
+    _metadata_json = _lib.cinecam_adjustor_metadata_json
+
+    def adjust(self, intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike) -> Tuple[np.ndarray, AdjustReport]:
+        """Moves ``camera`` (6,) as little as possible so the actor's body centre in ``pose`` ((21, 6) or
+        (126,)) lies on its rule-of-thirds line with every joint's visibility kept.
+        Returns the adjusted camera (6,) float32 and the report."""
+        c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        r = _n.cinecam_adjust_report()
+        _lib.cinecam_exact_adjust(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
+                                  _ptr(out), out.size, byref(r))
+        return out, AdjustReport(r.rotsft_before_px, r.rotsft_after_px, r.adjdis_m, r.visacc_pct,
+                                 r.aesthetic_loss, AdjustMethod(r.method), bool(r.solved))
+
+
+class Scene(_Handle):
+    """A parsed scene (docs/SCENE_FORMAT.md). Use :meth:`from_json` or :meth:`load`."""
+
+    _free = _lib.cinecam_scene_free
+
+    def __init__(self, json: Union[str, bytes]) -> None:
+        data = json.encode("utf-8") if isinstance(json, str) else bytes(json)
+        ptr = POINTER(_n.cinecam_scene)()
+        _lib.cinecam_scene_from_json(data, len(data), byref(ptr))
+        self._adopt_ptr(ptr)
+
+    def _adopt_ptr(self, ptr: Any) -> None:
+        _Handle.__init__(self, ptr)
+        info = _n.cinecam_scene_info()
+        _lib.cinecam_scene_get_info(ptr, byref(info))
+        self.frame_count: int = int(info.frame_count)
+        self.fps: float = info.fps
+        self.emotion: float = info.emotion
+        #: The rough initial camera C0, (6,) float32.
+        self.camera: np.ndarray = np.array(info.camera, np.float32)
+        self.intrinsics: Intrinsics = Intrinsics._from_native(info.intrinsics)
+
+    @classmethod
+    def from_json(cls, json: Union[str, bytes]) -> "Scene":
+        """Parses scene JSON; raises ``CinecamError(PARSE_ERROR)`` naming the place and the reason."""
+        return cls(json)
+
+    @classmethod
+    def load(cls, path: Union[str, "os.PathLike[str]"]) -> "Scene":
+        with open(path, "rb") as f:
+            return cls(f.read())
+
+    @classmethod
+    def from_bvh(cls, bvh: Union[bytes, bytearray, memoryview, str, "os.PathLike[str]"], fps: float = 30.0) -> "Scene":
+        """A scene from a BVH file (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs): ``bvh`` is the file's
+        bytes, its path, or its text (a ``str`` starting with ``HIERARCHY``). The motion is retargeted to the
+        21 joints, resampled to ``fps``, put on the floor at y = 0, with a rough full-shot camera. A malformed
+        file raises ``CinecamError(PARSE_ERROR)`` naming the line."""
+        if isinstance(bvh, (bytes, bytearray, memoryview)):
+            data = bytes(bvh)
+        elif isinstance(bvh, str) and bvh.lstrip().startswith("HIERARCHY"):
+            data = bvh.encode("utf-8")
+        else:
+            with open(bvh, "rb") as f:
+                data = f.read()
+        buf = (c_uint8 * max(len(data), 1)).from_buffer_copy(data or b"\0")
+        ptr = POINTER(_n.cinecam_scene)()
+        _lib.cinecam_scene_from_bvh(buf, len(data), float(fps), byref(ptr))
+        self = cls.__new__(cls)
+        self._adopt_ptr(ptr)
+        return self
+
+    def generate(self, generator: "Generator", adjustor: Optional["Adjustor"] = None, seed: int = 0) -> np.ndarray:
+        """Shoots the scene's whole screenplay with G: each segment continues from the last camera or cuts
+        to a freshly adjusted placement (by ``adjustor``, ψ, or the exact adjuster when None); one shot when
+        it has none. Returns (frame_count, 6) float32."""
+        if not isinstance(generator, Generator):
+            raise TypeError(f"generator: expected a cinecam.Generator, got {type(generator).__name__}")
+        out = np.zeros((self.frame_count, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_scene_generate(generator._live(), _adjustor_ptr(adjustor), self._live(), int(seed),
+                                    _ptr(out), out.size)
+        return out
+
+    def direct(self, adjustor: Optional["Adjustor"] = None, style: Optional["DirectorStyle"] = None, seed: int = 0) -> np.ndarray:
+        """As :meth:`generate`, shot by the reference director in ``style`` (default steady) instead of G."""
+        code = DirectorStyle.STEADY if style is None else style
+        out = np.zeros((self.frame_count, PLACEMENT_FLOATS), np.float32)
+        _lib.cinecam_scene_direct(_adjustor_ptr(adjustor), self._live(), int(code), int(seed), _ptr(out), out.size)
+        return out
+
+    def frames(self) -> np.ndarray:
+        """The actor's motion, (frame_count, 21, 6) float32."""
+        out = np.zeros((self.frame_count, JOINT_COUNT, 6), np.float32)
+        _lib.cinecam_scene_get_frames(self._live(), _ptr(out), out.size)
+        return out
+
+    def trajectory_json(self, cameras: ArrayLike) -> str:
+        """Trajectory JSON for ``cameras`` (frame_count, 6), with per-frame composition metrics."""
+        c = _floats(cameras, ((self.frame_count, PLACEMENT_FLOATS),), "cameras")
+        needed = c_size_t()
+        try:
+            _lib.cinecam_trajectory_to_json(self._live(), _ptr(c), c.size, None, 0, byref(needed))
+        except CinecamError as e:
+            if e.status != Status.BUFFER_TOO_SMALL:
+                raise
+        buffer = ctypes.create_string_buffer(needed.value + 1)
+        _lib.cinecam_trajectory_to_json(self._live(), _ptr(c), c.size, ctypes.cast(buffer, POINTER(c_char)),
+                                        len(buffer), byref(needed))
+        return buffer.raw[: needed.value].decode("utf-8")
+
+
+# --- networks (ψ, G, streams) ------------------------------------------------------------------
+# Adjustor (ψ) and Generator (G) are immutable once loaded: share one across threads (the GIL is
+# released during each call; the same inputs and seed give bit-identical cameras). A Stream belongs
+# to one thread. The trained defaults may be missing from a build: ``default()`` then raises
+# ``CinecamError(NOT_AVAILABLE)``; load a weight file (docs/MODELS.md) instead.
+
+__all__ += ["Adjustor", "Generator", "Stream", "GENERATE_ADJUST"]
+
+GENERATE_ADJUST = _n.CINECAM_GENERATE_ADJUST
+_MOTION = ((-1, JOINT_COUNT, 6), (-1, POSE_FLOATS))
+
+
+def _path_bytes(path: Union[str, "os.PathLike[str]"]) -> bytes:
+    return os.fsencode(os.fspath(path))
+
+
+def _metadata(fn: Any, ptr: Any) -> Dict[str, Any]:
+    needed = c_size_t()
+    try:
+        fn(ptr, None, 0, byref(needed))
+    except CinecamError as e:
+        if e.status != Status.BUFFER_TOO_SMALL:
+            raise
+    buffer = ctypes.create_string_buffer(needed.value + 1)
+    fn(ptr, ctypes.cast(buffer, POINTER(c_char)), len(buffer), byref(needed))
+    return json.loads(buffer.raw[: needed.value].decode("utf-8"))
+
+
+def _weights(data: Union[bytes, bytearray, memoryview]) -> Tuple[Any, int, Any]:
+    buf = (ctypes.c_uint8 * len(data)).from_buffer_copy(bytes(data)) if len(data) else None
+    return buf, len(data), ctypes.cast(buf, POINTER(c_uint8)) if buf is not None else None
+
+
 class Adjustor(_Handle):
     """The aesthetic adjustor network ψ: ``Adjustor(path)`` loads a weight file; see also
     :meth:`from_bytes` and :meth:`default`."""
@@ -491,42 +681,16 @@ def _adjustor_ptr(adjustor: Optional[Adjustor]) -> Any:
     return adjustor._live()
 
 
-class Generator(_Handle):
+class Generator(_Network):
     """The trajectory generator network G: ``Generator(path)`` loads a weight file; see also
     :meth:`from_bytes` and :meth:`default`."""
 
     _free = _lib.cinecam_generator_free
-
-    def __init__(self, path: Union[str, "os.PathLike[str]"]) -> None:
-        ptr = POINTER(_n.cinecam_generator)()
-        _lib.cinecam_generator_new_from_file(_path_bytes(path), byref(ptr))
-        super().__init__(ptr)
-
-    @classmethod
-    def _adopt(cls, ptr: Any) -> "Generator":
-        self = cls.__new__(cls)
-        _Handle.__init__(self, ptr)
-        return self
-
-    @classmethod
-    def from_bytes(cls, data: Union[bytes, bytearray, memoryview]) -> "Generator":
-        """G from the bytes of a weight file."""
-        _, n, p = _weights(data)
-        ptr = POINTER(_n.cinecam_generator)()
-        _lib.cinecam_generator_new_from_bytes(p, n, byref(ptr))
-        return cls._adopt(ptr)
-
-    @classmethod
-    def default(cls) -> "Generator":
-        """The trained G compiled into the library; ``CinecamError(NOT_AVAILABLE)`` if this build has none."""
-        ptr = POINTER(_n.cinecam_generator)()
-        _lib.cinecam_generator_new_default(byref(ptr))
-        return cls._adopt(ptr)
-
-    @property
-    def metadata(self) -> Dict[str, Any]:
-        """The weight file's metadata (``model``, ``sizes``, ``trained``, ``emotion_range``, ...)."""
-        return _metadata(_lib.cinecam_generator_metadata_json, self._live())
+    _native_type = _n.cinecam_generator
+    _new_from_file = _lib.cinecam_generator_new_from_file
+    _new_from_bytes = _lib.cinecam_generator_new_from_bytes
+    _new_default = _lib.cinecam_generator_new_default
+    _metadata_json = _lib.cinecam_generator_metadata_json
 
     def generate(self, motion: ArrayLike, emotion: Union[float, ArrayLike], camera: ArrayLike, seed: int = 0,
                  adjust: bool = True, adjustor: Optional[Adjustor] = None,
