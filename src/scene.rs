@@ -138,6 +138,16 @@ fn parse_frames(v: &Value, path: &str) -> Result<Vec<Pose>> {
         .collect()
 }
 
+/// An emotion E in the range the director and the networks accept, named by `path`.
+fn emotion_value(v: &Value, path: &str) -> Result<f32> {
+    let e = number(v, path)?;
+    if e > 0.0 && e <= crate::director::EMOTION_MAX {
+        Ok(e)
+    } else {
+        Err(Error::parse(format!("{path}: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {e}", crate::director::EMOTION_MAX)))
+    }
+}
+
 fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
     let list = v.as_array().ok_or_else(|| Error::parse(format!("segments: expected an array of segments, got {}", kind(v))))?;
     list.iter()
@@ -151,10 +161,7 @@ fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
             if start < 0.0 || end < 0.0 || start.fract() != 0.0 || end.fract() != 0.0 {
                 return Err(Error::parse(format!("{place}.frames: expected two whole frame numbers [start, end)")));
             }
-            let emotion = optional(o, "emotion").map(|e| number(e, &format!("{place}.emotion"))).transpose()?.unwrap_or(default_emotion);
-            if emotion <= 0.0 {
-                return Err(Error::parse(format!("{place}.emotion: expected E > 0, got {emotion}")));
-            }
+            let emotion = optional(o, "emotion").map(|e| emotion_value(e, &format!("{place}.emotion"))).transpose()?.unwrap_or(default_emotion);
             let transition = match optional(o, "transition").and_then(Value::as_str).unwrap_or("cut") {
                 "continue" => Transition::Continue,
                 "cut" => Transition::Cut,
@@ -188,13 +195,7 @@ impl Scene {
             return Err(Error::parse(format!("fps: expected a frame rate in (0, 1000], got {fps}")));
         }
         let intrinsics = optional(root, "intrinsics").map(|v| parse_intrinsics(v, "intrinsics")).transpose()?.unwrap_or_default();
-        let emotion = optional(root, "emotion").map(|v| number(v, "emotion")).transpose()?.unwrap_or(1.0);
-        if !(emotion > 0.0 && emotion <= crate::director::EMOTION_MAX) {
-            return Err(Error::parse(format!(
-                "emotion: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {emotion}",
-                crate::director::EMOTION_MAX
-            )));
-        }
+        let emotion = optional(root, "emotion").map(|v| emotion_value(v, "emotion")).transpose()?.unwrap_or(1.0);
         let camera = Placement::from_array(numbers::<6>(field(root, "camera", "scene")?, "camera")?);
         let actor = object(field(root, "actor", "scene")?, "actor")?;
         let actor_name = optional(actor, "name").and_then(Value::as_str).unwrap_or("actor").to_string();
