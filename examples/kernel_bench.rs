@@ -39,8 +39,10 @@ fn main() {
     println!("cinecam kernel benchmark, 1 thread, paths: {:?}", Isa::available().iter().map(|i| i.path().name()).collect::<Vec<_>>());
 
     // Physical limits.
-    let (peak, l2) = kernels::roofline::measure().unwrap_or((f64::NAN, f64::NAN));
-    println!("FMA peak (AVX-512, register-only): {:.1} GFLOP/s", peak / 1e9);
+    let limits = kernels::roofline::measure();
+    let (peak, l2) = limits.map_or((f64::NAN, f64::NAN), |l| (l.peak, l.l2));
+    println!("CPU: {}", kernels::roofline::cpu_model());
+    println!("FMA peak ({}, register-only): {:.1} GFLOP/s", limits.map_or("none: no AVX2/FMA", |l| l.path.name()), peak / 1e9);
     println!("L2 read bandwidth (768 KiB buffer): {:.1} GB/s\n", l2 / 1e9);
 
     // Reference GRU.

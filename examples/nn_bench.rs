@@ -43,7 +43,9 @@ fn main() {
     let psi = Psi::from_bytes(&read("psi.safetensors")).expect("ψ weights");
     let peers: serde_json::Value = serde_json::from_slice(&read("peers.json")).expect("peers.json");
     let isa = Isa::active();
-    let (peak, l2) = roofline::measure().unwrap_or((f64::NAN, f64::NAN));
+    let limits = roofline::measure();
+    let (peak, l2) = limits.map_or((f64::NAN, f64::NAN), |l| (l.peak, l.l2));
+    let peak_isa = limits.map_or("none: no AVX2/FMA", |l| l.path.name());
     let intrinsics = cinecam::Intrinsics::default();
     let clips: Vec<_> = (0..64).map(|s| generate_clip(&ClipParams::new(ActionFamily::ALL[s % ActionFamily::ALL.len()], s as u64)).unwrap().frames).collect();
     let starts: Vec<_> = clips.iter().map(|c| full_shot_camera(&c[0], &intrinsics, 30.0)).collect();
@@ -94,7 +96,7 @@ fn main() {
     let g_roof = steps as f64 * (flops_frame / peak + rec_bytes / l2);
     let gru_b1_roof = steps as f64 * (3.0 * (n * n) as f64 * 4.0 / l2) + 2.0 * (steps * 3 * n * n) as f64 / peak;
     let gru_b64_flops = 2.0 * (steps * 64 * 3 * n * 2 * n) as f64;
-    println!("Machine: FMA peak {:.1} GFLOP/s (AVX-512, one core), L2 read {:.1} GB/s; path {:?}; one thread everywhere.\n", peak / 1e9, l2 / 1e9, isa.path());
+    println!("Machine: {}; FMA peak {:.1} GFLOP/s ({peak_isa}, one core), L2 read {:.1} GB/s; cinecam path {:?}; one thread everywhere.\n", cinecam::kernels::roofline::cpu_model(), peak / 1e9, l2 / 1e9, isa.path());
     println!("| case | cinecam | PyTorch eager | ONNX Runtime | vs PyTorch | vs ORT | vs limit |\n|---|---|---|---|---|---|---|");
     let row = |case: &str, key: &str, limit: String| {
         let c = ours[key].as_f64().unwrap();

@@ -19,13 +19,15 @@ fn best(reps: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Register-only FMA chains and streaming reads for one vector width. Sixteen
+/// independent chains cover latency × ports on every x86-64 core we bench
+/// (Zen 2: 5 × 2, Skylake-X: 4 × 2).
 #[cfg(target_arch = "x86_64")]
-mod avx512 {
+mod x86 {
     use std::arch::x86_64::*;
 
-    /// 16 independent FMA chains (more than latency × ports), registers only.
     #[target_feature(enable = "avx512f")]
-    pub fn fma(iters: usize) -> f32 {
+    pub fn fma512(iters: usize) -> f32 {
         let mut acc = [_mm512_set1_ps(1.0); 16];
         let (a, b) = (_mm512_set1_ps(0.999_999), _mm512_set1_ps(1e-7));
         for _ in 0..iters {
@@ -36,9 +38,8 @@ mod avx512 {
         acc.iter().map(|v| _mm512_reduce_add_ps(*v)).sum()
     }
 
-    /// Streaming 64-byte reads into sixteen accumulators.
     #[target_feature(enable = "avx512f")]
-    pub fn read(buf: &[f32]) -> f32 {
+    pub fn read512(buf: &[f32]) -> f32 {
         let mut acc = [_mm512_setzero_ps(); 16];
         for c in buf.chunks_exact(256) {
             for (j, a) in acc.iter_mut().enumerate() {
@@ -48,29 +49,94 @@ mod avx512 {
         }
         acc.iter().map(|v| _mm512_reduce_add_ps(*v)).sum()
     }
+
+    #[target_feature(enable = "avx2,fma")]
+    pub fn fma256(iters: usize) -> f32 {
+        let mut acc = [_mm256_set1_ps(1.0); 16];
+        let (a, b) = (_mm256_set1_ps(0.999_999), _mm256_set1_ps(1e-7));
+        for _ in 0..iters {
+            for v in acc.iter_mut() {
+                *v = _mm256_fmadd_ps(*v, a, b);
+            }
+        }
+        let mut lanes = [0.0f32; 8];
+        acc.iter()
+            .map(|v| {
+                // SAFETY: lanes holds 8 floats.
+                unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), *v) };
+                lanes.iter().sum::<f32>()
+            })
+            .sum()
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    pub fn read256(buf: &[f32]) -> f32 {
+        let mut acc = [_mm256_setzero_ps(); 16];
+        for c in buf.chunks_exact(128) {
+            for (j, a) in acc.iter_mut().enumerate() {
+                // SAFETY: c holds 128 floats = 16 × 8.
+                *a = _mm256_add_ps(*a, unsafe { _mm256_loadu_ps(c.as_ptr().add(8 * j)) });
+            }
+        }
+        let mut lanes = [0.0f32; 8];
+        acc.iter()
+            .map(|v| {
+                // SAFETY: lanes holds 8 floats.
+                unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), *v) };
+                lanes.iter().sum::<f32>()
+            })
+            .sum()
+    }
 }
 
-/// (FMA peak FLOP/s, L2 read bytes/s) on one core, or `None` without AVX-512.
-pub fn measure() -> Option<(f64, f64)> {
-    Isa::new(Path::Avx512)?;
+/// This core's limits and the ISA they were measured with.
+#[derive(Clone, Copy, Debug)]
+pub struct Limits {
+    /// FMA peak, FLOP/s, one core.
+    pub peak: f64,
+    /// Read bandwidth from a 768 KiB buffer, bytes/s, one core.
+    pub l2: f64,
+    /// The widest FMA path the CPU has (AVX-512, else AVX2): what the peak means.
+    pub path: Path,
+}
+
+/// The limits with the best vector ISA this CPU has, or `None` on a CPU
+/// without AVX2 + FMA (there is no meaningful peak to quote for scalar code).
+pub fn measure() -> Option<Limits> {
     #[cfg(target_arch = "x86_64")]
     {
+        let (path, lanes) = if Isa::new(Path::Avx512).is_some() {
+            (Path::Avx512, 16)
+        } else if Isa::new(Path::Avx2).is_some() {
+            (Path::Avx2, 8)
+        } else {
+            return None;
+        };
         let iters = 2_000_000;
-        // SAFETY: AVX-512F is present (checked above).
+        // SAFETY (both closures): the path's features were detected above.
+        let fma = |n| unsafe { if lanes == 16 { x86::fma512(n) } else { x86::fma256(n) } };
+        let read = |b: &[f32]| unsafe { if lanes == 16 { x86::read512(b) } else { x86::read256(b) } };
         let s = best(20, || {
-            black_box(unsafe { avx512::fma(black_box(iters)) });
+            black_box(fma(black_box(iters)));
         });
-        let peak = (iters * 16 * 16 * 2) as f64 / s;
+        let peak = (iters * 16 * lanes * 2) as f64 / s;
         let buf = vec![1.0f32; 3 * 256 * 256];
         let reps = 200;
-        // SAFETY: as above.
         let s = best(20, || {
             for _ in 0..reps {
-                black_box(unsafe { avx512::read(black_box(&buf)) });
+                black_box(read(black_box(&buf)));
             }
         });
-        Some((peak, (buf.len() * 4 * reps) as f64 / s))
+        Some(Limits { peak, l2: (buf.len() * 4 * reps) as f64 / s, path })
     }
     #[cfg(not(target_arch = "x86_64"))]
     None
+}
+
+/// The CPU's model name (Linux `/proc/cpuinfo`), for benchmark headers.
+pub fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split(':').nth(1)).map(|m| m.trim().to_string()))
+        .unwrap_or_else(|| "unknown CPU".to_string())
 }

@@ -17,7 +17,9 @@ def test_golden_files_are_reproducible(tmp_path: Path) -> None:
         fresh, shipped = load_file(str(tmp_path / name)), load_file(str(FIXTURES / name))
         assert fresh.keys() == shipped.keys()
         for k in fresh:
-            torch.testing.assert_close(fresh[k], shipped[k], atol=1e-6, rtol=0, msg=k)
+            # Relative to magnitude: PyTorch picks its AVX2 or AVX-512 kernels by CPU, which
+            # round differently (3.8e-6 at magnitude 218 on Zen 2).
+            torch.testing.assert_close(fresh[k], shipped[k], atol=1e-6, rtol=1e-6, msg=k)
         assert (FIXTURES / name).stat().st_size < 1_000_000
         meta = export.read_metadata(FIXTURES / name)
         assert meta["trained"] is False and meta["format"] == "cinecam-weights"
