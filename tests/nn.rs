@@ -10,7 +10,7 @@ use std::sync::Arc;
 use cinecam::director::Emotion;
 use cinecam::kernels::Isa;
 use cinecam::motion::{ActionFamily, ClipParams, generate_clip};
-use cinecam::nn::{Generator, GeneratorStream, Psi};
+use cinecam::nn::{Generator, GeneratorStream, OutputFrame, Psi};
 use cinecam::sampling::full_shot_camera;
 use cinecam::{Intrinsics, Placement};
 
@@ -37,6 +37,42 @@ fn streaming_equals_batch_and_runs_are_bit_identical() {
     stream.reset();
     let again: Vec<Placement> = motion.iter().map(|p| stream.push(p).unwrap()).collect();
     assert_eq!(streamed, again, "reset starts the same shot over");
+}
+
+#[test]
+fn hips_output_frame_carries_the_start_camera_with_the_hips() {
+    // Same weights, two output frames: the cameras differ by exactly the hips' horizontal
+    // displacement since frame 0, and not at all in angle (docs/MODELS.md, "Output").
+    let start_frame = Generator::from_bytes(&common::random_g(0.05, 5)).unwrap();
+    let hips_frame = Generator::from_bytes(&common::random_g_with(0.05, 5, serde_json::json!({"output_frame": "hips"}))).unwrap();
+    assert_eq!((start_frame.output_frame, hips_frame.output_frame), (OutputFrame::Start, OutputFrame::Hips));
+    let mut motion = generate_clip(&ClipParams { frames: 45, ..ClipParams::new(ActionFamily::Walk, 2) }).unwrap().frames;
+    for (t, pose) in motion.iter_mut().enumerate() {
+        for j in pose.joints.iter_mut() {
+            j.position.x += 0.04 * t as f32; // and a sideways drift, so both axes travel
+        }
+    }
+    let start = full_shot_camera(&motion[0], &Intrinsics::default(), 30.0);
+    let e = Emotion::Constant(1.0);
+    let a = start_frame.generate(Isa::active(), &motion, &e, &start, 3).unwrap();
+    let b = hips_frame.generate(Isa::active(), &motion, &e, &start, 3).unwrap();
+    let hips0 = motion[0].position(cinecam::skeleton::Joint::Hips);
+    let travel = motion.last().unwrap().position(cinecam::skeleton::Joint::Hips) - hips0;
+    assert!(travel.x.hypot(travel.z) > 1.0, "the clip travels: {travel}");
+    for (t, (a, b)) in a.iter().zip(&b).enumerate() {
+        let mut d = motion[t].position(cinecam::skeleton::Joint::Hips) - hips0;
+        d.y = 0.0;
+        let got = b.position - a.position;
+        let tol = 1e-5 * (1.0 + d.length() + a.position.length());
+        assert!((got - d).length() <= tol, "frame {t}: camera moved {got}, hips {d}");
+        assert!((b.yaw - a.yaw).abs() + (b.pitch - a.pitch).abs() + (b.roll - a.roll).abs() <= 1e-4, "frame {t}: angles differ");
+    }
+}
+
+#[test]
+fn unknown_output_frame_is_refused_by_name() {
+    let err = Generator::from_bytes(&common::random_g_with(0.0, 5, serde_json::json!({"output_frame": "head"}))).unwrap_err();
+    assert!(err.to_string().contains("output_frame"), "{err}");
 }
 
 #[test]

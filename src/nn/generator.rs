@@ -30,6 +30,27 @@ struct Normalisation {
     out_std: Vec<f32>,
 }
 
+/// What G's output Δ is relative to (docs/MODELS.md, "Output"; metadata `output_frame`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputFrame {
+    /// The start camera C0*, fixed (weight files of rounds 1–2; the default when absent).
+    Start,
+    /// C0* carried along with the hips' horizontal displacement: a travelling actor is
+    /// followed by construction and the network learns only the operator's deviation.
+    Hips,
+}
+
+impl OutputFrame {
+    fn parse(metadata: &serde_json::Value) -> Result<OutputFrame> {
+        match &metadata["output_frame"] {
+            serde_json::Value::Null => Ok(OutputFrame::Start),
+            serde_json::Value::String(s) if s == "start" => Ok(OutputFrame::Start),
+            serde_json::Value::String(s) if s == "hips" => Ok(OutputFrame::Hips),
+            other => Err(Error::parse(format!("weights: metadata output_frame is {other}; expected \"start\" or \"hips\""))),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Generator {
     parts: Vec<Block>,
@@ -42,6 +63,7 @@ pub struct Generator {
     norm: Normalisation,
     latent_width: usize,
     noise_std: f32,
+    pub output_frame: OutputFrame,
     pub fps: f32,
     pub emotion_range: (f32, f32),
     pub metadata: serde_json::Value,
@@ -70,6 +92,8 @@ struct FrameInputs {
     d: Vec<f32>,
     dec: Vec<f32>,
     e: Vec<f32>,
+    /// The hips' canonical (x', z') per row: the output frame's displacement for `Hips`.
+    hips: Vec<[f32; 2]>,
 }
 
 impl Generator {
@@ -107,11 +131,12 @@ impl Generator {
             return Err(Error::parse("weights: a normalisation std in g.norm is not positive"));
         }
         let noise_std = w.number("noise_std", 0.0);
+        let output_frame = OutputFrame::parse(&w.metadata)?;
         let fps = w.number("fps", 30.0);
         let range = &w.metadata["emotion_range"];
         let emotion_range = (range[0].as_f64().unwrap_or(0.05) as f32, range[1].as_f64().unwrap_or(3.0) as f32);
         let metadata = w.finish()?;
-        Ok(Generator { parts, latent, saliency, input, gru, head1, head2, norm, latent_width: l, noise_std, fps, emotion_range, metadata })
+        Ok(Generator { parts, latent, saliency, input, gru, head1, head2, norm, latent_width: l, noise_std, output_frame, fps, emotion_range, metadata })
     }
 
     pub fn trained(&self) -> bool {
@@ -140,6 +165,7 @@ impl Generator {
         let rows = motion.len();
         let cf = camera_features(frame, start);
         let (mut d, mut dec, mut e) = (vec![0.0; rows * POSE_FEATURES], vec![0.0; rows * DECODER_INPUT], vec![0.0; rows]);
+        let mut hips = Vec::with_capacity(rows);
         let mut m = vec![0.0f64; POSE_FEATURES];
         for (r, pose) in motion.iter().enumerate() {
             pose_features(frame, pose, &mut m);
@@ -154,9 +180,10 @@ impl Generator {
             }
             self.camera_inputs(&cf, noise, c_part);
             e[r] = self.check_emotion(emotion.at(t0 + r), &format!("emotion[{}]", t0 + r))?;
+            hips.push([m[0] as f32, m[2] as f32]);
             prev.clone_from(&m);
         }
-        Ok(FrameInputs { rows, d, dec, e })
+        Ok(FrameInputs { rows, d, dec, e, hips })
     }
 
     /// Everything up to the GRU input, for all rows at once (one GEMM per layer).
@@ -204,7 +231,7 @@ impl Generator {
     }
 
     /// The output head and the skip connection, for rows of GRU states.
-    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
+    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, hips: &[[f32; 2]], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
         let rows = states.len() / self.gru.hidden_size();
         let k = self.head1.output;
         let (mut h1, mut y) = (vec![0.0; rows * k], vec![0.0; rows * 6]);
@@ -214,8 +241,14 @@ impl Generator {
         let base = frame.placement(start);
         let out = y
             .chunks_exact(6)
-            .map(|row| {
-                let c: [f32; 6] = std::array::from_fn(|i| base[i] + row[i] * self.norm.out_std[i]);
+            .zip(hips)
+            .map(|(row, h)| {
+                let mut origin = base;
+                if self.output_frame == OutputFrame::Hips {
+                    origin[0] += h[0];
+                    origin[2] += h[1];
+                }
+                let c: [f32; 6] = std::array::from_fn(|i| origin[i] + row[i] * self.norm.out_std[i]);
                 frame.placement_to_world(&c)
             })
             .collect();
@@ -277,7 +310,7 @@ impl Generator {
         if let Some(t) = trace.as_deref_mut() {
             t.insert("g.dec.gru".into(), states.clone());
         }
-        finite_cameras(self.cameras(isa, &frame, start, &states, &mut trace), 0)
+        finite_cameras(self.cameras(isa, &frame, start, &x.hips, &states, &mut trace), 0)
     }
 }
 
@@ -326,7 +359,7 @@ impl GeneratorStream {
         let gx = g.gru_inputs(self.isa, &x, &mut None);
         g.gru.step(self.isa, &gx, &mut self.state, &mut self.ws);
         self.t += 1;
-        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &self.state, &mut None), self.t - 1)?[0])
+        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &x.hips, &self.state, &mut None), self.t - 1)?[0])
     }
 
     /// Back to the first frame: the next push starts a new shot.

@@ -10,5 +10,5 @@ pub mod psi;
 pub mod trig;
 pub mod weights;
 
-pub use generator::{Generator, GeneratorStream};
+pub use generator::{Generator, GeneratorStream, OutputFrame};
 pub use psi::Psi;

@@ -84,6 +84,11 @@ fn values(name: &str, shape: &[usize], rng: &mut Rng) -> Vec<f32> {
 }
 
 pub fn weight_file(model: &str, sizes: serde_json::Value, tensors: &[(String, Vec<usize>)], noise_std: f32, seed: u64) -> Vec<u8> {
+    weight_file_with(model, sizes, tensors, noise_std, seed, serde_json::json!({}))
+}
+
+/// As [`weight_file`], with `extra` merged into the metadata (e.g. G's `output_frame`).
+pub fn weight_file_with(model: &str, sizes: serde_json::Value, tensors: &[(String, Vec<usize>)], noise_std: f32, seed: u64, extra: serde_json::Value) -> Vec<u8> {
     let mut rng = Rng::new(seed);
     let data: Vec<(String, Vec<usize>, Vec<u8>)> = tensors
         .iter()
@@ -91,18 +96,25 @@ pub fn weight_file(model: &str, sizes: serde_json::Value, tensors: &[(String, Ve
         .collect();
     let views: Vec<(String, TensorView)> =
         data.iter().map(|(n, s, b)| (n.clone(), TensorView::new(safetensors::Dtype::F32, s.clone(), b).unwrap())).collect();
-    let meta = serde_json::json!({
+    let mut meta = serde_json::json!({
         "format": "cinecam-weights", "version": 1, "model": model, "sizes": sizes,
         "skeleton": "unity-humanoid-21", "conventions": 1, "fps": 30, "emotion_range": [0.05, 3.0],
         "noise_std": noise_std, "trained": false, "provenance": {"data": "random test weights"}
     });
+    if let (Some(m), Some(e)) = (meta.as_object_mut(), extra.as_object()) {
+        m.extend(e.clone());
+    }
     let info = HashMap::from([("cinecam".to_string(), meta.to_string())]);
     safetensors::tensor::serialize(views, Some(info)).unwrap()
 }
 
 pub fn random_g(noise_std: f32, seed: u64) -> Vec<u8> {
+    random_g_with(noise_std, seed, serde_json::json!({}))
+}
+
+pub fn random_g_with(noise_std: f32, seed: u64, extra: serde_json::Value) -> Vec<u8> {
     let s = SMALL_G;
-    weight_file("g", serde_json::json!({"P": s.p, "L": s.l, "H": s.h, "K": s.k}), &g_tensors(&s), noise_std, seed)
+    weight_file_with("g", serde_json::json!({"P": s.p, "L": s.l, "H": s.h, "K": s.k}), &g_tensors(&s), noise_std, seed, extra)
 }
 
 pub fn random_psi(seed: u64) -> Vec<u8> {

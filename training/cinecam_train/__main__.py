@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import shlex
@@ -67,9 +68,22 @@ def cmd_psi(a: argparse.Namespace) -> Dict:
                                     p["distill_weight"], p["distill_lr"])
 
 
+def g_overrides(pairs: List[str]) -> Dict[str, object]:
+    """`KEY=VALUE` pairs for GConfig fields, each parsed as its field's type (experiments)."""
+    fields = {f.name: f for f in dataclasses.fields(train_g.GConfig)}
+    out: Dict[str, object] = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or key not in fields:
+            raise SystemExit(f"--set {pair!r}: expected KEY=VALUE with KEY one of {sorted(fields)}")
+        kind = type(fields[key].default)
+        out[key] = tuple(float(v) for v in value.split(",")) if kind is tuple else kind(value)
+    return out
+
+
 def cmd_g(a: argparse.Namespace) -> Dict:
     _threads(a.threads)
-    cfg = train_g.GConfig(**PRESETS[a.preset]["g"])
+    cfg = train_g.GConfig(**{**PRESETS[a.preset]["g"], **g_overrides(a.set)})
     return train_g.train_all(cfg, Path(a.data), Path(a.out), Path(a.cache), tuple(a.variants))
 
 
@@ -165,6 +179,8 @@ def main(argv: List[str] | None = None) -> None:
     p.add_argument("--data", default="/work/data/g")
     p.add_argument("--out", required=True)
     p.add_argument("--variants", nargs="+", choices=G_NAMES, default=list(G_NAMES))
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a GConfig field of the preset, e.g. --set spec_weight=0.1 --set pretrain_steps=2000")
     p.set_defaults(func=cmd_g)
 
     p = sub.add_parser("golden", help="random-weight golden files for the Rust parity tests")

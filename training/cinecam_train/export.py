@@ -41,6 +41,8 @@ def metadata(model: nn.Module, trained: bool, noise_std: float, provenance: Dict
         "sizes": model.sizes, "skeleton": "unity-humanoid-21", "conventions": 1, "fps": 30,
         "emotion_range": EMOTION_RANGE, "noise_std": noise_std, "trained": trained, "provenance": provenance,
     }
+    if isinstance(model, G):
+        meta["output_frame"] = model.output_frame
     return {"cinecam": json.dumps(meta, sort_keys=True)}
 
 
@@ -63,7 +65,7 @@ def load(path: Path) -> nn.Module:
     """Loads a weight file into a fresh ψ or G, refusing missing or extra model tensors."""
     meta = read_metadata(path)
     model: nn.Module = Psi(**{k.lower(): v for k, v in meta["sizes"].items()}) if meta["model"] == "psi" \
-        else G(**{k.lower(): v for k, v in meta["sizes"].items()})
+        else G(**{k.lower(): v for k, v in meta["sizes"].items()}, output_frame=meta.get("output_frame", "start"))
     prefix = meta["model"] + "."
     state = {k[len(prefix):]: v for k, v in load_file(str(path)).items() if k.startswith(prefix)}
     model.load_state_dict(state, strict=True)

@@ -22,6 +22,9 @@ STD_FLOOR = 1e-3
 # Encoder body parts: joint index ranges of d_t (9 features per joint, contiguous).
 PARTS: Dict[str, Tuple[int, int]] = {"head": (3, 5), "arms": (5, 13), "torso": (0, 3), "legs": (13, 21)}
 PART_ORDER = ("head", "arms", "torso", "legs")
+# G's output frames (docs/MODELS.md, "Output"): "start" keeps C0*'s placement fixed, "hips" moves
+# it with the hips' horizontal displacement, so a travelling actor is followed by construction.
+OUTPUT_FRAMES = ("start", "hips")
 
 
 def positions(pose: Tensor) -> Tensor:
@@ -114,9 +117,22 @@ def g_targets(camera: Tensor, raw: GRaw) -> Tensor:
     return delta
 
 
-def g_to_world(delta: Tensor, raw: GRaw) -> Tensor:
-    """Cameras in the world (B, T, 6) from Δ (B, T, 6): `C' = C^f_placement + Δ`, then back."""
-    return to_world_placement(raw.cf_place[:, None, :] + delta, raw.origin[:, None, :], raw.heading[:, None])
+def follow(m: Tensor, output_frame: str) -> Tensor:
+    """The output frame's displacement F_t (B, T, 6) in canonical placement form: zero for
+    "start"; for "hips" the hips' canonical x' and z' (the canonical origin sits under the first
+    hips, so F_0 = 0), from the canonical joint features `m` (B, T, 189; hips first)."""
+    f = torch.zeros(m.shape[:-1] + (6,), dtype=m.dtype)
+    if output_frame == "hips":
+        f[..., 0], f[..., 2] = m[..., 0], m[..., 2]
+    elif output_frame != "start":
+        raise ValueError(f"output_frame {output_frame!r}: expected one of {OUTPUT_FRAMES}")
+    return f
+
+
+def g_to_world(delta: Tensor, raw: GRaw, output_frame: str = "start") -> Tensor:
+    """Cameras in the world (B, T, 6) from Δ (B, T, 6): `C' = C^f_placement + F_t + Δ`, then back."""
+    place = raw.cf_place[:, None, :] + follow(raw.m, output_frame) + delta
+    return to_world_placement(place, raw.origin[:, None, :], raw.heading[:, None])
 
 
 @dataclass

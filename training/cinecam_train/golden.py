@@ -145,7 +145,7 @@ def g_golden() -> tuple[G, Dict[str, Tensor]]:
     trace: Dict[str, Tensor] = {}
     with torch.no_grad():
         delta = model.delta(x, trace)
-        cameras = ft.g_to_world(delta, raw)
+        cameras = ft.g_to_world(delta, raw, model.output_frame)
     t.update({"out.g.features.m_raw": raw.m, "out.g.features.v_raw": raw.v, "out.g.features.cf_raw": raw.cf,
               "out.g.features.cf_placement": raw.cf_place, "out.g.features.origin": raw.origin,
               "out.g.features.heading": raw.heading})

@@ -22,6 +22,8 @@ from .models import Discriminator, TrajectoryAE
 PSI_LAMBDA = {"cmp": 1.0, "adj": 0.25, "vis": 0.01}
 G_LAMBDA = {"mse": 10.0, "feat": 0.5, "shp": 1.0, "adv": 0.2}
 TV_WEIGHT = 0.02
+SHAKE_WINDOW = 15
+SPEC_EPS = 1e-3  # normalised units: below it, amplitudes count as "still"
 ABS_EPS_PX = 1.0
 
 
@@ -116,6 +118,25 @@ def hard_amplitude(y: np.ndarray) -> np.ndarray:
             c = y[i, pv, a]
             out[i, a] = np.sum(np.abs(np.diff(c)) / np.diff(pv))
     return out
+
+
+def _rms_bands(y: Tensor) -> Tensor:
+    """(B, 4, 6): per axis, the RMS of the shake (residual after a centred 15-frame moving
+    average, as `cinecam eval shots` measures it) and of the first three frame differences."""
+    kernel = torch.full((6, 1, SHAKE_WINDOW), 1.0 / SHAKE_WINDOW, dtype=y.dtype)
+    smooth = nn.functional.conv1d(y.transpose(1, 2), kernel, groups=6).transpose(1, 2)
+    half = SHAKE_WINDOW // 2
+    bands = [y[:, half:y.shape[1] - half] - smooth, y.diff(1, 1), y.diff(2, 1), y.diff(3, 1)]
+    return torch.stack([torch.sqrt((b ** 2).mean(1) + 1e-10) for b in bands], 1)
+
+
+def spectral_loss(y_hat: Tensor, y: Tensor) -> Tensor:
+    """Log-ratio of shake and derivative RMS, generated vs director, per window and axis.
+
+    A regression loss averages the director's seeded shake away (its phase is unpredictable);
+    this term matches its amplitude, which E sets, and its smoothness (the derivative bands
+    punish one-frame pops and white-noise jitter), so G may draw shake from its noise input."""
+    return ((torch.log(_rms_bands(y_hat) + SPEC_EPS) - torch.log(_rms_bands(y) + SPEC_EPS)) ** 2).mean()
 
 
 def shape_loss(y_hat: Tensor, y: Tensor) -> Tensor:

@@ -46,6 +46,11 @@ class GConfig:
     # PlainCam (E = 1 windows only): its own, shorter schedule (0: the same as G's).
     plain_pretrain_steps: int = 0
     plain_adv_steps: int = 0
+    # What G's Δ is relative to (features.OUTPUT_FRAMES); "hips" from round 3 on.
+    output_frame: str = "hips"
+    # Weight of losses.spectral_loss (shake amplitude and smoothness matched per window) in both
+    # phases; 0 leaves the paper's losses alone.
+    spec_weight: float = 0.0
     seed: int = 0
 
 
@@ -117,6 +122,8 @@ def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: s
         x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
         y_hat = model(x)
         loss = losses.point_loss(y_hat, y)
+        if cfg.spec_weight:
+            loss = loss + cfg.spec_weight * losses.spectral_loss(y_hat, y)
         opt.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -173,7 +180,9 @@ def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tenso
             terms["feat"] = losses.feature_loss(ae, y_hat, y)
         if uses["shp"]:
             terms["shp"] = losses.shape_loss(y_hat, y)
-        loss = sum(lam[k] * v for k, v in terms.items())
+        if cfg.spec_weight:
+            terms["spec"] = losses.spectral_loss(y_hat, y)
+        loss = sum(lam.get(k, cfg.spec_weight) * v for k, v in terms.items())
         opt_g.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -238,8 +247,10 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
     train = data.load_g(dataset, "train", _limit(cfg.train_limit), cache)
     test = data.load_g(dataset, "test", _limit(cfg.test_limit), cache)
     run.info(f"train windows {train['m'].shape[0]}, test windows {test['m'].shape[0]}")
+    for d in (train, test):  # targets relative to the output frame, from here on everywhere
+        d["delta"] = d["delta"] - ft.follow(d["m"], cfg.output_frame)
     results: Dict[str, Dict] = {}
-    base = G()
+    base = G(output_frame=cfg.output_frame)
     fit_norm(base, train)
     start_still(base)
     if any(v != "plaincam" for v in variants):
@@ -267,7 +278,7 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
                 save(model, out / "emocam.safetensors", cfg, dataset, "emocam", cfg.pretrain_steps + cfg.adv_steps,
                      results["emocam"])
     if "plaincam" in variants:
-        model = G()
+        model = G(output_frame=cfg.output_frame)
         start_still(model)
         plain_train = plain(train)
         del train

@@ -41,3 +41,29 @@ def test_canonical_round_trip() -> None:
     origin, h = torch.randn(4, 3, generator=gen, dtype=torch.float64), torch.randn(4, generator=gen, dtype=torch.float64)
     back = ft.to_world_placement(ft.to_canonical_placement(p, origin, h), origin, h)
     torch.testing.assert_close(back, p)
+
+
+def test_hips_output_frame_round_trips_and_follows_the_hips() -> None:
+    """Δ relative to the hips frame, back to the world, gives the camera again; a camera that
+    moves rigidly with the hips has Δ = 0 in that frame."""
+    case = golden.g_case()
+    motion, c0 = case["in.motion"].double(), case["in.c0_star"].double()
+    raw = ft.g_raw(motion, c0)
+    hips = ft.positions(motion)[:, :, pj.HIPS]
+    rigid = c0[:, None, :].repeat(1, motion.shape[1], 1)
+    rigid[..., [0, 2]] += (hips - hips[:, :1])[..., [0, 2]]
+    delta = ft.g_targets(rigid, raw) - ft.follow(raw.m, "hips")
+    torch.testing.assert_close(delta, torch.zeros_like(delta), atol=1e-9, rtol=0)
+    torch.testing.assert_close(ft.g_to_world(delta, raw, "hips"), rigid, atol=1e-9, rtol=0)
+
+
+def test_spectral_loss_sees_shake_amplitude_but_not_phase() -> None:
+    from cinecam_train import losses
+
+    t = torch.arange(150, dtype=torch.float64) / 30.0
+    smooth = (0.3 * t)[None, :, None].expand(1, 150, 6)
+    shake = torch.sin(2 * torch.pi * 3.5 * t)[None, :, None] * 0.1
+    shifted = torch.sin(2 * torch.pi * 3.5 * t + 1.0)[None, :, None] * 0.1
+    assert losses.spectral_loss(smooth + shifted, smooth + shake) < 1e-3
+    assert losses.spectral_loss(smooth, smooth + shake) > 1.0
+    assert losses.spectral_loss(smooth + 2 * shake, smooth + shake) > 0.4
