@@ -88,7 +88,7 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
 
 #[test]
 fn help_has_examples() {
-    for args in [&["--help"][..], &["shoot", "--help"], &["generate", "--help"], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["dataset", "--help"], &["eval", "--help"], &["bench", "--help"], &["examples", "--help"]] {
+    for args in [&["--help"][..], &["shoot", "--help"], &["generate", "--help"], &["adjust", "--help"], &["direct", "--help"], &["import", "--help"], &["motion", "--help"], &["preview", "--help"], &["dataset", "--help"], &["eval", "--help"], &["eval", "shots", "--help"], &["bench", "--help"], &["examples", "--help"]] {
         let o = cinecam(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Example"), "{args:?}");
@@ -229,4 +229,112 @@ fn shoot_runs_the_papers_system_with_the_embedded_models() {
     assert!(rule_based["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.9);
     let o = cinecam(&["shoot", "examples/sitting.json", "--model", "no/such.safetensors", "--json"]);
     assert!(!o.status.success() && stderr(&o).contains("cannot read no/such.safetensors"), "{}", stderr(&o));
+}
+
+#[test]
+fn eval_shots_measures_every_method_on_a_bvh_and_matches_shoot_and_direct() {
+    let dir = temp_dir("eval-shots");
+    let (json, out) = (dir.join("shots.json"), dir.join("shots"));
+    let o = cinecam(&["eval", "shots", "bindings/testdata/walk.bvh", "--emotions", "0.5,2", "--json", json.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for method in ["ψ + G", "exact + G", "director", "ψ + director", "Burelli et al.", "Yu et al."] {
+        assert!(text.contains(&format!("### {method} (`cinecam ")), "no table for {method} in\n{text}");
+    }
+    for column in [
+        "centre within 3 % of a third",
+        "all joints on frame",
+        "head on frame",
+        "no joint on frame",
+        "lead room kept",
+        "mean camera speed (m/s)",
+        "RMS jerk, position (m/s³)",
+        "RMS jerk, angles (°/s³)",
+        "shake, position (mm)",
+        "shake, angles (°)",
+        "largest jump beyond hips (m)",
+        "E-monotonicity over E = 0.5, 2",
+    ] {
+        assert!(text.contains(column), "missing {column} in\n{text}");
+    }
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let shots = v["shots"].as_array().unwrap();
+    assert_eq!(shots.len(), 6 * 2, "six methods at two emotions");
+    let percentages = ["on_third_pct", "all_joints_pct", "head_pct", "no_joint_pct", "lead_room_pct"];
+    let non_negative = ["speed_m_s", "jerk_position_m_s3", "jerk_angle_deg_s3", "shake_position_mm", "shake_angle_deg", "jump_beyond_hips_m"];
+    let check = |f: &serde_json::Value, what: &str| {
+        for key in percentages {
+            let x = f.get(key).unwrap_or_else(|| panic!("{what}: {key} missing"));
+            if let Some(x) = x.as_f64() {
+                assert!((0.0..=100.0).contains(&x), "{what}: {key} = {x}");
+            } else {
+                assert!(x.is_null() && key == "lead_room_pct", "{what}: {key} = {x}");
+            }
+        }
+        for key in non_negative {
+            let x = f[key].as_f64().unwrap_or_else(|| panic!("{what}: {key} missing"));
+            assert!(x.is_finite() && x >= 0.0, "{what}: {key} = {x}");
+        }
+    };
+    for s in shots {
+        check(&s["figures"], &format!("{} E {}", s["method"], s["emotion"]));
+    }
+    for method in ["psi+g", "exact+g", "director", "psi+director", "burelli", "yu"] {
+        let a = &v["aggregate"][method];
+        check(&a["all"], method);
+        check(&a["per_emotion"]["0.5"], method);
+        assert_eq!(a["monotonicity"]["clips"], 1, "{method}");
+        assert!(a["monotonicity"].get("angle_rising").is_some() && a["monotonicity"].get("mean_angle_ratio").is_some(), "{method}");
+        assert_eq!(v["monotonicity_per_clip"][method].as_array().unwrap().len(), 1, "{method}");
+    }
+    assert_eq!(v["clips"][0]["frames"], 40);
+    // The trajectories it wrote are the ones `cinecam shoot` / `direct` give on the imported scene.
+    let scene = dir.join("walk.json");
+    let o = cinecam(&["import", "bindings/testdata/walk.bvh", "--out", scene.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let cameras = |v: &serde_json::Value| -> Vec<f64> { v["cameras"].as_array().unwrap().iter().flat_map(|c| c.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())).collect() };
+    for (method, command) in [
+        ("psi+g", &["shoot", "--emotion", "2"][..]),
+        ("exact+g", &["shoot", "--exact", "--emotion", "2"]),
+        ("director", &["shoot", "--exact", "--director", "--emotion", "2"]),
+        ("psi+director", &["shoot", "--director", "--emotion", "2"]),
+        ("burelli", &["direct", "--baseline", "burelli", "--emotion", "2"]),
+        ("yu", &["direct", "--baseline", "yu", "--emotion", "2"]),
+    ] {
+        let mut args = command.to_vec();
+        args.extend([scene.to_str().unwrap(), "--json"]);
+        let o = cinecam(&args);
+        assert!(o.status.success(), "{method}: {}", stderr(&o));
+        let cli: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let written: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join(format!("walk/{method}_E2.json"))).unwrap()).unwrap();
+        assert_eq!(written["source"], cli["source"], "{method}");
+        let (a, b) = (cameras(&written), cameras(&cli));
+        assert_eq!(a.len(), 40 * 6, "{method}");
+        // The scene file rounds joints to 0.01 mm, so allow a little.
+        let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        assert!(worst < 1e-2, "{method}: eval shots and the CLI differ by {worst}");
+    }
+    assert!(out.join("walk/scene.json").exists());
+    let o = cinecam(&["eval", "shots", "bindings/testdata/walk.bvh", "--methods", "director,steadicam"]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown method 'steadicam'"), "{}", stderr(&o));
+    let o = cinecam(&["eval", "shots", "bindings/testdata/walk.bvh", "--emotions", "0.5,4"]);
+    assert!(!o.status.success() && stderr(&o).contains("--emotions"), "{}", stderr(&o));
+}
+
+#[test]
+fn eval_shots_searches_folders_and_keeps_the_held_out_cmu_clips() {
+    let Some(mocap) = shared_mocap() else { return };
+    let cmu = mocap.join("cmu");
+    let json = temp_dir("eval-shots-cmu").join("cmu.json");
+    let o = cinecam(&["eval", "shots", cmu.to_str().unwrap(), "--held-out", "--limit", "2", "--methods", "director,yu", "--emotions", "0.5,3", "--max-frames", "60", "--json", json.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let clips = v["clips"].as_array().unwrap();
+    assert!(!clips.is_empty() && clips.len() + v["skipped"].as_array().unwrap().len() == 2, "{v}");
+    for c in clips {
+        let name = c["name"].as_str().unwrap();
+        assert!(name.starts_with("cmu/") && cinecam::eval::shots::held_out_of_training(name), "{name}");
+        assert!(c["frames"].as_u64().unwrap() <= 60);
+    }
+    assert_eq!(v["shots"].as_array().unwrap().len(), clips.len() * 2 * 2);
 }

@@ -26,7 +26,7 @@ pub use manifest::{ClipInfo, FeatureStats, Manifest, Source, TensorSpec};
 pub use psi::{PsiSetConfig, build_psi_set};
 pub use real::{RealSetConfig, build_real_test_set};
 pub use shards::{Shard, ShardEntry};
-pub use sources::TYPICAL_EMOTIONS;
+pub use sources::{TYPICAL_EMOTIONS, bvh_files};
 pub use split::Split;
 
 use crate::error::{Error, Result};

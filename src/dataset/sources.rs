@@ -53,8 +53,8 @@ fn info(id: usize, name: String, source: &str, frames: usize, motion_emotion: Op
     ClipInfo { id, name, source: source.into(), split, frames, motion_emotion, labels }
 }
 
-/// Every `*.bvh` under `dir`, sorted, as paths relative to `dir`.
-fn bvh_files(dir: &Path) -> Result<Vec<PathBuf>> {
+/// Every `*.bvh` under `dir` (recursively), sorted, as paths relative to `dir`.
+pub fn bvh_files(dir: &Path) -> Result<Vec<PathBuf>> {
     fn walk(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
         for entry in std::fs::read_dir(dir)? {
             let path = entry?.path();

@@ -3,3 +3,4 @@
 pub mod adjustment;
 pub mod director;
 pub mod paper;
+pub mod shots;

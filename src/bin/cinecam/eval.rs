@@ -6,7 +6,7 @@ use crate::common::{CliResult, progress_bar};
 
 /// Run an evaluation and print its table as Markdown.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval motion --clips 1000\n  cinecam eval director --plot docs/img/director_amplitude_vs_emotion.png")]
+#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval motion --clips 1000\n  cinecam eval director --plot docs/img/director_amplitude_vs_emotion.png\n  cinecam eval shots ../shared/mocap/bandai-1/data --json shots.json")]
 pub struct Args {
     #[command(subcommand)]
     which: Which,
@@ -68,6 +68,8 @@ The test sets are built into --data on first use (seconds) and reused while thei
         #[arg(long, default_value_t = 200)]
         synthetic: usize,
     },
+    /// Every camera method on real capture (BVH files or folders) at several emotions: framing, lead room, speed, jerk, shake, jumps.
+    Shots(ShotsArgs),
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -91,6 +93,7 @@ pub fn run(args: Args) -> CliResult {
         Which::Motion { clips, frames, seed } => motion(clips, frames, seed),
         Which::Director { takes, plot } => director(takes, plot),
         Which::Paper { models, data, mocap, write, img, psi_pairs, synthetic } => paper(models, data, mocap, write, img, psi_pairs, synthetic),
+        Which::Shots(a) => shots(a),
     }
 }
 
@@ -244,6 +247,181 @@ fn paper(
         let old = if path.exists() { crate::common::read_text(&path)? } else { String::new() };
         crate::common::write_text(&path, &replace_section(&old, &markdown))?;
         eprintln!("wrote the paper-eval section of {}", path.display());
+    }
+    Ok(())
+}
+
+/// `cinecam eval shots`: every camera method on the user's own capture.
+#[derive(clap::Args)]
+#[command(after_help = "Examples:\n  cinecam eval shots ../shared/mocap/bandai-1/data --json bandai_shots.json\n  cinecam eval shots ../shared/mocap/cmu --held-out\n  cinecam eval shots take1.bvh take2.bvh --map my_rig_map.json --emotions 0.5,2 --out shots/\n  cinecam eval shots captures/ --methods director,yu --limit 10 --max-frames 600 --per-clip\n  cinecam eval shots captures/ --model g.safetensors --adjustor psi.safetensors --seed 3\n\n\
+Each clip is imported as `cinecam import` imports it (floor at y = 0, a rough full-shot camera) and\n\
+shot by every method from that camera: psi+g (cinecam shoot), exact+g (shoot --exact), director\n\
+(shoot --exact --director), psi+director (shoot --director), burelli and yu (direct --baseline).\n\
+It prints a Markdown table per method (one row per E and one for all) and the E-monotonicity of\n\
+the shake per clip; the definitions are in docs/RESULTS.md, \"Shot evaluation on real capture\".")]
+pub struct ShotsArgs {
+    /// BVH files, or folders searched recursively for *.bvh.
+    #[arg(required = true)]
+    inputs: Vec<std::path::PathBuf>,
+    /// A JSON joint map for rigs the built-in maps do not know (as `cinecam import --map`).
+    #[arg(long)]
+    map: Option<std::path::PathBuf>,
+    /// Import frame rate (as `cinecam import --fps`).
+    #[arg(long, default_value_t = 30.0)]
+    fps: f32,
+    /// The emotions E every method shoots each clip at (comma-separated, 0 < E <= 3).
+    #[arg(long, value_delimiter = ',', default_value = "0.5,1,2,3")]
+    emotions: Vec<f32>,
+    /// Seed of G's noise and the director's shake.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Clips longer than this are cut to their first this many frames (keeps the run short).
+    #[arg(long, default_value_t = cinecam::eval::shots::DEFAULT_MAX_FRAMES)]
+    max_frames: usize,
+    /// A G weight file instead of the embedded default.
+    #[arg(long)]
+    model: Option<std::path::PathBuf>,
+    /// A ψ weight file instead of the embedded default.
+    #[arg(long)]
+    adjustor: Option<std::path::PathBuf>,
+    /// Methods to run (comma-separated): psi+g, exact+g, director, psi+director, burelli, yu.
+    #[arg(long, value_delimiter = ',', default_value = "psi+g,exact+g,director,psi+director,burelli,yu")]
+    methods: Vec<String>,
+    /// Write every shot's figures and the aggregates as JSON here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+    /// Write each clip's scene (DIR/CLIP/scene.json) and each shot's trajectory
+    /// (DIR/CLIP/METHOD_E<E>.json, the format `cinecam shoot` and `direct` write).
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+    /// Shoot only the first N clips (in sorted order, after --held-out).
+    #[arg(long)]
+    limit: Option<usize>,
+    /// Keep only clips the G set holds out of training: its split (val or test) of the clip's name
+    /// FOLDER/PATH, as `cinecam dataset g` names the clips of a source folder (give ../shared/mocap/cmu).
+    #[arg(long)]
+    held_out: bool,
+    /// Also print each clip's angle shake over E for every method.
+    #[arg(long)]
+    per_clip: bool,
+}
+
+fn model_description(path: &Option<std::path::PathBuf>, metadata: &serde_json::Value) -> String {
+    let p = &metadata["provenance"];
+    let commit = p["commit"].as_str().unwrap_or("?");
+    format!(
+        "{} (variant {}, trained at commit {}, {} steps)",
+        path.as_ref().map_or("embedded default".to_string(), |p| p.display().to_string()),
+        p["variant"].as_str().unwrap_or("?"),
+        &commit[..commit.len().min(7)],
+        p["steps"]
+    )
+}
+
+fn shots(args: ShotsArgs) -> CliResult {
+    use cinecam::bvh::{ImportOptions, load_mapping_json};
+    use cinecam::eval::shots::{Method, Models, ShotsConfig, ShotsReport, dataset_clip_name, held_out_of_training, import_clip, run};
+    use cinecam::nn::defaults::{default_generator, default_psi};
+    use cinecam::nn::{Generator, Psi};
+    let clock = std::time::Instant::now();
+    let methods = args
+        .methods
+        .iter()
+        .map(|k| Method::from_key(k.trim()).ok_or_else(|| format!("unknown method '{k}'; expected psi+g, exact+g, director, psi+director, burelli or yu")))
+        .collect::<Result<Vec<_>, _>>()?;
+    for &e in &args.emotions {
+        cinecam::director::check_emotion(e, "--emotions").map_err(|e| e.to_string())?;
+    }
+    if args.max_frames < cinecam::eval::shots::MIN_FRAMES {
+        return Err(format!("--max-frames must be at least {}", cinecam::eval::shots::MIN_FRAMES));
+    }
+    // The clips: (name, path), folders searched recursively.
+    let mut files = Vec::new();
+    for input in &args.inputs {
+        if input.is_dir() {
+            for rel in cinecam::dataset::bvh_files(input).map_err(|e| e.to_string())? {
+                files.push((dataset_clip_name(input, &rel), input.join(rel)));
+            }
+        } else if input.exists() {
+            let name = input.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            files.push((name, input.clone()));
+        } else {
+            return Err(format!("{}: no such file or folder", input.display()));
+        }
+    }
+    if args.held_out {
+        files.retain(|(name, _)| held_out_of_training(name));
+    }
+    files.truncate(args.limit.unwrap_or(usize::MAX));
+    if files.is_empty() {
+        return Err("no BVH clips to shoot".into());
+    }
+    let mapping = match &args.map {
+        Some(path) => Some(load_mapping_json(&crate::common::read_text(path)?).map_err(|e| format!("{}: {e}", path.display()))?),
+        None => None,
+    };
+    let options = ImportOptions { target_fps: args.fps, mapping, ..ImportOptions::default() };
+    let bar = progress_bar(files.len() as u64, "importing");
+    let (mut clips, mut skipped) = (Vec::new(), Vec::new());
+    for (name, path) in &files {
+        let clip = std::fs::read(path).map_err(|e| e.to_string()).and_then(|b| import_clip(name, path, &b, &options, args.max_frames).map_err(|e| e.to_string()));
+        match clip {
+            Ok(c) => clips.push(c),
+            Err(e) => skipped.push(format!("{}: {e}", path.display())),
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    if clips.is_empty() {
+        return Err(format!("none of the {} clips imported: {}", files.len(), skipped.join("; ")));
+    }
+    let mut models = Models::default();
+    let mut described = Vec::new();
+    if methods.iter().any(|m| m.needs_psi()) {
+        let psi = crate::generate::load(&args.adjustor, Psi::from_bytes, default_psi)?;
+        described.push(("ψ".to_string(), model_description(&args.adjustor, &psi.metadata)));
+        models.psi = Some(psi);
+    }
+    if methods.iter().any(|m| m.needs_g()) {
+        let g = crate::generate::load(&args.model, Generator::from_bytes, default_generator)?;
+        described.push(("G".to_string(), model_description(&args.model, &g.metadata)));
+        models.g = Some(g);
+    }
+    let cfg = ShotsConfig { emotions: args.emotions.clone(), methods, seed: args.seed };
+    let stem = |name: &str| name.strip_suffix(".bvh").or_else(|| name.strip_suffix(".BVH")).unwrap_or(name).to_string();
+    if let Some(dir) = &args.out {
+        for c in &clips {
+            crate::common::write_text(&dir.join(stem(&c.info.name)).join("scene.json"), &(c.scene.to_json() + "\n"))?;
+        }
+    }
+    let bar = progress_bar((clips.len() * cfg.methods.len() * cfg.emotions.len()) as u64, "shooting");
+    let records = run(&clips, &cfg, &models, |clip, method, e, cameras| {
+        if let (Some(dir), Some(cameras)) = (&args.out, cameras) {
+            let value = cinecam::scene::trajectory_value(&clip.scene, cameras, method.source(), &cinecam::CompositionParams::default())?;
+            let path = dir.join(stem(&clip.info.name)).join(format!("{}_E{e}.json", method.key()));
+            crate::common::write_text(&path, &(value.to_string() + "\n")).map_err(cinecam::Error::invalid)?;
+        }
+        bar.inc(1);
+        Ok(())
+    })
+    .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let report = ShotsReport {
+        config: cfg,
+        max_frames: args.max_frames,
+        clips: clips.into_iter().map(|c| c.info).collect(),
+        skipped,
+        records,
+        models: described,
+        wall_s: clock.elapsed().as_secs_f64(),
+    };
+    println!("{}", report.to_markdown(args.per_clip));
+    if let Some(path) = &args.json {
+        crate::common::write_text(path, &(serde_json::to_string_pretty(&report.to_json()).expect("a Value serialises") + "\n"))?;
+        eprintln!("wrote {}", path.display());
+    }
+    if let Some(dir) = &args.out {
+        eprintln!("wrote the scenes and trajectories under {}", dir.display());
     }
     Ok(())
 }

@@ -67,7 +67,7 @@ struct Common {
     adjustor: Option<PathBuf>,
 }
 
-fn load<T>(path: &Option<PathBuf>, from_bytes: fn(&[u8]) -> cinecam::Result<T>, default: fn() -> cinecam::Result<T>) -> Result<T, String> {
+pub(crate) fn load<T>(path: &Option<PathBuf>, from_bytes: fn(&[u8]) -> cinecam::Result<T>, default: fn() -> cinecam::Result<T>) -> Result<T, String> {
     match path {
         Some(p) => {
             let bytes = std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
