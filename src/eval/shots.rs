@@ -572,11 +572,17 @@ fn monotonicity_line(m: &[ClipMonotonicity], method: Method) -> String {
     let ratios: Vec<f64> = m.iter().filter_map(|c| c.angle_ratio).collect();
     let ratio = if ratios.is_empty() { "–".to_string() } else { format!("{:.2}", ratios.iter().sum::<f64>() / ratios.len() as f64) };
     let zero = m.len() - ratios.len();
+    let mut notes = Vec::new();
+    if zero > 0 {
+        notes.push(format!("{zero} clips without angle shake at E = {lo} left out of the ratio"));
+    }
+    if !method.depends_on_emotion() {
+        notes.push("this method ignores E".to_string());
+    }
     format!(
-        "E-monotonicity over E = {}: angle shake strictly rising on **{angle}/{n} clips**, position shake on **{position}/{n}**; mean angle-shake ratio shake(E = {hi}) / shake(E = {lo}) = **{ratio}**{}{}",
+        "E-monotonicity over E = {}: angle shake strictly rising on **{angle}/{n} clips**, position shake on **{position}/{n}**; mean angle-shake ratio shake(E = {hi}) / shake(E = {lo}) = **{ratio}**{}.",
         emotions_text(&first.emotions),
-        if zero > 0 { format!(" ({zero} clips without angle shake at E = {lo} left out of the ratio)") } else { String::new() },
-        if method.depends_on_emotion() { "." } else { " (this method ignores E)." },
+        if notes.is_empty() { String::new() } else { format!(" ({})", notes.join("; ")) },
         n = m.len(),
     )
 }
