@@ -519,7 +519,7 @@ pub struct ShotsReport {
     pub config: ShotsConfig,
     pub max_frames: usize,
     pub clips: Vec<ClipInfo>,
-    /// Files that did not import, as `"path: reason"`.
+    /// Files that did not import or are too short, as `"path: reason"`.
     pub skipped: Vec<String>,
     pub records: Vec<ShotRecord>,
     /// Where the networks came from (method → description).
@@ -627,7 +627,7 @@ impl ShotsReport {
             s += &format!("{what}: {from}.\n");
         }
         if !self.skipped.is_empty() {
-            s += &format!("\nSkipped {} files that did not import:\n", self.skipped.len());
+            s += &format!("\nSkipped {} files (not importable, or too short):\n", self.skipped.len());
             for k in &self.skipped {
                 s += &format!("- {k}\n");
             }
