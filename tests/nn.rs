@@ -40,39 +40,46 @@ fn streaming_equals_batch_and_runs_are_bit_identical() {
 }
 
 #[test]
-fn hips_output_frame_carries_the_start_camera_with_the_hips() {
-    // Same weights, two output frames: the cameras differ by exactly the hips' horizontal
-    // displacement since frame 0, and not at all in angle (docs/MODELS.md, "Output").
+fn follow_output_frame_carries_the_start_camera_along_with_the_actor() {
+    // Same weights, two output frames, an actor gliding at a steady 1.4 m/s: the cameras differ
+    // only in position, by nothing at frame 0, easing in, and by the hips' whole ground
+    // displacement once the spring has caught up (it leads by the 2v/ω it trails by; holding
+    // each frame's target over the step leaves v·dt/2, 2.4 cm at 1.4 m/s).
+    let follow = serde_json::json!({"output_frame": "follow", "follow": {"damping_s": 0.8, "velocity_omega": 4.0}});
     let start_frame = Generator::from_bytes(&common::random_g(0.05, 5)).unwrap();
-    let hips_frame = Generator::from_bytes(&common::random_g_with(0.05, 5, serde_json::json!({"output_frame": "hips"}))).unwrap();
-    assert_eq!((start_frame.output_frame, hips_frame.output_frame), (OutputFrame::Start, OutputFrame::Hips));
-    let mut motion = generate_clip(&ClipParams { frames: 45, ..ClipParams::new(ActionFamily::Walk, 2) }).unwrap().frames;
-    for (t, pose) in motion.iter_mut().enumerate() {
-        for j in pose.joints.iter_mut() {
-            j.position.x += 0.04 * t as f32; // and a sideways drift, so both axes travel
-        }
-    }
+    let follow_frame = Generator::from_bytes(&common::random_g_with(0.05, 5, follow)).unwrap();
+    assert_eq!(start_frame.output_frame, OutputFrame::Start);
+    assert_eq!(follow_frame.output_frame, OutputFrame::Follow { damping_s: 0.8, velocity_omega: 4.0 });
+    let still = clip(1)[0];
+    let step = glam::Vec3::new(1.4, 0.0, 0.3) / 30.0;
+    let motion: Vec<cinecam::Pose> = (0..300)
+        .map(|t| {
+            let mut p = still;
+            p.joints.iter_mut().for_each(|j| j.position += step * t as f32);
+            p
+        })
+        .collect();
     let start = full_shot_camera(&motion[0], &Intrinsics::default(), 30.0);
     let e = Emotion::Constant(1.0);
     let a = start_frame.generate(Isa::active(), &motion, &e, &start, 3).unwrap();
-    let b = hips_frame.generate(Isa::active(), &motion, &e, &start, 3).unwrap();
-    let hips0 = motion[0].position(cinecam::skeleton::Joint::Hips);
-    let travel = motion.last().unwrap().position(cinecam::skeleton::Joint::Hips) - hips0;
-    assert!(travel.x.hypot(travel.z) > 1.0, "the clip travels: {travel}");
+    let b = follow_frame.generate(Isa::active(), &motion, &e, &start, 3).unwrap();
+    let gap = |t: usize| ((b[t].position - a[t].position) - step * t as f32).length();
+    assert!((b[0].position - a[0].position).length() < 1e-5);
+    assert!(gap(15) > 0.05, "eases in: {} m behind at frame 15", gap(15));
+    assert!(gap(299) < 0.03 && (gap(299) - gap(240)).abs() < 1e-3, "caught up: {} m off after 10 s, {} at 8 s", gap(299), gap(240));
     for (t, (a, b)) in a.iter().zip(&b).enumerate() {
-        let mut d = motion[t].position(cinecam::skeleton::Joint::Hips) - hips0;
-        d.y = 0.0;
-        let got = b.position - a.position;
-        let tol = 1e-5 * (1.0 + d.length() + a.position.length());
-        assert!((got - d).length() <= tol, "frame {t}: camera moved {got}, hips {d}");
-        assert!((b.yaw - a.yaw).abs() + (b.pitch - a.pitch).abs() + (b.roll - a.roll).abs() <= 1e-4, "frame {t}: angles differ");
+        assert!((b.yaw - a.yaw).abs() + (b.pitch - a.pitch).abs() + (b.roll - a.roll).abs() <= 1e-3, "frame {t}: angles differ");
+        assert!((b.position.y - a.position.y).abs() <= 1e-4, "frame {t}: height differs");
     }
 }
 
 #[test]
-fn unknown_output_frame_is_refused_by_name() {
-    let err = Generator::from_bytes(&common::random_g_with(0.0, 5, serde_json::json!({"output_frame": "head"}))).unwrap_err();
-    assert!(err.to_string().contains("output_frame"), "{err}");
+fn unknown_output_frames_and_bad_springs_are_refused_by_name() {
+    let err = |meta| Generator::from_bytes(&common::random_g_with(0.0, 5, meta)).unwrap_err().to_string();
+    assert!(err(serde_json::json!({"output_frame": "head"})).contains("output_frame"));
+    assert!(err(serde_json::json!({"output_frame": "follow"})).contains("follow.damping_s"));
+    let e = err(serde_json::json!({"output_frame": "follow", "follow": {"damping_s": 0.8, "velocity_omega": -1}}));
+    assert!(e.contains("follow.velocity_omega"), "{e}");
 }
 
 #[test]

@@ -5,7 +5,10 @@
 
 use std::sync::Arc;
 
+use glam::Vec2;
+
 use crate::director::Emotion;
+use crate::director::spring::{self, omega_for_damping};
 use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa};
 use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
@@ -31,13 +34,15 @@ struct Normalisation {
 }
 
 /// What G's output Δ is relative to (docs/MODELS.md, "Output"; metadata `output_frame`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum OutputFrame {
     /// The start camera C0*, fixed (weight files of rounds 1–2; the default when absent).
     Start,
-    /// C0* carried along with the hips' horizontal displacement: a travelling actor is
-    /// followed by construction and the network learns only the operator's deviation.
-    Hips,
+    /// C0* carried along by a critically damped spring that tracks the hips on the ground, led
+    /// by their smoothed velocity: a travelling actor is followed by construction, the hips'
+    /// step-by-step sway never reaches the camera, and the network learns only how an
+    /// operator deviates from that follow.
+    Follow { damping_s: f32, velocity_omega: f32 },
 }
 
 impl OutputFrame {
@@ -45,9 +50,51 @@ impl OutputFrame {
         match &metadata["output_frame"] {
             serde_json::Value::Null => Ok(OutputFrame::Start),
             serde_json::Value::String(s) if s == "start" => Ok(OutputFrame::Start),
-            serde_json::Value::String(s) if s == "hips" => Ok(OutputFrame::Hips),
-            other => Err(Error::parse(format!("weights: metadata output_frame is {other}; expected \"start\" or \"hips\""))),
+            serde_json::Value::String(s) if s == "follow" => {
+                let positive = |key: &str| match metadata["follow"][key].as_f64() {
+                    Some(v) if v.is_finite() && v > 0.0 => Ok(v as f32),
+                    _ => Err(Error::parse(format!("weights: metadata follow.{key} is {}; expected a number > 0", metadata["follow"][key]))),
+                };
+                Ok(OutputFrame::Follow { damping_s: positive("damping_s")?, velocity_omega: positive("velocity_omega")? })
+            }
+            other => Err(Error::parse(format!("weights: metadata output_frame is {other}; expected \"start\" or \"follow\""))),
         }
+    }
+}
+
+/// The follow spring's state between frames (docs/MODELS.md, "Output"): started on the first
+/// hips at rest, then stepped once a frame at the model's rate.
+#[derive(Clone, Copy, Debug, Default)]
+struct FollowSpring {
+    started: bool,
+    hips: Vec2,
+    position: Spring2,
+    velocity: Spring2,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Spring2 {
+    x: Vec2,
+    v: Vec2,
+}
+
+impl FollowSpring {
+    /// F_t's canonical (x', z') for the hips at (x', z') this frame.
+    fn step(&mut self, frame: OutputFrame, hips: Vec2, fps: f32) -> Vec2 {
+        let OutputFrame::Follow { damping_s, velocity_omega } = frame else {
+            return Vec2::ZERO;
+        };
+        if !self.started {
+            *self = FollowSpring { started: true, hips, position: Spring2 { x: hips, v: Vec2::ZERO }, velocity: Spring2::default() };
+            return hips;
+        }
+        let (dt, omega) = (1.0 / fps, omega_for_damping(damping_s));
+        let v = &mut self.velocity;
+        (v.x, v.v) = spring::step(v.x, v.v, (hips - self.hips) * fps, velocity_omega, dt);
+        let p = &mut self.position;
+        (p.x, p.v) = spring::step(p.x, p.v, hips + self.velocity.x * (2.0 / omega), omega, dt);
+        self.hips = hips;
+        self.position.x
     }
 }
 
@@ -92,8 +139,8 @@ struct FrameInputs {
     d: Vec<f32>,
     dec: Vec<f32>,
     e: Vec<f32>,
-    /// The hips' canonical (x', z') per row: the output frame's displacement for `Hips`.
-    hips: Vec<[f32; 2]>,
+    /// The output frame's displacement F_t per row, canonical (x', z').
+    follow: Vec<Vec2>,
 }
 
 impl Generator {
@@ -161,11 +208,12 @@ impl Generator {
 
     /// Normalised inputs for `motion`, whose first frame is frame `t0` of the shot; `prev` holds
     /// the previous frame's M (empty at the start).
-    fn inputs(&self, frame: &CanonicalFrame, motion: &[Pose], emotion: &Emotion, start: &Placement, prev: &mut Vec<f64>, t0: usize, noise: &mut Noise) -> Result<FrameInputs> {
+    #[allow(clippy::too_many_arguments)]
+    fn inputs(&self, frame: &CanonicalFrame, motion: &[Pose], emotion: &Emotion, start: &Placement, prev: &mut Vec<f64>, spring: &mut FollowSpring, t0: usize, noise: &mut Noise) -> Result<FrameInputs> {
         let rows = motion.len();
         let cf = camera_features(frame, start);
         let (mut d, mut dec, mut e) = (vec![0.0; rows * POSE_FEATURES], vec![0.0; rows * DECODER_INPUT], vec![0.0; rows]);
-        let mut hips = Vec::with_capacity(rows);
+        let mut follow = Vec::with_capacity(rows);
         let mut m = vec![0.0f64; POSE_FEATURES];
         for (r, pose) in motion.iter().enumerate() {
             pose_features(frame, pose, &mut m);
@@ -180,10 +228,10 @@ impl Generator {
             }
             self.camera_inputs(&cf, noise, c_part);
             e[r] = self.check_emotion(emotion.at(t0 + r), &format!("emotion[{}]", t0 + r))?;
-            hips.push([m[0] as f32, m[2] as f32]);
+            follow.push(spring.step(self.output_frame, Vec2::new(m[0] as f32, m[2] as f32), self.fps));
             prev.clone_from(&m);
         }
-        Ok(FrameInputs { rows, d, dec, e, hips })
+        Ok(FrameInputs { rows, d, dec, e, follow })
     }
 
     /// Everything up to the GRU input, for all rows at once (one GEMM per layer).
@@ -231,7 +279,7 @@ impl Generator {
     }
 
     /// The output head and the skip connection, for rows of GRU states.
-    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, hips: &[[f32; 2]], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
+    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, follow: &[Vec2], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
         let rows = states.len() / self.gru.hidden_size();
         let k = self.head1.output;
         let (mut h1, mut y) = (vec![0.0; rows * k], vec![0.0; rows * 6]);
@@ -241,13 +289,11 @@ impl Generator {
         let base = frame.placement(start);
         let out = y
             .chunks_exact(6)
-            .zip(hips)
-            .map(|(row, h)| {
+            .zip(follow)
+            .map(|(row, f)| {
                 let mut origin = base;
-                if self.output_frame == OutputFrame::Hips {
-                    origin[0] += h[0];
-                    origin[2] += h[1];
-                }
+                origin[0] += f.x;
+                origin[2] += f.y;
                 let c: [f32; 6] = std::array::from_fn(|i| origin[i] + row[i] * self.norm.out_std[i]);
                 frame.placement_to_world(&c)
             })
@@ -300,7 +346,7 @@ impl Generator {
             }
         }
         let frame = CanonicalFrame::of(first);
-        let x = self.inputs(&frame, motion, emotion, start, &mut Vec::new(), 0, &mut noise)?;
+        let x = self.inputs(&frame, motion, emotion, start, &mut Vec::new(), &mut FollowSpring::default(), 0, &mut noise)?;
         let gx = self.gru_inputs(isa, &x, &mut trace);
         let h = self.gru.hidden_size();
         let mut state = vec![0.0; h];
@@ -310,7 +356,7 @@ impl Generator {
         if let Some(t) = trace.as_deref_mut() {
             t.insert("g.dec.gru".into(), states.clone());
         }
-        finite_cameras(self.cameras(isa, &frame, start, &x.hips, &states, &mut trace), 0)
+        finite_cameras(self.cameras(isa, &frame, start, &x.follow, &states, &mut trace), 0)
     }
 }
 
@@ -324,6 +370,7 @@ pub struct GeneratorStream {
     emotion: f32,
     frame: Option<CanonicalFrame>,
     previous: Vec<f64>,
+    follow: FollowSpring,
     state: Vec<f32>,
     noise: Noise<'static>,
     ws: GruWorkspace,
@@ -344,6 +391,7 @@ impl GeneratorStream {
             emotion,
             frame: None,
             previous: Vec::new(),
+            follow: FollowSpring::default(),
             state,
             noise,
             ws,
@@ -355,17 +403,18 @@ impl GeneratorStream {
     pub fn push(&mut self, pose: &Pose) -> Result<Placement> {
         let g = &*self.generator;
         let frame = *self.frame.get_or_insert_with(|| CanonicalFrame::of(pose));
-        let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, self.t, &mut self.noise)?;
+        let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, &mut self.follow, self.t, &mut self.noise)?;
         let gx = g.gru_inputs(self.isa, &x, &mut None);
         g.gru.step(self.isa, &gx, &mut self.state, &mut self.ws);
         self.t += 1;
-        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &x.hips, &self.state, &mut None), self.t - 1)?[0])
+        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &x.follow, &self.state, &mut None), self.t - 1)?[0])
     }
 
     /// Back to the first frame: the next push starts a new shot.
     pub fn reset(&mut self) {
         self.frame = None;
         self.previous.clear();
+        self.follow = FollowSpring::default();
         self.state.fill(0.0);
         self.noise = self.generator.noise(self.seed);
         self.t = 0;

@@ -12,6 +12,7 @@ from safetensors.torch import load_file, save_file
 from safetensors import safe_open
 from torch import nn
 
+from .features import OutputFrame
 from .models import G, Psi
 
 EMOTION_RANGE = [0.05, 3.0]
@@ -42,7 +43,7 @@ def metadata(model: nn.Module, trained: bool, noise_std: float, provenance: Dict
         "emotion_range": EMOTION_RANGE, "noise_std": noise_std, "trained": trained, "provenance": provenance,
     }
     if isinstance(model, G):
-        meta["output_frame"] = model.output_frame
+        meta.update(model.output_frame.metadata())
     return {"cinecam": json.dumps(meta, sort_keys=True)}
 
 
@@ -65,7 +66,7 @@ def load(path: Path) -> nn.Module:
     """Loads a weight file into a fresh ψ or G, refusing missing or extra model tensors."""
     meta = read_metadata(path)
     model: nn.Module = Psi(**{k.lower(): v for k, v in meta["sizes"].items()}) if meta["model"] == "psi" \
-        else G(**{k.lower(): v for k, v in meta["sizes"].items()}, output_frame=meta.get("output_frame", "start"))
+        else G(**{k.lower(): v for k, v in meta["sizes"].items()}, output_frame=OutputFrame.from_metadata(meta))
     prefix = meta["model"] + "."
     state = {k[len(prefix):]: v for k, v in load_file(str(path)).items() if k.startswith(prefix)}
     model.load_state_dict(state, strict=True)

@@ -7,6 +7,7 @@ sin/cos, so adding 360° to any input angle changes no feature (tested in
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Dict, Tuple
 
@@ -22,9 +23,41 @@ STD_FLOOR = 1e-3
 # Encoder body parts: joint index ranges of d_t (9 features per joint, contiguous).
 PARTS: Dict[str, Tuple[int, int]] = {"head": (3, 5), "arms": (5, 13), "torso": (0, 3), "legs": (13, 21)}
 PART_ORDER = ("head", "arms", "torso", "legs")
-# G's output frames (docs/MODELS.md, "Output"): "start" keeps C0*'s placement fixed, "hips" moves
-# it with the hips' horizontal displacement, so a travelling actor is followed by construction.
-OUTPUT_FRAMES = ("start", "hips")
+# ωτ at which a critically damped step response falls to 1 % (src/director/spring.rs).
+OMEGA_TAU_1PCT = 6.638352
+
+
+@dataclass(frozen=True)
+class OutputFrame:
+    """What G's Δ is relative to (docs/MODELS.md, "Output"): "start" keeps C0*'s placement fixed;
+    "follow" carries it along a critically damped spring that tracks the hips on the ground
+    (settling in `damping_s`, led by their velocity smoothed at `velocity_omega` rad/s so it does
+    not trail a steady walk), so a travelling actor is followed by construction and the hips'
+    step-by-step sway never reaches the camera."""
+
+    kind: str = "follow"
+    damping_s: float = 0.8
+    velocity_omega: float = 4.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("start", "follow"):
+            raise ValueError(f"output_frame {self.kind!r}: expected 'start' or 'follow'")
+        if not (self.damping_s > 0 and self.velocity_omega > 0):
+            raise ValueError(f"follow spring: damping_s {self.damping_s} and velocity_omega {self.velocity_omega} must be > 0")
+
+    def metadata(self) -> dict:
+        out: dict = {"output_frame": self.kind}
+        if self.kind == "follow":
+            out["follow"] = {"damping_s": self.damping_s, "velocity_omega": self.velocity_omega}
+        return out
+
+    @staticmethod
+    def from_metadata(meta: dict) -> "OutputFrame":
+        kind = meta.get("output_frame", "start")
+        return OutputFrame(kind, **meta.get("follow", {})) if kind == "follow" else OutputFrame("start")
+
+
+START_FRAME = OutputFrame("start")
 
 
 def positions(pose: Tensor) -> Tensor:
@@ -117,21 +150,40 @@ def g_targets(camera: Tensor, raw: GRaw) -> Tensor:
     return delta
 
 
-def follow(m: Tensor, output_frame: str) -> Tensor:
-    """The output frame's displacement F_t (B, T, 6) in canonical placement form: zero for
-    "start"; for "hips" the hips' canonical x' and z' (the canonical origin sits under the first
-    hips, so F_0 = 0), from the canonical joint features `m` (B, T, 189; hips first)."""
+def _spring(x: Tensor, v: Tensor, target: Tensor, omega: float, dt: float) -> Tuple[Tensor, Tensor]:
+    """One exact step of x'' = −ω²(x − target) − 2ωx', as src/director/spring.rs::step."""
+    e = math.exp(-omega * dt)
+    d = x - target
+    j = v + d * omega
+    return target + (d + j * dt) * e, (v - j * (omega * dt)) * e
+
+
+def follow(m: Tensor, frame: OutputFrame, fps: float = FPS) -> Tensor:
+    """The output frame's displacement F_t (B, T, 6) in canonical placement form, from the
+    canonical joint features `m` (B, T, 189; hips first): zero for "start"; for "follow" the
+    spring's (x', z'): it starts on the first hips at rest, and each later frame t steps it
+    towards `hips_t + v̂_t · 2/ω` (a critically damped spring trails a steady target by 2v/ω),
+    where v̂ is a second spring (ω = velocity_omega) on the hips' ground velocity
+    `(hips_t − hips_{t−1})·fps` from 0. Causal, so G's streaming form equals its batch form."""
     f = torch.zeros(m.shape[:-1] + (6,), dtype=m.dtype)
-    if output_frame == "hips":
-        f[..., 0], f[..., 2] = m[..., 0], m[..., 2]
-    elif output_frame != "start":
-        raise ValueError(f"output_frame {output_frame!r}: expected one of {OUTPUT_FRAMES}")
+    if frame.kind == "start":
+        return f
+    hips = m[..., [0, 2]]
+    dt, omega = 1.0 / fps, OMEGA_TAU_1PCT / frame.damping_s
+    x, xv = hips[:, 0], torch.zeros_like(hips[:, 0])
+    vs, vv = torch.zeros_like(x), torch.zeros_like(x)
+    out = [x]
+    for t in range(1, hips.shape[1]):
+        vs, vv = _spring(vs, vv, (hips[:, t] - hips[:, t - 1]) * fps, frame.velocity_omega, dt)
+        x, xv = _spring(x, xv, hips[:, t] + vs * (2.0 / omega), omega, dt)
+        out.append(x)
+    f[..., [0, 2]] = torch.stack(out, 1)
     return f
 
 
-def g_to_world(delta: Tensor, raw: GRaw, output_frame: str = "start") -> Tensor:
+def g_to_world(delta: Tensor, raw: GRaw, frame: OutputFrame = START_FRAME) -> Tensor:
     """Cameras in the world (B, T, 6) from Δ (B, T, 6): `C' = C^f_placement + F_t + Δ`, then back."""
-    place = raw.cf_place[:, None, :] + follow(raw.m, output_frame) + delta
+    place = raw.cf_place[:, None, :] + follow(raw.m, frame) + delta
     return to_world_placement(place, raw.origin[:, None, :], raw.heading[:, None])
 
 

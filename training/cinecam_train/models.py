@@ -13,7 +13,7 @@ from typing import Dict, Optional
 import torch
 from torch import Tensor, nn
 
-from .features import OUTPUT_FRAMES, PART_ORDER, PARTS
+from .features import PART_ORDER, PARTS, OutputFrame
 
 SLOPE = 0.2
 Trace = Optional[Dict[str, Tensor]]
@@ -147,13 +147,12 @@ class Decoder(nn.Module):
 class G(nn.Module):
     """The trajectory generator: `y = G(m, v, d, c, e)`, then Δ = y ⊙ out_std (features.g_to_world)."""
 
-    def __init__(self, p: int = 32, l: int = 64, h: int = 64, k: int = 32, output_frame: str = "hips") -> None:
+    def __init__(self, p: int = 32, l: int = 64, h: int = 64, k: int = 32,
+                 output_frame: OutputFrame = OutputFrame()) -> None:
         super().__init__()
-        if output_frame not in OUTPUT_FRAMES:
-            raise ValueError(f"output_frame {output_frame!r}: expected one of {OUTPUT_FRAMES}")
         self.sizes = {"P": p, "L": l, "H": h, "K": k}
-        # What Δ is relative to (docs/MODELS.md, "Output"): the start camera ("start", round 1–2)
-        # or the start camera carried along with the hips' horizontal displacement ("hips").
+        # What Δ is relative to (docs/MODELS.md, "Output"): the start camera (rounds 1–2) or the
+        # start camera carried along by the follow spring (round 3 on). Travels as metadata.
         self.output_frame = output_frame
         self.norm = GNorm()
         self.enc = Encoder(p, l)

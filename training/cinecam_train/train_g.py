@@ -8,6 +8,7 @@ skip connection), so the six axes carry equal weight.
 from __future__ import annotations
 
 import copy
+import dataclasses
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Dict, Optional, Tuple
@@ -46,12 +47,27 @@ class GConfig:
     # PlainCam (E = 1 windows only): its own, shorter schedule (0: the same as G's).
     plain_pretrain_steps: int = 0
     plain_adv_steps: int = 0
-    # What G's Δ is relative to (features.OUTPUT_FRAMES); "hips" from round 3 on.
-    output_frame: str = "hips"
+    # What G's Δ is relative to (features.OutputFrame): "start" (rounds 1–2) or "follow" with
+    # the follow spring's settling time and velocity smoothing.
+    output_frame: str = "follow"
+    follow_damping_s: float = 0.8
+    follow_velocity_omega: float = 4.0
     # Weight of losses.spectral_loss (shake amplitude and smoothness matched per window) in both
-    # phases; 0 leaves the paper's losses alone.
+    # phases; 0 leaves the paper's losses alone. It compares camera paths (Δ + F, relative to
+    # C0*), not Δ: in the follow frame Δ carries the follow's own motion, and matching its jerk would
+    # add that jerk to the camera instead of cancelling it.
     spec_weight: float = 0.0
+    # Windows drawn with probability ∝ 1 + travel_weight · (hips travel over the window, m): the G
+    # set is mostly actions on the spot (median travel 1.2 cm), so locomotion is rare without it.
+    travel_weight: float = 0.0
+    # σ (metres) of per-frame noise on the joint positions G reads (not on F or the target): a
+    # live host resamples poses between its frames, and G must not amplify mm-level differences.
+    pose_noise_m: float = 0.0
     seed: int = 0
+
+
+def frame(cfg: GConfig) -> ft.OutputFrame:
+    return ft.OutputFrame(cfg.output_frame, cfg.follow_damping_s, cfg.follow_velocity_omega)
 
 
 def start_still(model: G) -> None:
@@ -74,24 +90,36 @@ def fit_norm(model: G, train: Dict[str, Tensor]) -> None:
 
 
 def batch_inputs(model: G, d: Dict[str, Tensor], idx: Tensor, noise_std: float,
-                 gen: Optional[torch.Generator]) -> Tuple[Dict[str, Tensor], Tensor]:
-    """Normalised inputs (with noise on c when `gen` is given) and the normalised target y."""
+                 gen: Optional[torch.Generator], pose_noise_m: float = 0.0) -> Tuple[Dict[str, Tensor], Tensor, Tensor]:
+    """Normalised inputs (with noise on c, and on the joint positions if `pose_noise_m`, when `gen`
+    is given), the normalised target y and the output frame's displacement f in the same units
+    (y + f is the camera path from C0*)."""
     raw = data.g_batch_raw(d, idx)
+    f = ft.follow(raw.m, model.output_frame) / model.norm.out_std
     b, t = raw.m.shape[:2]
+    if gen is not None and pose_noise_m:
+        m = raw.m.clone()
+        m.view(b, t, 21, 9)[..., :3] += torch.randn(b, t, 21, 3, generator=gen) * pose_noise_m
+        v = torch.zeros_like(m)
+        v[:, 1:] = (m[:, 1:] - m[:, :-1]) * ft.FPS  # V from the noisy M, as a host's would be
+        raw = dataclasses.replace(raw, m=m, v=v)
     noise = torch.randn(b, t, 9, generator=gen) * noise_std if gen is not None else torch.zeros(b, t, 9)
     x = ft.g_normalise(raw, d["emotion"][idx], model.norm_dict(), noise)
-    return x, d["delta"][idx] / model.norm.out_std
+    return x, d["delta"][idx] / model.norm.out_std, f
 
 
 class Batches:
-    """Seeded shuffled minibatches over the windows, epoch after epoch."""
+    """Seeded shuffled minibatches over the windows, epoch after epoch; with `weights`, each
+    batch is drawn with replacement in proportion to them instead."""
 
-    def __init__(self, n: int, batch: int, seed: int) -> None:
-        self.n, self.batch = n, batch
+    def __init__(self, n: int, batch: int, seed: int, weights: Optional[Tensor] = None) -> None:
+        self.n, self.batch, self.weights = n, batch, weights
         self.gen = torch.Generator().manual_seed(seed)
         self.perm, self.at = torch.randperm(n, generator=self.gen), 0
 
     def next(self) -> Tensor:
+        if self.weights is not None:
+            return torch.multinomial(self.weights, self.batch, replacement=True, generator=self.gen)
         if self.at + self.batch > self.n:
             self.perm, self.at = torch.randperm(self.n, generator=self.gen), 0
         self.at += self.batch
@@ -104,11 +132,19 @@ def predict(model: G, d: Dict[str, Tensor]) -> Tuple[Tensor, Tensor]:
     model.eval()
     outs, targets = [], []
     for idx in torch.arange(d["m"].shape[0]).split(128):
-        x, y = batch_inputs(model, d, idx, 0.0, None)
+        x, y, _ = batch_inputs(model, d, idx, 0.0, None)
         outs.append(model(x))
         targets.append(y)
     model.train()
     return torch.cat(outs), torch.cat(targets)
+
+
+def travel_weights(cfg: GConfig, d: Dict[str, Tensor]) -> Optional[Tensor]:
+    """1 + travel_weight · the hips' horizontal travel from the first to the last frame (m)."""
+    if not cfg.travel_weight:
+        return None
+    hips = d["m"][:, :, [0, 2]]
+    return 1.0 + cfg.travel_weight * (hips[:, -1] - hips[:, 0]).norm(dim=-1).double()
 
 
 def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: str, steps: Optional[int] = None) -> None:
@@ -116,14 +152,15 @@ def pretrain(cfg: GConfig, model: G, train: Dict[str, Tensor], run: Run, name: s
     steps = steps if steps is not None else cfg.pretrain_steps
     opt = torch.optim.Adam(model.parameters(), lr=cfg.pretrain_lr)
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, [max(1, round(f * steps)) for f in cfg.pretrain_milestones], 0.1)
-    batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed), torch.Generator().manual_seed(cfg.seed + 1)
+    batches = Batches(train["m"].shape[0], cfg.batch, cfg.seed, travel_weights(cfg, train))
+    gen = torch.Generator().manual_seed(cfg.seed + 1)
     bar = tqdm(range(steps), desc=f"pretrain {name}", unit="step")
     for step in bar:
-        x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
+        x, y, f = batch_inputs(model, train, batches.next(), cfg.noise_std, gen, cfg.pose_noise_m)
         y_hat = model(x)
         loss = losses.point_loss(y_hat, y)
         if cfg.spec_weight:
-            loss = loss + cfg.spec_weight * losses.spectral_loss(y_hat, y)
+            loss = loss + cfg.spec_weight * losses.spectral_loss(y_hat + f, y + f)
         opt.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -164,12 +201,13 @@ def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tenso
     disc = Discriminator(train["delta"].shape[1])
     opt_g = torch.optim.Adam(model.parameters(), lr=cfg.adv_lr)
     opt_d = torch.optim.Adam(disc.parameters(), lr=cfg.adv_lr)
-    batches, gen = Batches(train["m"].shape[0], cfg.batch, cfg.seed + 3), torch.Generator().manual_seed(cfg.seed + 4)
+    batches = Batches(train["m"].shape[0], cfg.batch, cfg.seed + 3, travel_weights(cfg, train))
+    gen = torch.Generator().manual_seed(cfg.seed + 4)
     lam = losses.G_LAMBDA
     steps = steps if steps is not None else cfg.adv_steps
     bar = tqdm(range(steps), desc=f"adversarial {name}", unit="step")
     for step in bar:
-        x, y = batch_inputs(model, train, batches.next(), cfg.noise_std, gen)
+        x, y, f = batch_inputs(model, train, batches.next(), cfg.noise_std, gen, cfg.pose_noise_m)
         y_hat = model(x)
         loss_d = losses.adversarial_d(disc, y_hat, y)
         opt_d.zero_grad()
@@ -181,7 +219,7 @@ def adversarial(cfg: GConfig, model: G, ae: TrajectoryAE, train: Dict[str, Tenso
         if uses["shp"]:
             terms["shp"] = losses.shape_loss(y_hat, y)
         if cfg.spec_weight:
-            terms["spec"] = losses.spectral_loss(y_hat, y)
+            terms["spec"] = losses.spectral_loss(y_hat + f, y + f)
         loss = sum(lam.get(k, cfg.spec_weight) * v for k, v in terms.items())
         opt_g.zero_grad()
         loss.backward()
@@ -248,9 +286,9 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
     test = data.load_g(dataset, "test", _limit(cfg.test_limit), cache)
     run.info(f"train windows {train['m'].shape[0]}, test windows {test['m'].shape[0]}")
     for d in (train, test):  # targets relative to the output frame, from here on everywhere
-        d["delta"] = d["delta"] - ft.follow(d["m"], cfg.output_frame)
+        d["delta"] = d["delta"] - ft.follow(d["m"], frame(cfg))
     results: Dict[str, Dict] = {}
-    base = G(output_frame=cfg.output_frame)
+    base = G(output_frame=frame(cfg))
     fit_norm(base, train)
     start_still(base)
     if any(v != "plaincam" for v in variants):
@@ -278,7 +316,7 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
                 save(model, out / "emocam.safetensors", cfg, dataset, "emocam", cfg.pretrain_steps + cfg.adv_steps,
                      results["emocam"])
     if "plaincam" in variants:
-        model = G(output_frame=cfg.output_frame)
+        model = G(output_frame=frame(cfg))
         start_still(model)
         plain_train = plain(train)
         del train

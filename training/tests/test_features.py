@@ -43,18 +43,23 @@ def test_canonical_round_trip() -> None:
     torch.testing.assert_close(back, p)
 
 
-def test_hips_output_frame_round_trips_and_follows_the_hips() -> None:
-    """Δ relative to the hips frame, back to the world, gives the camera again; a camera that
-    moves rigidly with the hips has Δ = 0 in that frame."""
+def test_follow_frame_round_trips_and_tracks_a_steady_walk() -> None:
+    """Δ relative to the follow frame, back to the world, gives the camera again; on a steady
+    walk the spring ends on the hips (it leads by the velocity it trails by), and it starts there."""
     case = golden.g_case()
     motion, c0 = case["in.motion"].double(), case["in.c0_star"].double()
     raw = ft.g_raw(motion, c0)
-    hips = ft.positions(motion)[:, :, pj.HIPS]
-    rigid = c0[:, None, :].repeat(1, motion.shape[1], 1)
-    rigid[..., [0, 2]] += (hips - hips[:, :1])[..., [0, 2]]
-    delta = ft.g_targets(rigid, raw) - ft.follow(raw.m, "hips")
-    torch.testing.assert_close(delta, torch.zeros_like(delta), atol=1e-9, rtol=0)
-    torch.testing.assert_close(ft.g_to_world(delta, raw, "hips"), rigid, atol=1e-9, rtol=0)
+    frame = ft.OutputFrame("follow", 0.8, 4.0)
+    camera = ft.g_to_world(torch.zeros(1, motion.shape[1], 6, dtype=torch.float64), raw)
+    delta = ft.g_targets(camera, raw) - ft.follow(raw.m, frame)
+    torch.testing.assert_close(ft.g_to_world(delta, raw, frame), camera, atol=1e-9, rtol=0)
+    t = torch.arange(300, dtype=torch.float64) / ft.FPS
+    m = torch.zeros(1, 300, 189, dtype=torch.float64)
+    m[0, :, 0], m[0, :, 2] = 1.4 * t, 0.3 * t  # 1.43 m/s, straight
+    f = ft.follow(m, frame)
+    assert float(f[0, 0].abs().max()) == 0.0
+    assert float((f[0, -1, [0, 2]] - m[0, -1, [0, 2]]).norm()) < 0.03  # v·dt/2 of the held target
+    assert float((f[0, 15, [0, 2]] - m[0, 15, [0, 2]]).norm()) > 0.05  # it eases in
 
 
 def test_spectral_loss_sees_shake_amplitude_but_not_phase() -> None:
