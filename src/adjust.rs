@@ -99,6 +99,28 @@ pub struct Adjustment {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ExactAdjuster {
     options: AdjustOptions,
+    line_rule: LineRule,
+}
+
+/// Which of Algorithm 1's two candidate lines the solver may aim for when there are two.
+///
+/// `Both` (the default, and what every command uses) takes the one reached by the smallest
+/// rotation. A body centre that starts halfway between the lines — a camera aimed straight at
+/// the actor, as `cinecam import`'s full shot is — then flips from one line to the other with a
+/// few pixels of the pose's asymmetry. That is harmless for the solver but a discontinuity a
+/// regressor (ψ, distilled from this solver) cannot follow, so it averages the two and stays in
+/// the middle. `NearMiddle` gives such starts one line by a rule that does not depend on those
+/// few pixels, so ψ's teacher is smooth there (docs/TRAINING.md, "Round 3").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum LineRule {
+    #[default]
+    Both,
+    /// When the start's body centre lies within `band` × half the gap between the two lines of
+    /// the frame's middle (`band` in (0, 1]; 1: always), only one line: for vertical lines the
+    /// lead-room third — the left one when the camera is on the actor's right (`ra` in
+    /// [0°, 180°)), as Algorithm 1's right-side shots have, the right one otherwise; for
+    /// horizontal lines (a lying actor seen from the side) the lower third.
+    NearMiddle { band: f32 },
 }
 
 const ROLL_STEPS_DEG: [f32; 8] = [3.0, -3.0, 6.0, -6.0, 10.0, -10.0, 15.0, -15.0];
@@ -108,11 +130,25 @@ const TRANSLATION_STEPS_M: [f32; 9] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5
 impl ExactAdjuster {
     pub fn new(options: AdjustOptions) -> Result<Self> {
         options.validate()?;
-        Ok(ExactAdjuster { options })
+        Ok(ExactAdjuster { options, line_rule: LineRule::Both })
     }
 
     pub fn options(&self) -> &AdjustOptions {
         &self.options
+    }
+
+    /// The same adjuster choosing between two candidate lines by `rule` (see [`LineRule`]).
+    pub fn with_line_rule(self, rule: LineRule) -> Result<Self> {
+        if let LineRule::NearMiddle { band } = rule
+            && !(band > 0.0 && band <= 1.0)
+        {
+            return Err(Error::invalid(format!("line rule: band is {band}; expected a number in (0, 1]")));
+        }
+        Ok(ExactAdjuster { line_rule: rule, ..self })
+    }
+
+    pub fn line_rule(&self) -> LineRule {
+        self.line_rule
     }
 
     pub fn adjust(&self, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> Result<Adjustment> {
@@ -126,7 +162,7 @@ impl ExactAdjuster {
                 "no joint of the actor is on frame from the initial camera; aim the camera at the actor first",
             ));
         }
-        let problem = Problem::new(pose, &before, intrinsics, &self.options);
+        let problem = Problem::new(pose, &before, intrinsics, &self.options).with_rule(self.line_rule, before.body_centre);
         let (placement, method) = if before.rotsft_px.unwrap_or(f32::INFINITY) <= self.options.tolerance_px {
             (*camera, AdjustMethod::Unchanged)
         } else {
@@ -171,7 +207,7 @@ impl ExactAdjuster {
         if before.body_centre.is_none() {
             return Err(Error::new(ErrorKind::NoJointOnFrame, "no joint of the actor is on frame from the initial camera"));
         }
-        let problem = Problem::new(pose, &before, intrinsics, &self.options);
+        let problem = Problem::new(pose, &before, intrinsics, &self.options).with_rule(self.line_rule, before.body_centre);
         let start = Angles { yaw: camera.yaw, pitch: camera.pitch, roll: camera.roll };
         Ok(problem.nearest_pan_tilt(camera.position, start).map(|a| Placement::new(camera.position, a.yaw, a.pitch, a.roll)))
     }
@@ -188,6 +224,9 @@ struct Problem<'a> {
     size: Vec2,
     near: f32,
     options: &'a AdjustOptions,
+    line_rule: LineRule,
+    /// The start's body centre (for `LineRule::NearMiddle`).
+    start_centre: Option<Vec2>,
 }
 
 #[derive(Clone, Copy)]
@@ -215,7 +254,13 @@ impl<'a> Problem<'a> {
             size: Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32),
             near: intrinsics.near_clip_m,
             options,
+            line_rule: LineRule::Both,
+            start_centre: None,
         }
+    }
+
+    fn with_rule(self, line_rule: LineRule, start_centre: Option<Vec2>) -> Self {
+        Problem { line_rule, start_centre, ..self }
     }
 
     fn world_to_camera(a: Angles) -> Mat3 {
@@ -306,6 +351,16 @@ impl<'a> Problem<'a> {
     fn lines_at(&self, position: Vec3) -> Vec<ThirdsLine> {
         let ra = composition::relative_angle_deg(self.pose, position);
         let (lines, n) = composition::target_lines(self.stance, ShotSide::from_relative_angle(ra), self.size);
+        if let (LineRule::NearMiddle { band }, Some(c), 2) = (self.line_rule, self.start_centre, n) {
+            let vertical = lines[0].axis == composition::LineAxis::U;
+            let (at, middle) = if vertical { (c.x, self.size.x * 0.5) } else { (c.y, self.size.y * 0.5) };
+            let half_gap = (lines[1].value - lines[0].value).abs() * 0.5;
+            if (at - middle).abs() < band * half_gap {
+                // lines[0] is the first third (left / upper), lines[1] the second (right / lower).
+                let pick = if vertical { usize::from(ra >= 180.0) } else { 1 };
+                return vec![lines[pick]];
+            }
+        }
         lines[..n].to_vec()
     }
 
@@ -489,5 +544,57 @@ mod tests {
         let pose = build_pose(&PoseParams::neutral(PoseKind::Sitting));
         let c0 = Placement::looking_at(Vec3::new(-2.0, 1.2, 3.0), pose.position(Joint::Chest));
         assert_eq!(adjust(&pose, c0).placement, adjust(&pose, c0).placement);
+    }
+
+    fn centre_u(pose: &Pose, c: &Placement) -> f32 {
+        composition::evaluate(pose, c, &Intrinsics::default(), &CompositionParams::default()).body_centre.unwrap().x
+    }
+
+    #[test]
+    fn the_near_middle_rule_gives_a_centred_front_shot_its_lead_room_third() {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let rule = ExactAdjuster::default().with_line_rule(LineRule::NearMiddle { band: 0.5 }).unwrap();
+        let mut landed = Vec::new();
+        for x in [2.0, -2.0] {
+            let c0 = Placement::looking_at(Vec3::new(x, 1.4, 5.0), pose.position(Joint::Spine));
+            assert!((centre_u(&pose, &c0) - 960.0).abs() < 30.0, "starts mid-frame");
+            let a = rule.adjust(&pose, &c0, &Intrinsics::default()).unwrap();
+            assert!(a.solved && a.before.line_count == 2, "{a:?}");
+            let u = a.after.body_centre.unwrap().x;
+            let lead = if a.before.relative_angle_deg < 180.0 { 640.0 } else { 1280.0 };
+            assert!((u - lead).abs() <= 0.5, "ra {} landed at u = {u}", a.before.relative_angle_deg);
+            landed.push(lead);
+        }
+        assert_ne!(landed[0], landed[1], "the two sides of the actor get the two thirds");
+    }
+
+    #[test]
+    fn outside_its_band_the_near_middle_rule_takes_the_nearest_line() {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let aimed = Placement::looking_at(Vec3::new(2.0, 1.4, 5.0), pose.position(Joint::Spine));
+        let ra = composition::relative_angle_deg(&pose, aimed.position);
+        let (lead, other) = if ra < 180.0 { (640.0, 1280.0) } else { (1280.0, 640.0) };
+        // Turn until the centre sits 40 px from the other (non-lead) third.
+        let c0 = (1..200)
+            .flat_map(|k| [k as f32 * 0.1, -(k as f32) * 0.1])
+            .map(|d| Placement { yaw: aimed.yaw + d, ..aimed })
+            .find(|c| (centre_u(&pose, c) - other).abs() < 40.0)
+            .unwrap();
+        let land = |band| {
+            let a = ExactAdjuster::default().with_line_rule(LineRule::NearMiddle { band }).unwrap().adjust(&pose, &c0, &Intrinsics::default()).unwrap();
+            assert!(a.solved);
+            a.after.body_centre.unwrap().x
+        };
+        assert!((land(0.5) - other).abs() <= 0.5, "near a line: that line");
+        assert!((land(1.0) - lead).abs() <= 0.5, "band 1: always the lead-room third");
+        assert!((adjust(&pose, c0).after.body_centre.unwrap().x - other).abs() <= 0.5, "the default takes the nearest");
+    }
+
+    #[test]
+    fn a_band_outside_zero_to_one_is_refused() {
+        for band in [0.0, -0.5, 1.5, f32::NAN] {
+            assert!(ExactAdjuster::default().with_line_rule(LineRule::NearMiddle { band }).is_err(), "{band}");
+        }
+        assert_eq!(ExactAdjuster::default().line_rule(), LineRule::Both);
     }
 }

@@ -31,7 +31,7 @@ pub mod screenplay;
 pub mod sampling;
 pub mod skeleton;
 
-pub use adjust::{AdjustMethod, AdjustOptions, Adjustment, ExactAdjuster};
+pub use adjust::{AdjustMethod, AdjustOptions, Adjustment, ExactAdjuster, LineRule};
 pub use composition::{Composition, CompositionParams};
 pub use error::{Error, ErrorKind, Result};
 pub use intrinsics::{GateFit, Intrinsics};
