@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 
 pub use gset::{AUG_EMOTION, AUG_MIRROR, AUG_OFFSET, GSetConfig, Shot, VARIANTS, build_g_set};
 pub use manifest::{ClipInfo, FeatureStats, Manifest, Source, TensorSpec};
-pub use psi::{PsiSetConfig, build_psi_set};
+pub use psi::{CameraKind, IMPORT_AZIMUTH_DEG, PsiSetConfig, USERS_MIXTURE, build_psi_set, build_psi_set_with_capture, sphere_camera};
 pub use real::{RealSetConfig, build_real_test_set};
 pub use shards::{Shard, ShardEntry};
 pub use sources::{TYPICAL_EMOTIONS, bvh_files};

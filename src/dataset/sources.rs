@@ -72,10 +72,10 @@ pub fn bvh_files(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(out)
 }
 
-/// Imports one file at 30 fps and puts its floor at y = 0.
-fn import_file(path: &Path) -> Result<Vec<Pose>> {
+/// Imports one file at 30 fps (refusing fewer than `min_frames` frames) and puts its floor at y = 0.
+fn import_file(path: &Path, min_frames: usize) -> Result<Vec<Pose>> {
     let bytes = std::fs::read(path).map_err(|e| Error::invalid(format!("cannot read: {e}")))?;
-    let options = ImportOptions { min_frames: WINDOW_FRAMES, ..ImportOptions::default() };
+    let options = ImportOptions { min_frames, ..ImportOptions::default() };
     let clip = import_bvh(&bytes, &options)?;
     let floor = clip.floor_height;
     Ok(clip
@@ -98,9 +98,22 @@ pub fn import_source(
     threads: usize,
     labels: fn(&Path) -> Option<String>,
 ) -> Result<(Vec<SourceClip>, Vec<String>)> {
+    import_source_min(mocap_root, source, sub, first_id, threads, labels, WINDOW_FRAMES)
+}
+
+/// As [`import_source`], keeping every clip of at least `min_frames` frames (the ψ set's real poses need one).
+pub fn import_source_min(
+    mocap_root: &Path,
+    source: &str,
+    sub: &str,
+    first_id: usize,
+    threads: usize,
+    labels: fn(&Path) -> Option<String>,
+    min_frames: usize,
+) -> Result<(Vec<SourceClip>, Vec<String>)> {
     let dir = mocap_root.join(source).join(sub);
     let files = bvh_files(&dir)?;
-    let results = parallel_map(0, files.len(), threads, |i| import_file(&dir.join(&files[i])));
+    let results = parallel_map(0, files.len(), threads, |i| import_file(&dir.join(&files[i]), min_frames));
     let (mut clips, mut skipped) = (Vec::new(), Vec::new());
     for (file, result) in files.iter().zip(results) {
         let name = format!("{source}/{}", Path::new(sub).join(file).to_string_lossy().replace('\\', "/"));

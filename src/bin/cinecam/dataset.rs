@@ -3,13 +3,13 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use cinecam::dataset::{GSetConfig, PsiSetConfig, RealSetConfig, build_g_set, build_psi_set, build_real_test_set};
+use cinecam::dataset::{GSetConfig, PsiSetConfig, RealSetConfig, build_g_set, build_psi_set_with_capture, build_real_test_set};
 
 use crate::common::{CliResult, progress_bar};
 
 /// Build the ψ set, the G set, or the real-motion evaluation set as safetensors shards + manifest.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam dataset psi --out /work/data/psi\n  cinecam dataset g --out /work/data/g --samples 25000\n  cinecam dataset real --out /work/data/real\n\nThe G set trains on procedural motion and ../shared/mocap/cmu only; the real set (bandai-1) is evaluation only.")]
+#[command(after_help = "Examples:\n  cinecam dataset psi --out /work/data/psi\n  cinecam dataset psi --users --out /work/data/psi-r3\n  cinecam dataset g --out /work/data/g --samples 25000\n  cinecam dataset real --out /work/data/real\n\nThe G set trains on procedural motion and ../shared/mocap/cmu only; the real set (bandai-1) is evaluation only.\n--users mixes import full shots, editor cameras and CMU training-split poses into the ψ set (docs/DATA.md).")]
 pub struct Args {
     /// psi, g or real.
     set: String,
@@ -23,6 +23,25 @@ pub struct Args {
     /// Where the shared motion capture lives.
     #[arg(long, default_value = "../shared/mocap")]
     mocap: PathBuf,
+    /// ψ: the round-3 users' mixture (import full shots, editor cameras, real CMU training-split
+    /// poses; docs/DATA.md); the four options below override its parts.
+    #[arg(long)]
+    users: bool,
+    /// ψ: share of candidates with `cinecam import`'s full-shot camera (0..1).
+    #[arg(long)]
+    full_shot_share: Option<f32>,
+    /// ψ: share of candidates with a hand-placed editor camera (0..1).
+    #[arg(long)]
+    editor_share: Option<f32>,
+    /// ψ: real poses, this many frames of every CMU clip in the training split (and their mirror images).
+    #[arg(long)]
+    cmu_frames: Option<usize>,
+    /// ψ: share of candidates posed by a real frame (0..1).
+    #[arg(long)]
+    real_pose_share: Option<f32>,
+    /// ψ: store the exact adjuster's C0* with LineRule::NearMiddle { band } as the distillation target (0 = none).
+    #[arg(long)]
+    teacher_band: Option<f32>,
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -35,9 +54,18 @@ pub fn run(args: Args) -> CliResult {
     let mocap = args.mocap.is_dir().then_some(args.mocap.as_path());
     let manifest = match args.set.as_str() {
         "psi" => {
-            let mut cfg = PsiSetConfig { seed: args.seed, ..PsiSetConfig::default() };
+            let base = if args.users { PsiSetConfig::users_mixture() } else { PsiSetConfig::default() };
+            let mut cfg = PsiSetConfig { seed: args.seed, ..base };
             cfg.samples = args.samples.unwrap_or(cfg.samples);
-            build_psi_set(&cfg, &args.out, &mut progress)
+            cfg.full_shot_share = args.full_shot_share.unwrap_or(cfg.full_shot_share);
+            cfg.editor_share = args.editor_share.unwrap_or(cfg.editor_share);
+            cfg.cmu_frames_per_clip = args.cmu_frames.unwrap_or(cfg.cmu_frames_per_clip);
+            cfg.real_pose_share = args.real_pose_share.unwrap_or(cfg.real_pose_share);
+            cfg.teacher_band = args.teacher_band.unwrap_or(cfg.teacher_band);
+            if cfg.cmu_frames_per_clip > 0 && mocap.is_none() {
+                return Err(format!("{} is absent; real ψ poses need ../shared/mocap/cmu (or --cmu-frames 0)", args.mocap.display()));
+            }
+            build_psi_set_with_capture(&cfg, mocap, &args.out, &mut progress)
         }
         "g" => {
             let mut cfg = GSetConfig { seed: args.seed, ..GSetConfig::default() };
