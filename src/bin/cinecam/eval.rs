@@ -1,12 +1,12 @@
 //! `cinecam eval`: the evaluations whose output is recorded in docs/RESULTS.md.
 
-use cinecam::{AdjustOptions, ExactAdjuster, eval::adjustment};
+use cinecam::ExactAdjuster;
 
 use crate::common::{CliResult, progress_bar};
 
 /// Run an evaluation and print its table as Markdown.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval motion --clips 1000\n  cinecam eval director --plot docs/img/director_amplitude_vs_emotion.png\n  cinecam eval shots ../shared/mocap/bandai-1/data --json shots.json")]
+#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval adjust ../shared/mocap/bandai-1/data --cameras editor\n  cinecam eval motion --clips 1000\n  cinecam eval director --plot docs/img/director_amplitude_vs_emotion.png\n  cinecam eval shots ../shared/mocap/bandai-1/data --json shots.json")]
 pub struct Args {
     #[command(subcommand)]
     which: Which,
@@ -14,13 +14,8 @@ pub struct Args {
 
 #[derive(clap::Subcommand)]
 enum Which {
-    /// The exact adjustment on a seeded benchmark set of (pose, camera) pairs.
-    Adjust {
-        #[arg(long, default_value_t = 10_000)]
-        pairs: usize,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-    },
+    /// The exact adjustment on a seeded benchmark set; with BVH clips, ψ and the exact adjuster on real poses under users' rough cameras.
+    Adjust(crate::eval_adjust::AdjustArgs),
     /// The procedural action library's constraints over random clips (bones, limits, feet, torso, floor).
     Motion {
         #[arg(long, default_value_t = 1000)]
@@ -74,22 +69,7 @@ The test sets are built into --data on first use (seconds) and reused while thei
 
 pub fn run(args: Args) -> CliResult {
     match args.which {
-        Which::Adjust { pairs, seed } => {
-            if pairs == 0 {
-                return Err("--pairs must be at least 1".into());
-            }
-            let set = adjustment::benchmark_set(pairs, seed);
-            let adjuster = ExactAdjuster::new(AdjustOptions::default()).map_err(|e| e.to_string())?;
-            let bar = progress_bar(pairs as u64, "adjusting");
-            let report = adjustment::evaluate_exact(&adjuster, &set, |i| {
-                if i % 64 == 0 {
-                    bar.set_position(i as u64);
-                }
-            });
-            bar.finish_and_clear();
-            println!("{}", report.to_markdown(seed));
-            Ok(())
-        }
+        Which::Adjust(a) => crate::eval_adjust::run(a),
         Which::Motion { clips, frames, seed } => motion(clips, frames, seed),
         Which::Director { takes, plot } => director(takes, plot),
         Which::Paper { models, data, mocap, write, img, psi_pairs, synthetic } => paper(models, data, mocap, write, img, psi_pairs, synthetic),
@@ -306,7 +286,7 @@ pub struct ShotsArgs {
     per_clip: bool,
 }
 
-fn model_description(path: &Option<std::path::PathBuf>, metadata: &serde_json::Value) -> String {
+pub(crate) fn model_description(path: &Option<std::path::PathBuf>, metadata: &serde_json::Value) -> String {
     let p = &metadata["provenance"];
     let commit = p["commit"].as_str().unwrap_or("?");
     format!(

@@ -6,6 +6,7 @@ mod common;
 mod dataset;
 mod direct;
 mod eval;
+mod eval_adjust;
 mod examples;
 mod generate;
 mod import;
