@@ -50,6 +50,7 @@ PRESETS: Dict[str, Dict[str, Dict]] = {
 EXAMPLES = """examples:
   python -m cinecam_train all --preset cpu                  # ψ, G and every variant into models/ (≤ 60 min)
   python -m cinecam_train psi --preset cpu --out /work/runs/psi
+  python -m cinecam_train psi --data /work/data/psi-r3 --out /work/runs/psi-r3 --variants psi_distill --set unsolved_cmp_weight=0
   python -m cinecam_train g --preset cpu --out /work/runs/g --variants pretrain g
   python -m cinecam_train golden --out tests/fixtures       # random-weight parity files for the Rust tests
   python -m cinecam_train smoke --out /tmp/smoke            # a few hundred steps on a tiny set, then export
@@ -63,20 +64,23 @@ def _threads(n: int) -> None:
 def cmd_psi(a: argparse.Namespace) -> Dict:
     _threads(a.threads)
     p = PRESETS[a.preset]["psi"]
-    return train_psi.train_variants(Path(a.data), Path(a.out), Path(a.cache), p["steps"], p["variant_steps"],
+    overrides = g_overrides(a.set, train_psi.PsiConfig)
+    steps = int(overrides.pop("steps", p["steps"]))
+    return train_psi.train_variants(Path(a.data), Path(a.out), Path(a.cache), steps, p["variant_steps"],
                                     p["train_limit"], p["test_limit"], tuple(a.variants), p["milestones"],
-                                    p["distill_weight"], p["distill_lr"])
+                                    p["distill_weight"], p["distill_lr"], overrides)
 
 
-def g_overrides(pairs: List[str]) -> Dict[str, object]:
-    """`KEY=VALUE` pairs for GConfig fields, each parsed as its field's type (experiments)."""
-    fields = {f.name: f for f in dataclasses.fields(train_g.GConfig)}
+def g_overrides(pairs: List[str], config: type = train_g.GConfig) -> Dict[str, object]:
+    """`KEY=VALUE` pairs for the fields of `config` (GConfig, or PsiConfig for `psi`), each parsed
+    as its field's type (experiments)."""
+    fields = {f.name: f for f in dataclasses.fields(config)}
     out: Dict[str, object] = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
         if not sep or key not in fields:
             raise SystemExit(f"--set {pair!r}: expected KEY=VALUE with KEY one of {sorted(fields)}")
-        kind = type(fields[key].default)
+        kind = type(fields[key].default) if fields[key].default is not dataclasses.MISSING else str
         out[key] = tuple(float(v) for v in value.split(",")) if kind is tuple else kind(value)
     return out
 
@@ -172,6 +176,8 @@ def main(argv: List[str] | None = None) -> None:
     p.add_argument("--data", default="/work/data/psi")
     p.add_argument("--out", required=True)
     p.add_argument("--variants", nargs="+", choices=PSI_NAMES, default=list(PSI_NAMES))
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a PsiConfig field of psi_distill, e.g. --set steps=6000 --set unsolved_cmp_weight=0")
     p.set_defaults(func=cmd_psi)
 
     p = sub.add_parser("g", help="pretrain G, then the adversarial variants, EmoCam and PlainCam")

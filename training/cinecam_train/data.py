@@ -59,13 +59,16 @@ def _read(dataset: Path, split: str, names: List[str], limit: Optional[int]) -> 
 
 
 def load_psi(dataset: Path, split: str, limit: Optional[int] = None) -> Dict[str, Tensor]:
-    """ψ samples: pose (N, 126), camera (N, 6), focal_mm (N,), world frame."""
+    """ψ samples: pose (N, 126), camera (N, 6), focal_mm (N,), world frame; plus the stored
+    distillation target c0_star (N, 6), whether it is solved (N,) and the camera's source
+    camera_kind (N,) when the set has them (round 3, docs/DATA.md)."""
     man = manifest(dataset)
     if man["set"] != "psi":
         raise ValueError(f"{dataset}: a '{man['set']}' set, expected 'psi'")
     if split == "train":
         check_trainable(man, dataset)
-    return _read(dataset, split, ["pose", "camera", "focal_mm"], limit)
+    stored = {t["name"] for t in man["tensors"]}
+    return _read(dataset, split, ["pose", "camera", "focal_mm"] + [n for n in ("c0_star", "solved", "camera_kind") if n in stored], limit)
 
 
 def load_g(dataset: Path, split: str, limit: Optional[int], cache: Optional[Path]) -> Dict[str, Tensor]:

@@ -6,6 +6,7 @@ set; each step then projects the adjusted cameras for the losses.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Dict, Optional, Tuple
@@ -45,6 +46,12 @@ class PsiConfig:
     test_limit: int = 20000
     seed: int = 0
     distill: bool = False
+    # Round 3 (docs/TRAINING.md): weight of L_cmp on the pairs whose stored teacher C0* is unsolved
+    # (the exact adjuster cannot reach the line with every joint's visibility kept, so it stops
+    # short); 1.0 keeps round 2's loss. Needs a set with `solved` (`cinecam dataset psi --teacher-band`).
+    unsolved_cmp_weight: float = 1.0
+    # Extra weight on L_vis on top of L_aes's 0.01 (0: round 2).
+    vis_weight: float = 0.0
     uses: Dict[str, bool] = field(default_factory=dict)
 
 
@@ -101,7 +108,15 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
         c0_star = ft.psi_apply(y, train_set["c0"][idx], train_set["heading"][idx])
         terms = losses.psi_terms(train_set["pos"][idx], train_set["c0"][idx], c0_star,
                                  pj.Intrinsics(train_set["focal"][idx]), train_set["visible0"][idx])
-        loss = losses.psi_loss(terms, cfg.uses)
+        if cfg.unsolved_cmp_weight != 1.0 and "solved" in train_set:
+            # L_aes with L_cmp down-weighted where the teacher could not keep the visibility.
+            w = torch.where(train_set["solved"][idx], 1.0, cfg.unsolved_cmp_weight)
+            loss = sum(losses.PSI_LAMBDA[k] * (terms[k] * w if k == "cmp" else terms[k]).mean()
+                       for k in losses.PSI_LAMBDA if cfg.uses[k])
+        else:
+            loss = losses.psi_loss(terms, cfg.uses)
+        if cfg.vis_weight:
+            loss = loss + cfg.vis_weight * terms["vis"].mean()
         if cfg.distill:
             loss = loss + cfg.distill_weight * ((y - train_set["y_exact"][idx]) ** 2).sum(-1).mean()
         opt.zero_grad()
@@ -123,18 +138,24 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
 
 
 def exact_targets(s: Dict[str, Tensor], samples: Dict[str, Tensor], cache: Optional[Path], key: str) -> Tensor:
-    """The exact adjuster's C0* (Rust, through the Python bindings; $CINECAM_LIBRARY) expressed as
-    ψ's raw output: Δ_p rotated into the pose's canonical frame ÷ 0.5 m, Δ angles (wrapped) ÷ 10°."""
+    """The exact adjuster's C0* expressed as ψ's raw output: Δ_p rotated into the pose's canonical
+    frame ÷ 0.5 m, Δ angles (wrapped) ÷ 10°. A set that stores its teacher's C0* (`c0_star`, round 3:
+    the exact adjuster with LineRule::NearMiddle, written by `cinecam dataset psi --teacher-band`)
+    gives it directly; otherwise the default exact adjuster runs here (Rust, through the Python
+    bindings; $CINECAM_LIBRARY)."""
     path = Path(cache) / f"psi-exact-{key}.pt" if cache is not None else None
     if path is not None and path.exists():
         return torch.load(path, weights_only=True)
-    import cinecam  # the project's bindings; only the distillation needs them
+    if "c0_star" in samples:
+        star = samples["c0_star"]
+    else:
+        import cinecam  # the project's bindings; only the distillation needs them
 
-    adjustor = cinecam.ExactAdjustor()
-    intr = {f: cinecam.Intrinsics(focal_length_mm=f) for f in sorted(set(samples["focal_mm"].tolist()))}
-    pose, cam, focal = samples["pose"].numpy(), samples["camera"].numpy(), samples["focal_mm"].tolist()
-    star = torch.stack([torch.from_numpy(adjustor.adjust(intr[focal[i]], cam[i], pose[i])[0])
-                        for i in tqdm(range(len(focal)), desc="exact adjuster", unit="pair", mininterval=2.0)])
+        adjustor = cinecam.ExactAdjustor()
+        intr = {f: cinecam.Intrinsics(focal_length_mm=f) for f in sorted(set(samples["focal_mm"].tolist()))}
+        pose, cam, focal = samples["pose"].numpy(), samples["camera"].numpy(), samples["focal_mm"].tolist()
+        star = torch.stack([torch.from_numpy(adjustor.adjust(intr[focal[i]], cam[i], pose[i])[0])
+                            for i in tqdm(range(len(focal)), desc="exact adjuster", unit="pair", mininterval=2.0)])
     delta_p = torch.einsum("nij,nj->ni", pj.ry(-s["heading"]), star[:, :3] - s["c0"][:, :3])
     delta_a = pj.wrap_degrees(star[:, 3:] - s["c0"][:, 3:])
     y = torch.cat([delta_p, delta_a], -1) / torch.tensor(ft.PSI_DELTA_SCALE)
@@ -149,6 +170,8 @@ def load_sets(dataset: Path, train_limit: int, test_limit: int, distill: bool,
     """The prepared train and held-out test sets (with the exact targets when distilling)."""
     raw = data.load_psi(dataset, "train", train_limit or None)
     tr = prepare(raw)
+    if "solved" in raw:
+        tr["solved"] = raw["solved"].bool()
     if distill:
         tr["y_exact"] = exact_targets(tr, raw, cache, f"{data.manifest_hash(dataset)[:16]}-{train_limit}")
     te = prepare(data.load_psi(dataset, "test", test_limit or None))
@@ -158,11 +181,13 @@ def load_sets(dataset: Path, train_limit: int, test_limit: int, distill: bool,
 def train_variants(dataset: Path, out: Path, cache: Optional[Path], steps: int, variant_steps: int,
                    train_limit: int, test_limit: int, variants: Tuple[str, ...],
                    milestones: Tuple[float, ...] = (10 / 35, 20 / 35, 30 / 35),
-                   distill_weight: float = DISTILL_WEIGHT, distill_lr: float = 0.002) -> Dict[str, Dict]:
+                   distill_weight: float = DISTILL_WEIGHT, distill_lr: float = 0.002,
+                   overrides: Optional[Dict[str, object]] = None) -> Dict[str, Dict]:
     """The shipped ψ (`psi_distill`: L_aes plus distillation, `steps` steps) and the paper's
     ablation variants (`psi`, `psi_no_vis`, `psi_no_adj_vis`: self-supervised with the L_aes terms
     the paper keeps and the paper's lr 0.002, `variant_steps` steps each). Each writes
-    `<out>/<name>/<name>.safetensors`."""
+    `<out>/<name>/<name>.safetensors`. `overrides` (PsiConfig fields, `--set` on the command line)
+    apply to `psi_distill` only."""
     train_set, test_set = load_sets(dataset, train_limit, test_limit, "psi_distill" in variants, cache)
     results: Dict[str, Dict] = {}
     for name in variants:
@@ -170,5 +195,7 @@ def train_variants(dataset: Path, out: Path, cache: Optional[Path], steps: int, 
                         train_limit=train_limit, test_limit=test_limit, distill=name == "psi_distill",
                         milestones=tuple(milestones), distill_weight=distill_weight,
                         lr=distill_lr if name == "psi_distill" else 0.002)
+        if name == "psi_distill" and overrides:
+            cfg = dataclasses.replace(cfg, **overrides)
         _, results[name] = train(cfg, dataset, out / name, train_set, test_set)
     return results
