@@ -27,9 +27,12 @@ PRESETS: Dict[str, Dict[str, Dict]] = {
     "cpu": {
         "psi": {"steps": 4000, "variant_steps": 600, "train_limit": 0, "test_limit": 20000,
                 "milestones": (0.6, 0.85), "distill_weight": 0.1, "distill_lr": 0.01},
-        "g": {"pretrain_steps": 1200, "ae_steps": 1000, "adv_steps": 250, "batch": 32, "train_limit": 0,
+        # Round 3 (docs/TRAINING.md): follow output frame, spectral loss on camera paths,
+        # travel-weighted batches, pose noise, a stronger noise input, 2.5× the pretraining.
+        "g": {"pretrain_steps": 3000, "ae_steps": 1000, "adv_steps": 400, "batch": 32, "train_limit": 0,
               "test_limit": 1024, "pretrain_lr": 0.002, "pretrain_milestones": (0.6, 0.85),
-              "plain_pretrain_steps": 600, "plain_adv_steps": 150},
+              "plain_pretrain_steps": 600, "plain_adv_steps": 150, "noise_std": 0.3, "spec_weight": 0.3,
+              "travel_weight": 1.0, "pose_noise_m": 0.002, "follow_damping_s": 1.0, "follow_velocity_omega": 3.0},
     },
     # A minute's check of the whole `all` pipeline (not for shipping).
     "tiny": {

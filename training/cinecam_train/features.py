@@ -36,8 +36,8 @@ class OutputFrame:
     step-by-step sway never reaches the camera."""
 
     kind: str = "follow"
-    damping_s: float = 0.8
-    velocity_omega: float = 4.0
+    damping_s: float = 1.0
+    velocity_omega: float = 3.0
 
     def __post_init__(self) -> None:
         if self.kind not in ("start", "follow"):

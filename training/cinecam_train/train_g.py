@@ -50,8 +50,8 @@ class GConfig:
     # What G's Δ is relative to (features.OutputFrame): "start" (rounds 1–2) or "follow" with
     # the follow spring's settling time and velocity smoothing.
     output_frame: str = "follow"
-    follow_damping_s: float = 0.8
-    follow_velocity_omega: float = 4.0
+    follow_damping_s: float = 1.0
+    follow_velocity_omega: float = 3.0
     # Weight of losses.spectral_loss (shake amplitude and smoothness matched per window) in both
     # phases; 0 leaves the paper's losses alone. It compares camera paths (Δ + F, relative to
     # C0*), not Δ: in the follow frame Δ carries the follow's own motion, and matching its jerk would
