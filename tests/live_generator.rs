@@ -92,8 +92,10 @@ fn as_core(e: (cinecam_status, String)) -> Error {
 }
 
 /// The G weights under test: the shipped trained G and an untrained one (tests/common).
+/// The shipped G (or the weight file named by CINECAM_LIVE_G, to measure a candidate) and an untrained one.
 fn models() -> Vec<(&'static str, Vec<u8>)> {
-    let shipped = std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/g.safetensors")).expect("models/g.safetensors");
+    let path = std::env::var_os("CINECAM_LIVE_G").map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("models/g.safetensors"), Into::into);
+    let shipped = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     vec![("shipped G", shipped), ("untrained G", common::random_g(0.05, 11))]
 }
 
