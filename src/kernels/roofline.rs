@@ -50,6 +50,13 @@ mod x86 {
         acc.iter().map(|v| _mm512_reduce_add_ps(*v)).sum()
     }
 
+    fn sum256(v: __m256) -> f32 {
+        let mut lanes = [0.0f32; 8];
+        // SAFETY: lanes holds 8 floats; AVX is present wherever an __m256 was made.
+        unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), v) };
+        lanes.iter().sum()
+    }
+
     #[target_feature(enable = "avx2,fma")]
     pub fn fma256(iters: usize) -> f32 {
         let mut acc = [_mm256_set1_ps(1.0); 16];
@@ -59,14 +66,7 @@ mod x86 {
                 *v = _mm256_fmadd_ps(*v, a, b);
             }
         }
-        let mut lanes = [0.0f32; 8];
-        acc.iter()
-            .map(|v| {
-                // SAFETY: lanes holds 8 floats.
-                unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), *v) };
-                lanes.iter().sum::<f32>()
-            })
-            .sum()
+        acc.iter().map(|v| sum256(*v)).sum()
     }
 
     #[target_feature(enable = "avx2,fma")]
@@ -78,14 +78,7 @@ mod x86 {
                 *a = _mm256_add_ps(*a, unsafe { _mm256_loadu_ps(c.as_ptr().add(8 * j)) });
             }
         }
-        let mut lanes = [0.0f32; 8];
-        acc.iter()
-            .map(|v| {
-                // SAFETY: lanes holds 8 floats.
-                unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), *v) };
-                lanes.iter().sum::<f32>()
-            })
-            .sum()
+        acc.iter().map(|v| sum256(*v)).sum()
     }
 }
 
