@@ -19,9 +19,9 @@ fn best(reps: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Register-only FMA chains and streaming reads for one vector width. Sixteen
-/// independent chains cover latency × ports on every x86-64 core we bench
-/// (Zen 2: 5 × 2, Skylake-X: 4 × 2).
+/// Register-only FMA chains and streaming reads for one vector width. Twelve
+/// or more independent chains cover latency × ports on every x86-64 core we
+/// bench (Zen 2: 5 × 2, Skylake-X: 4 × 2).
 #[cfg(target_arch = "x86_64")]
 mod x86 {
     use std::arch::x86_64::*;
@@ -57,9 +57,12 @@ mod x86 {
         lanes.iter().sum()
     }
 
+    /// Twelve chains: AVX2 has 16 registers, and 16 accumulators plus the two constants spill.
+    pub const CHAINS256: usize = 12;
+
     #[target_feature(enable = "avx2,fma")]
     pub fn fma256(iters: usize) -> f32 {
-        let mut acc = [_mm256_set1_ps(1.0); 16];
+        let mut acc = [_mm256_set1_ps(1.0); CHAINS256];
         let (a, b) = (_mm256_set1_ps(0.999_999), _mm256_set1_ps(1e-7));
         for _ in 0..iters {
             for v in acc.iter_mut() {
@@ -98,10 +101,10 @@ pub struct Limits {
 pub fn measure() -> Option<Limits> {
     #[cfg(target_arch = "x86_64")]
     {
-        let (path, lanes) = if Isa::new(Path::Avx512).is_some() {
-            (Path::Avx512, 16)
+        let (path, lanes, chains) = if Isa::new(Path::Avx512).is_some() {
+            (Path::Avx512, 16, 16)
         } else if Isa::new(Path::Avx2).is_some() {
-            (Path::Avx2, 8)
+            (Path::Avx2, 8, x86::CHAINS256)
         } else {
             return None;
         };
@@ -112,7 +115,7 @@ pub fn measure() -> Option<Limits> {
         let s = best(20, || {
             black_box(fma(black_box(iters)));
         });
-        let peak = (iters * 16 * lanes * 2) as f64 / s;
+        let peak = (iters * chains * lanes * 2) as f64 / s;
         let buf = vec![1.0f32; 3 * 256 * 256];
         let reps = 200;
         let s = best(20, || {
