@@ -209,7 +209,7 @@ fn preview_writes_pictures_for_a_directed_shot() {
 #[test]
 fn shoot_runs_the_papers_system_with_the_embedded_models() {
     let dir = temp_dir("shoot");
-    let o = cinecam(&["shoot", "examples/sitting.json", "--seed", "2", "--out", dir.to_str().unwrap()]);
+    let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--seed", "2", "--out", dir.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(dir.join("trajectory.json")).unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -219,16 +219,22 @@ fn shoot_runs_the_papers_system_with_the_embedded_models() {
     for name in ["sheet.png", "shot.gif", "topdown.png"] {
         assert!(dir.join(name).exists(), "{name}");
     }
-    let o = cinecam(&["shoot", "examples/sitting.json", "--seed", "2", "--json"]);
+    let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--seed", "2", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let again: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(again["cameras"], v["cameras"], "same scene and seed, same trajectory");
-    let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--director", "--json"]);
+    // The director is the default mover (README, "Status"); --director still names it.
+    let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let rule_based: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(rule_based["source"], "exact+director");
     assert!(rule_based["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.9);
-    let o = cinecam(&["shoot", "examples/sitting.json", "--model", "no/such.safetensors", "--json"]);
+    let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--director", "--json"]);
+    assert_eq!(serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()["cameras"], rule_based["cameras"]);
+    let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--model", "no/such.safetensors", "--json"]);
     assert!(!o.status.success() && stderr(&o).contains("cannot read no/such.safetensors"), "{}", stderr(&o));
+    let o = cinecam(&["shoot", "examples/sitting.json", "--model", "g.safetensors", "--json"]);
+    assert!(!o.status.success() && stderr(&o).contains("add --generator"), "{}", stderr(&o));
 }
 
 #[test]
@@ -294,10 +300,10 @@ fn eval_shots_measures_every_method_on_a_bvh_and_matches_shoot_and_direct() {
     assert!(o.status.success(), "{}", stderr(&o));
     let cameras = |v: &serde_json::Value| -> Vec<f64> { v["cameras"].as_array().unwrap().iter().flat_map(|c| c.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())).collect() };
     for (method, command) in [
-        ("psi+g", &["shoot", "--emotion", "2"][..]),
-        ("exact+g", &["shoot", "--exact", "--emotion", "2"]),
-        ("director", &["shoot", "--exact", "--director", "--emotion", "2"]),
-        ("psi+director", &["shoot", "--director", "--emotion", "2"]),
+        ("psi+g", &["shoot", "--generator", "--emotion", "2"][..]),
+        ("exact+g", &["shoot", "--exact", "--generator", "--emotion", "2"]),
+        ("director", &["shoot", "--exact", "--emotion", "2"]),
+        ("psi+director", &["shoot", "--emotion", "2"]),
         ("burelli", &["direct", "--baseline", "burelli", "--emotion", "2"]),
         ("yu", &["direct", "--baseline", "yu", "--emotion", "2"]),
     ] {

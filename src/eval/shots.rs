@@ -79,10 +79,10 @@ impl Method {
     /// The CLI command that shoots the same trajectory.
     pub fn command(self) -> &'static str {
         [
-            "cinecam shoot",
+            "cinecam shoot --generator",
+            "cinecam shoot --exact --generator",
             "cinecam shoot --exact",
-            "cinecam shoot --exact --director",
-            "cinecam shoot --director",
+            "cinecam shoot",
             "cinecam direct --baseline burelli",
             "cinecam direct --baseline yu",
         ][self as usize]

@@ -30,10 +30,11 @@ pub struct GenerateArgs {
     out: Option<PathBuf>,
 }
 
-/// The main job: adjust the camera (ψ), generate the trajectory (G), write it with per-frame
-/// composition metrics and preview pictures.
+/// The main job: adjust the camera (ψ), move it with the action (the reference director, or G
+/// with --generator), write the trajectory with per-frame composition metrics and preview pictures.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/sitting.json --exact --director --out rule_based/\n  cinecam shoot examples/lying.json --json")]
+#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/walking_past.json --generator --out learned/\n  cinecam shoot examples/sitting.json --exact --out rule_based/\n  cinecam shoot examples/lying.json --json\n\n\
+The director is the default mover until G meets every target of docs/RESULTS.md, \"Shot evaluation\non real capture\" (it is closer than before but still jerkier and less reliable about lead room).")]
 pub struct ShootArgs {
     scene: PathBuf,
     #[command(flatten)]
@@ -41,7 +42,10 @@ pub struct ShootArgs {
     /// Adjust with the exact solver instead of ψ.
     #[arg(long)]
     exact: bool,
-    /// Move the camera with the rule-based reference director instead of G.
+    /// Move the camera with the learned generator G instead of the reference director.
+    #[arg(long, conflicts_with = "director")]
+    generator: bool,
+    /// Move the camera with the rule-based reference director (the default; kept for scripts).
     #[arg(long)]
     director: bool,
     /// Print the trajectory JSON (with metrics) to stdout instead of writing files.
@@ -123,6 +127,9 @@ pub fn run_generate(args: GenerateArgs) -> CliResult {
 }
 
 pub fn run_shoot(args: ShootArgs) -> CliResult {
+    if args.common.model.is_some() && !args.generator {
+        return Err("--model is a weight file for G, which moves the camera only with --generator: add --generator (the reference director is the default)".into());
+    }
     let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
     let psi = if args.exact { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
@@ -131,7 +138,7 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
         Some(p) => Ok(p.adjust(Isa::active(), pose, rough, &scene.intrinsics)),
         None => ExactAdjuster::default().adjust(pose, rough, &scene.intrinsics).map(|a| a.placement),
     };
-    let (cameras, moved_by) = if args.director {
+    let (cameras, moved_by) = if !args.generator {
         let settings = DirectorSettings { seed: args.common.seed, fps: scene.fps, ..Default::default() };
         let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| direct(m, &Emotion::Constant(e), s, &scene.intrinsics, &settings).map(|d| d.cameras);
         (shoot_scene(&scene, adjust, shoot).map_err(place)?, "director")
