@@ -560,6 +560,32 @@ fn emotions_text(es: &[f32]) -> String {
     es.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", ")
 }
 
+/// Each shot's RMS position jerk over the director's on the same clip and E (the issue's
+/// smoothness target is per shot), for shots where both exist and the director's is > 0.
+pub fn jerk_ratios_to_director(records: &[ShotRecord], method: Method) -> Vec<f64> {
+    let director = |clip: usize, e: f32| {
+        records.iter().find(|r| r.method == Method::Director && r.clip == clip && r.emotion == e).and_then(|r| r.figures.as_ref().ok())
+    };
+    records
+        .iter()
+        .filter(|r| r.method == method)
+        .filter_map(|r| Some((r.figures.as_ref().ok()?, director(r.clip, r.emotion)?)))
+        .filter(|(_, d)| d.jerk_position_m_s3 > 0.0)
+        .map(|(f, d)| f.jerk_position_m_s3 / d.jerk_position_m_s3)
+        .collect()
+}
+
+fn jerk_line(mut ratios: Vec<f64>) -> String {
+    ratios.sort_by(f64::total_cmp);
+    let within = ratios.iter().filter(|r| **r <= 2.0).count();
+    format!(
+        "Position jerk against the director on the same shot (clip and E): ≤ 2× on **{within}/{} shots**; ratio median **{:.2}**, 90th percentile {:.2}.",
+        ratios.len(),
+        ratios[ratios.len() / 2],
+        ratios[(ratios.len() * 9 / 10).min(ratios.len() - 1)]
+    )
+}
+
 /// A method's E-monotonicity in one sentence.
 fn monotonicity_line(m: &[ClipMonotonicity], method: Method) -> String {
     let Some(first) = m.first() else { return "E-monotonicity: no clip was shot at every E.".into() };
@@ -649,6 +675,10 @@ impl ShotsReport {
             let a = aggregate(self.ok(method, None));
             s += &format!("| all | {} | {}\n", a.shots, row(&a));
             s += &format!("\n{}\n", monotonicity_line(&monotonicity(&self.records, self.clips.len(), method, &es), method));
+            let ratios = jerk_ratios_to_director(&self.records, method);
+            if method != Method::Director && !ratios.is_empty() {
+                s += &format!("{}\n", jerk_line(ratios));
+            }
         }
         s += &format!("\n### All methods, all E pooled\n\n| method | shots | {TABLE_HEAD} angle shake rising with E |\n|---|---|{}\n", "---|".repeat(12));
         for &method in &self.config.methods {
@@ -916,6 +946,28 @@ mod tests {
         assert!(!m[0].position_rising, "a flat position shake is not rising");
         assert_eq!(m[0].angle_ratio, Some(4.0));
         assert_eq!(m[1].angle_ratio, Some(3.0));
+    }
+
+    #[test]
+    fn jerk_ratios_pair_each_shot_with_the_directors_same_clip_and_emotion() {
+        let rec = |clip, method, e: f32, jerk| ShotRecord {
+            clip,
+            method,
+            emotion: e,
+            figures: Ok(ShotFigures { frames: 30, jerk_position_m_s3: jerk, ..Default::default() }),
+            millis: 0.0,
+        };
+        let records = vec![
+            rec(0, Method::Director, 1.0, 10.0),
+            rec(0, Method::Director, 2.0, 20.0),
+            rec(1, Method::Director, 1.0, 0.0), // no ratio against a still director
+            rec(0, Method::ExactG, 2.0, 30.0),
+            rec(0, Method::ExactG, 1.0, 15.0),
+            rec(1, Method::ExactG, 1.0, 5.0),
+            rec(2, Method::ExactG, 1.0, 5.0), // no director shot of clip 2
+        ];
+        assert_eq!(jerk_ratios_to_director(&records, Method::ExactG), vec![1.5, 1.5]);
+        assert!(jerk_line(vec![1.5, 3.0, 1.0]).contains("≤ 2× on **2/3 shots**; ratio median **1.50**"));
     }
 
     #[test]
