@@ -156,3 +156,19 @@ def test_the_parser_sees_the_whole_header(header):
     text = header_path().read_text()
     assert count_declarations(text) == len(header.functions)
     assert len(re.findall(r"typedef struct \w+ \{", text)) == len(header.structs)
+
+
+def test_no_name_is_defined_twice() -> None:
+    """A merge of near-copies once left two `Scene`s and two `Adjustor`s in the package and the later
+    silently won (calling the exact adjuster for ψ); every top-level and class-level name is unique."""
+    import ast
+
+    tree = ast.parse((Path(__file__).resolve().parents[1] / "cinecam" / "__init__.py").read_text())
+
+    def dupes(body: list) -> list:
+        names = [n.name for n in body if isinstance(n, (ast.ClassDef, ast.FunctionDef))]
+        return sorted({n for n in names if names.count(n) > 1})
+
+    assert dupes(tree.body) == []
+    for cls in (n for n in tree.body if isinstance(n, ast.ClassDef)):
+        assert dupes(cls.body) == [], cls.name
