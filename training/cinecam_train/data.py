@@ -67,7 +67,7 @@ def load_psi(dataset: Path, split: str, limit: Optional[int] = None) -> Dict[str
         raise ValueError(f"{dataset}: a '{man['set']}' set, expected 'psi'")
     if split == "train":
         check_trainable(man, dataset)
-    stored = {t["name"] for t in man["tensors"]}
+    stored = {t["name"] for t in man.get("tensors", [])}  # the smoke set lists none
     return _read(dataset, split, ["pose", "camera", "focal_mm"] + [n for n in ("c0_star", "solved", "camera_kind") if n in stored], limit)
 
 
