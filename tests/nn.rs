@@ -174,3 +174,35 @@ fn bad_weight_files_name_the_problem() {
     tensors.push(("g.extra".into(), vec![3]));
     assert!(err(&common::weight_file("g", sizes, &tensors, 0.0, 1)).contains("unexpected tensor g.extra"));
 }
+
+/// Issue 13: a host's poses differ from the clip's by float rounding (1e-7 m after a round trip
+/// through its own transforms); the shipped G must not amplify that into visible motion.
+#[test]
+fn shipped_g_ignores_float_level_pose_differences() {
+    let Ok(g) = cinecam::nn::defaults::default_generator() else {
+        println!("skipping: this build embeds no trained G");
+        return;
+    };
+    let mut rng = cinecam::rng::Rng::new(9);
+    let mut worst = (0.0f32, 0.0f32);
+    for name in ["lying", "walking_past", "standing_talk"] {
+        let text = std::fs::read_to_string(format!("{}/examples/{name}.json", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        let scene = cinecam::Scene::from_json(&text).unwrap();
+        let start = cinecam::ExactAdjuster::default().adjust(&scene.frames[0], &scene.camera, &scene.intrinsics).unwrap().placement;
+        let mut nudged = scene.frames.clone();
+        for pose in &mut nudged {
+            for j in pose.joints.iter_mut() {
+                j.position += glam::Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * 1e-6;
+            }
+        }
+        let e = Emotion::Constant(1.5);
+        let a = g.generate(Isa::active(), &scene.frames, &e, &start, 4).unwrap();
+        let b = g.generate(Isa::active(), &nudged, &e, &start, 4).unwrap();
+        for (x, y) in a.iter().zip(&b) {
+            worst.0 = worst.0.max((x.position - y.position).length());
+            worst.1 = worst.1.max((x.yaw - y.yaw).abs().max((x.pitch - y.pitch).abs()).max((x.roll - y.roll).abs()));
+        }
+    }
+    println!("poses nudged by up to 1e-6 m: cameras moved by up to {:.4} mm and {:.5}°", worst.0 * 1e3, worst.1);
+    assert!(worst.0 <= 1e-4 && worst.1 <= 1e-2, "{:.4} mm, {:.5}°", worst.0 * 1e3, worst.1);
+}
