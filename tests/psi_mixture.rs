@@ -88,7 +88,7 @@ fn the_round_2_set_is_unchanged_when_the_mixture_is_off() {
     let dir = scratch("round2");
     let m = build_psi_set(&PsiSetConfig { samples: 500, pose_variations: 6, ..PsiSetConfig::default() }, &dir, &mut |_, _| {}).unwrap();
     let config = m.config.as_object().unwrap();
-    for key in ["full_shot_share", "editor_share", "cmu_frames_per_clip", "real_pose_share", "teacher_band"] {
+    for key in ["full_shot_share", "editor_share", "cmu_frames_per_clip", "real_pose_share", "store_teacher", "teacher_band"] {
         assert!(!config.contains_key(key), "{key} would change the round-2 manifest");
     }
     assert!(!m.tensors.iter().any(|t| t.name == "camera_kind" || t.name == "c0_star"));
@@ -127,22 +127,27 @@ fn the_users_mixture_is_deterministic_and_holds_every_kind_of_camera() {
 }
 
 #[test]
-fn the_stored_teacher_is_the_exact_adjuster_with_the_line_rule() {
-    let dir = scratch("teacher");
-    let m = build_psi_set(&PsiSetConfig { samples: 300, ..mixed(1.0) }, &dir, &mut |_, _| {}).unwrap();
-    assert!(m.tensors.iter().any(|t| t.name == "c0_star") && m.tensors.iter().any(|t| t.name == "solved"));
-    let d = open_shards(&dir).unwrap();
-    let teacher = ExactAdjuster::default().with_line_rule(LineRule::NearMiddle { band: 1.0 }).unwrap();
-    let (mut solved, mut n) = (0, 0);
-    for s in samples(&d, Split::Train) {
-        let intrinsics = Intrinsics { focal_length_mm: s.focal, ..Intrinsics::default() };
-        let a = teacher.adjust(&s.pose, &s.camera, &intrinsics).unwrap();
-        assert_eq!(Some(a.placement), s.c0_star);
-        solved += usize::from(a.solved);
-        n += 1;
+fn the_stored_teacher_is_the_exact_adjuster_with_its_line_rule() {
+    for (cfg, rule) in [
+        (PsiSetConfig { samples: 300, ..mixed(1.0) }, LineRule::NearMiddle { band: 1.0 }),
+        (PsiSetConfig { samples: 300, store_teacher: true, ..mixed(0.0) }, LineRule::Both),
+    ] {
+        let dir = scratch("teacher");
+        let m = build_psi_set(&cfg, &dir, &mut |_, _| {}).unwrap();
+        assert!(m.tensors.iter().any(|t| t.name == "c0_star") && m.tensors.iter().any(|t| t.name == "solved"));
+        let d = open_shards(&dir).unwrap();
+        let teacher = ExactAdjuster::default().with_line_rule(rule).unwrap();
+        let (mut solved, mut n) = (0, 0);
+        for s in samples(&d, Split::Train) {
+            let intrinsics = Intrinsics { focal_length_mm: s.focal, ..Intrinsics::default() };
+            let a = teacher.adjust(&s.pose, &s.camera, &intrinsics).unwrap();
+            assert_eq!(Some(a.placement), s.c0_star);
+            solved += usize::from(a.solved);
+            n += 1;
+        }
+        assert!(solved * 10 >= n * 8, "{solved} of {n} teacher targets solved");
+        let _ = std::fs::remove_dir_all(&dir);
     }
-    assert!(solved * 10 >= n * 8, "{solved} of {n} teacher targets solved");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

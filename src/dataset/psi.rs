@@ -71,9 +71,13 @@ pub struct PsiSetConfig {
     /// through the procedural poses as in round 2.
     #[serde(skip_serializing_if = "is_zero")]
     pub real_pose_share: f32,
-    /// Above 0: every sample also stores the exact adjuster's C0* (`c0_star`, `solved`) with
-    /// `LineRule::NearMiddle { band: teacher_band }`, ψ's distillation target (round 3); 0: no
-    /// target stored (round 2's trainer computes the default adjuster's through the bindings).
+    /// Every sample also stores the exact adjuster's C0* and whether it solved the pair
+    /// (`c0_star`, `solved`), ψ's distillation target (round 3). Off in round 2, whose trainer
+    /// computes the default adjuster's C0* through the bindings.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub store_teacher: bool,
+    /// The stored teacher's line rule: 0 the default (`LineRule::Both`, the nearest line), above 0
+    /// `LineRule::NearMiddle { band: teacher_band }`. Setting it stores the teacher.
     #[serde(skip_serializing_if = "is_zero")]
     pub teacher_band: f32,
     /// Worker threads (0: all cores); does not change the output.
@@ -128,6 +132,7 @@ impl Default for PsiSetConfig {
             editor_share: 0.0,
             cmu_frames_per_clip: 0,
             real_pose_share: 0.0,
+            store_teacher: false,
             teacher_band: 0.0,
             threads: 0,
         }
@@ -143,7 +148,12 @@ impl PsiSetConfig {
 
     /// Whether any round-3 component is on (the set then has a `camera_kind` tensor).
     pub fn mixed(&self) -> bool {
-        self.full_shot_share > 0.0 || self.editor_share > 0.0 || self.cmu_frames_per_clip > 0 || self.teacher_band > 0.0
+        self.full_shot_share > 0.0 || self.editor_share > 0.0 || self.cmu_frames_per_clip > 0 || self.teacher()
+    }
+
+    /// Whether the samples store the teacher's C0*.
+    pub fn teacher(&self) -> bool {
+        self.store_teacher || self.teacher_band > 0.0
     }
 }
 
@@ -192,7 +202,7 @@ struct PsiSample {
     camera: Placement,
     focal_mm: f32,
     kind: CameraKind,
-    /// The teacher's C0* and whether it solved the pair (`teacher_band` > 0).
+    /// The teacher's C0* and whether it solved the pair (`store_teacher` or `teacher_band` > 0).
     c0_star: Option<(Placement, bool)>,
 }
 
@@ -327,8 +337,9 @@ fn candidate(c: u64, cfg: &PsiSetConfig, poses: &Poses, nodes: &[Node], perm: &[
     if !(clear && body_centre_on_frame(&pose, &camera, &intrinsics)) {
         return None;
     }
-    let c0_star = if cfg.teacher_band > 0.0 {
-        let teacher = crate::adjust::ExactAdjuster::default().with_line_rule(crate::adjust::LineRule::NearMiddle { band: cfg.teacher_band }).ok()?;
+    let c0_star = if cfg.teacher() {
+        let rule = if cfg.teacher_band > 0.0 { crate::adjust::LineRule::NearMiddle { band: cfg.teacher_band } } else { crate::adjust::LineRule::Both };
+        let teacher = crate::adjust::ExactAdjuster::default().with_line_rule(rule).ok()?;
         let a = teacher.adjust(&pose, &camera, &intrinsics).ok()?;
         Some((a.placement, a.solved))
     } else {
@@ -396,7 +407,7 @@ fn tensor_specs(mixed: bool, teacher: bool) -> Vec<TensorSpec> {
             "c0_star",
             Dtype::F32,
             &[6],
-            "the exact adjuster's C0* with LineRule::NearMiddle { band: config.teacher_band } (psi's distillation target), world frame",
+            "the exact adjuster's C0* (psi's distillation target; line rule NearMiddle { band: config.teacher_band } when that is set, else the default), world frame",
         ));
         specs.push(TensorSpec::new("solved", Dtype::I32, &[], "1 if that C0* is on its line with every joint's visibility kept"));
     }
@@ -504,7 +515,7 @@ pub fn build_psi_set_with_capture(
         config: serde_json::to_value(cfg).map_err(|e| Error::invalid(e.to_string()))?,
         frame: super::WORLD_FRAME.into(),
         counts: counts(&shards),
-        tensors: tensor_specs(cfg.mixed(), cfg.teacher_band > 0.0),
+        tensors: tensor_specs(cfg.mixed(), cfg.teacher()),
         normalisation: normalisation.collect::<std::collections::BTreeMap<String, FeatureStats>>(),
         sources: {
             let mut s = vec![sources::source_record(sources::PROCEDURAL, poses.procedural, done - real_samples)];

@@ -39,7 +39,10 @@ pub struct Args {
     /// ψ: share of candidates posed by a real frame (0..1).
     #[arg(long)]
     real_pose_share: Option<f32>,
-    /// ψ: store the exact adjuster's C0* with LineRule::NearMiddle { band } as the distillation target (0 = none).
+    /// ψ: store the exact adjuster's C0* (default line rule) as the distillation target.
+    #[arg(long)]
+    teacher: bool,
+    /// ψ: store the exact adjuster's C0* with LineRule::NearMiddle { band } as the distillation target.
     #[arg(long)]
     teacher_band: Option<f32>,
 }
@@ -62,6 +65,7 @@ pub fn run(args: Args) -> CliResult {
             cfg.cmu_frames_per_clip = args.cmu_frames.unwrap_or(cfg.cmu_frames_per_clip);
             cfg.real_pose_share = args.real_pose_share.unwrap_or(cfg.real_pose_share);
             cfg.teacher_band = args.teacher_band.unwrap_or(cfg.teacher_band);
+            cfg.store_teacher |= args.teacher;
             if cfg.cmu_frames_per_clip > 0 && mocap.is_none() {
                 return Err(format!("{} is absent; real ψ poses need ../shared/mocap/cmu (or --cmu-frames 0)", args.mocap.display()));
             }
