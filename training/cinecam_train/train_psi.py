@@ -50,6 +50,9 @@ class PsiConfig:
     # (the exact adjuster cannot reach the line with every joint's visibility kept, so it stops
     # short); 1.0 keeps round 2's loss. Needs a set with `solved` (`cinecam dataset psi --teacher-band`).
     unsolved_cmp_weight: float = 1.0
+    # Multiplier of the distillation term on those unsolved pairs (1.0: round 2), so ψ learns to
+    # stop short where the teacher does instead of breaking the shot's visibility.
+    unsolved_distill_weight: float = 1.0
     # Extra weight on L_vis on top of L_aes's 0.01 (0: round 2).
     vis_weight: float = 0.0
     uses: Dict[str, bool] = field(default_factory=dict)
@@ -118,7 +121,10 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
         if cfg.vis_weight:
             loss = loss + cfg.vis_weight * terms["vis"].mean()
         if cfg.distill:
-            loss = loss + cfg.distill_weight * ((y - train_set["y_exact"][idx]) ** 2).sum(-1).mean()
+            sq = ((y - train_set["y_exact"][idx]) ** 2).sum(-1)
+            if cfg.unsolved_distill_weight != 1.0 and "solved" in train_set:
+                sq = sq * torch.where(train_set["solved"][idx], 1.0, cfg.unsolved_distill_weight)
+            loss = loss + cfg.distill_weight * sq.mean()
         opt.zero_grad()
         loss.backward()
         opt.step()
