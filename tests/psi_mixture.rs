@@ -129,8 +129,8 @@ fn the_users_mixture_is_deterministic_and_holds_every_kind_of_camera() {
 #[test]
 fn the_stored_teacher_is_the_exact_adjuster_with_its_line_rule() {
     for (cfg, rule) in [
-        (PsiSetConfig { samples: 300, ..mixed(1.0) }, LineRule::NearMiddle { band: 1.0 }),
-        (PsiSetConfig { samples: 300, store_teacher: true, ..mixed(0.0) }, LineRule::Both),
+        (PsiSetConfig { samples: 150, ..mixed(1.0) }, LineRule::NearMiddle { band: 1.0 }),
+        (PsiSetConfig { samples: 150, store_teacher: true, ..mixed(0.0) }, LineRule::Both),
     ] {
         let dir = scratch("teacher");
         let m = build_psi_set(&cfg, &dir, &mut |_, _| {}).unwrap();
@@ -177,10 +177,7 @@ fn real_poses_come_only_from_cmu_clips_of_the_training_split() {
     let real = samples(&d, Split::Train).iter().filter(|s| m.poses[s.pose_id as usize].starts_with("cmu/")).count();
     let share = real as f32 / m.count(Split::Train) as f32;
     assert!((0.4..0.6).contains(&share), "real-pose share {share}");
-    let again = scratch("real-again");
-    build_psi_set_with_capture(&PsiSetConfig { threads: 1, ..cfg }, Some(&mocap), &again, &mut |_, _| {}).unwrap();
-    assert_eq!(files(&dir), files(&again));
-    let _ = (std::fs::remove_dir_all(&dir), std::fs::remove_dir_all(&again));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -487,8 +487,12 @@ pub fn build_psi_set_with_capture(
         if next >= round && done == 0 {
             return Err(Error::invalid("psi config: no candidate of the mesh is a valid shot"));
         }
-        let batch = parallel_map(next as usize, (next + BATCH) as usize, threads, |c| candidate(c as u64, cfg, &poses, &nodes, &perm));
-        next += BATCH;
+        // Candidates are taken in index order, so the batch size changes only the work done, never
+        // the set: a small set (or one with the teacher's exact adjustment per candidate) evaluates
+        // about as many candidates as it keeps.
+        let size = BATCH.min((((cfg.samples - done) as u64) * 5 / 4).max(1024));
+        let batch = parallel_map(next as usize, (next + size) as usize, threads, |c| candidate(c as u64, cfg, &poses, &nodes, &perm));
+        next += size;
         for s in batch.into_iter().flatten().take(cfg.samples - done) {
             let split = psi_split(s.index);
             if split == Split::Train {
