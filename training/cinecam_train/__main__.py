@@ -21,11 +21,12 @@ REPO = Path(__file__).resolve().parents[2]
 PSI_NAMES = ("psi_distill", "psi", "psi_no_vis", "psi_no_adj_vis")
 G_NAMES = ("pretrain", "g_no_feat_shp", "g_no_shp", "g", "emocam", "plaincam")
 
-# Budgets: `cpu` fits 60 minutes on a shared 2-core machine (ψ and G run side by side, one core
+# Budgets: `cpu` fits 100 minutes on a shared 2-core machine (ψ and G run side by side, one core
 # each); `paper` is the paper's schedule (ψ 35 epochs of batch 1024; G 100 + 45 epochs of batch 10).
 PRESETS: Dict[str, Dict[str, Dict]] = {
     "cpu": {
-        "psi": {"steps": 4000, "variant_steps": 600, "train_limit": 0, "test_limit": 20000,
+        # Round 3 (docs/TRAINING.md): the users' camera mixture (`cinecam dataset psi --users`), 12,000 steps.
+        "psi": {"steps": 12000, "variant_steps": 600, "train_limit": 0, "test_limit": 20000,
                 "milestones": (0.6, 0.85), "distill_weight": 0.1, "distill_lr": 0.01},
         # Round 3 (docs/TRAINING.md): follow output frame, spectral loss on camera paths,
         # travel-weighted batches, pose noise, a stronger noise input, 2.5× the pretraining.
@@ -51,7 +52,7 @@ PRESETS: Dict[str, Dict[str, Dict]] = {
 }
 
 EXAMPLES = """examples:
-  python -m cinecam_train all --preset cpu                  # ψ, G and every variant into models/ (≤ 60 min)
+  python -m cinecam_train all --preset cpu                  # ψ, G and every variant into models/ (≤ 100 min)
   python -m cinecam_train psi --preset cpu --out /work/runs/psi
   python -m cinecam_train psi --data /work/data/psi-r3 --out /work/runs/psi-r3 --variants psi_distill --set unsolved_cmp_weight=0
   python -m cinecam_train g --preset cpu --out /work/runs/g --variants pretrain g
@@ -168,7 +169,7 @@ def main(argv: List[str] | None = None) -> None:
     p = sub.add_parser("all", help="ψ, G and all variants, exported into models/", epilog=EXAMPLES,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     common(p)
-    p.add_argument("--data-psi", default="/work/data/psi")
+    p.add_argument("--data-psi", default="/work/data/psi-r3", help="ψ set (cinecam dataset psi --users --out DIR)")
     p.add_argument("--data-g", default="/work/data/g")
     p.add_argument("--runs", default="/work/runs")
     p.add_argument("--models", default=str(REPO / "models"))
@@ -176,7 +177,7 @@ def main(argv: List[str] | None = None) -> None:
 
     p = sub.add_parser("psi", help="train ψ (shipped, distilled) and its ablation variants")
     common(p)
-    p.add_argument("--data", default="/work/data/psi")
+    p.add_argument("--data", default="/work/data/psi-r3", help="ψ set (cinecam dataset psi --users --out DIR)")
     p.add_argument("--out", required=True)
     p.add_argument("--variants", nargs="+", choices=PSI_NAMES, default=list(PSI_NAMES))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
