@@ -32,3 +32,22 @@ pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     bar.set_message(what.to_string());
     bar
 }
+
+/// Imports every `(name, path)` with `import` behind a progress bar: the clips, and a
+/// "path: reason" line for each file that did not import; an error if none did.
+pub fn import_each<T>(files: &[(String, std::path::PathBuf)], import: impl Fn(&str, &Path, &[u8]) -> Result<T, String>) -> Result<(Vec<T>, Vec<String>), String> {
+    let bar = progress_bar(files.len() as u64, "importing");
+    let (mut clips, mut skipped) = (Vec::new(), Vec::new());
+    for (name, path) in files {
+        match std::fs::read(path).map_err(|e| e.to_string()).and_then(|b| import(name, path, &b)) {
+            Ok(c) => clips.push(c),
+            Err(e) => skipped.push(format!("{}: {e}", path.display())),
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    if clips.is_empty() {
+        return Err(format!("none of the {} clips imported: {}", files.len(), skipped.join("; ")));
+    }
+    Ok((clips, skipped))
+}

@@ -341,20 +341,7 @@ fn shots(args: ShotsArgs) -> CliResult {
         None => None,
     };
     let options = ImportOptions { target_fps: args.fps, mapping, ..ImportOptions::default() };
-    let bar = progress_bar(files.len() as u64, "importing");
-    let (mut clips, mut skipped) = (Vec::new(), Vec::new());
-    for (name, path) in &files {
-        let clip = std::fs::read(path).map_err(|e| e.to_string()).and_then(|b| import_clip(name, path, &b, &options, args.max_frames).map_err(|e| e.to_string()));
-        match clip {
-            Ok(c) => clips.push(c),
-            Err(e) => skipped.push(format!("{}: {e}", path.display())),
-        }
-        bar.inc(1);
-    }
-    bar.finish_and_clear();
-    if clips.is_empty() {
-        return Err(format!("none of the {} clips imported: {}", files.len(), skipped.join("; ")));
-    }
+    let (clips, skipped) = crate::common::import_each(&files, |name, path, b| import_clip(name, path, b, &options, args.max_frames).map_err(|e| e.to_string()))?;
     let mut models = Models::default();
     let mut described = Vec::new();
     if methods.iter().any(|m| m.needs_psi()) {

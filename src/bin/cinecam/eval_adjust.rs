@@ -123,19 +123,7 @@ fn clip_cases(a: &AdjustArgs, cameras: CameraDistribution) -> Result<Cases, Stri
         None => None,
     };
     let options = cinecam::bvh::ImportOptions { target_fps: a.fps, mapping, ..Default::default() };
-    let bar = progress_bar(files.len() as u64, "importing");
-    let (mut clips, mut skipped) = (Vec::new(), Vec::new());
-    for (name, path) in &files {
-        match std::fs::read(path).map_err(|e| e.to_string()).and_then(|b| import_real_clip(name, &b, &options).map_err(|e| e.to_string())) {
-            Ok(c) => clips.push(c),
-            Err(e) => skipped.push(format!("{}: {e}", path.display())),
-        }
-        bar.inc(1);
-    }
-    bar.finish_and_clear();
-    if clips.is_empty() {
-        return Err(format!("none of the {} clips imported: {}", files.len(), skipped.join("; ")));
-    }
+    let (clips, skipped) = crate::common::import_each(&files, |name, _, b| import_real_clip(name, b, &options).map_err(|e| e.to_string()))?;
     let (cases, dropped) = real_cases(&clips, cameras, a.frames, a.seed);
     Ok((clips, skipped, cases, dropped))
 }
