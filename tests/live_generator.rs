@@ -140,7 +140,13 @@ fn takes() -> Vec<Take> {
 }
 
 
-const HOSTS: [HostClock; 4] = [HostClock::Fixed(24.0), HostClock::Fixed(60.0), HostClock::Fixed(144.0), HostClock::Jittered { fps: 60.0, jitter: 0.3, seed: 7 }];
+const HOSTS: [HostClock; 5] = [
+    HostClock::Fixed(24.0),
+    HostClock::Fixed(60.0),
+    HostClock::Fixed(144.0),
+    HostClock::Jittered { fps: 60.0, jitter: 0.3, seed: 7 },
+    HostClock::Switch { from: 60.0, to: 144.0, at_s: 5.0 },
+];
 
 fn host_run(g: &G, take: &Take, clock: &HostClock, duration: f64) -> (HostRun, f64) {
     let stream = Stream::new(g, &take.start, take.emotion, 3);

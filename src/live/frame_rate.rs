@@ -18,6 +18,8 @@ pub enum HostClock {
     Fixed(f32),
     /// Frames of 1/fps × (1 ± up to `jitter`), uniformly drawn from `seed`.
     Jittered { fps: f32, jitter: f32, seed: u64 },
+    /// `from` fps until `at_s` seconds, then `to` fps (a game whose frame rate changes mid-shot).
+    Switch { from: f32, to: f32, at_s: f32 },
 }
 
 impl HostClock {
@@ -25,6 +27,7 @@ impl HostClock {
         match self {
             HostClock::Fixed(fps) => format!("{fps} fps"),
             HostClock::Jittered { fps, jitter, .. } => format!("{fps} fps ±{:.0} %", jitter * 100.0),
+            HostClock::Switch { from, to, at_s } => format!("{from} → {to} fps at {at_s} s"),
         }
     }
 
@@ -34,6 +37,18 @@ impl HostClock {
         let (fps, jitter, seed) = match *self {
             HostClock::Fixed(fps) => (fps, 0.0, 0),
             HostClock::Jittered { fps, jitter, seed } => (fps, jitter, seed),
+            HostClock::Switch { from, to, at_s } => {
+                let mut dts = vec![1.0 / from];
+                let mut t = 0.0f64;
+                loop {
+                    let dt = 1.0 / if t < at_s as f64 { from } else { to };
+                    if t + dt as f64 > duration {
+                        return dts;
+                    }
+                    t += dt as f64;
+                    dts.push(dt);
+                }
+            }
         };
         let mut rng = Rng::new(seed);
         let mut dts = vec![1.0 / fps];
@@ -136,4 +151,22 @@ pub fn compare(reference: &HostRun, run: &HostRun, model_fps: f32, latency: f64)
     let (pj, aj) = rms_jerk(&run.times, &run.cameras);
     let (pr, ar) = rms_jerk(&run.times, &expected);
     Ok(FrameRateReport { max_position_m, max_angle_deg, position_jerk_ratio: pj / pr, angle_jerk_ratio: aj / ar })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::HostClock;
+
+    #[test]
+    fn a_switching_host_runs_each_rate_on_its_side_of_the_switch() {
+        let dts = HostClock::Switch { from: 60.0, to: 144.0, at_s: 1.0 }.frame_times(2.0);
+        let mut t = 0.0f64;
+        for dt in &dts[1..] {
+            let expected = if t < 1.0 { 1.0 / 60.0 } else { 1.0 / 144.0 };
+            assert_eq!(*dt, expected, "at {t} s");
+            t += *dt as f64;
+        }
+        assert!(t <= 2.0 && t > 2.0 - 1.0 / 144.0, "covers the duration: {t}");
+        assert_eq!(HostClock::Switch { from: 60.0, to: 144.0, at_s: 1.0 }.label(), "60 → 144 fps at 1 s");
+    }
 }
