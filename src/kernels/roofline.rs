@@ -110,8 +110,9 @@ pub fn measure() -> Option<Limits> {
         };
         let iters = 2_000_000;
         // SAFETY (both closures): the path's features were detected above.
-        let fma = |n| unsafe { if lanes == 16 { x86::fma512(n) } else { x86::fma256(n) } };
-        let read = |b: &[f32]| unsafe { if lanes == 16 { x86::read512(b) } else { x86::read256(b) } };
+        let wide = path == Path::Avx512;
+        let fma = |n| unsafe { if wide { x86::fma512(n) } else { x86::fma256(n) } };
+        let read = |b: &[f32]| unsafe { if wide { x86::read512(b) } else { x86::read256(b) } };
         let s = best(20, || {
             black_box(fma(black_box(iters)));
         });

@@ -34,27 +34,23 @@ impl HostClock {
     /// Frame durations covering `duration` seconds; the first is the first frame's own
     /// (a stream ignores it: its first push is time 0).
     pub fn frame_times(&self, duration: f64) -> Vec<f32> {
-        let (fps, jitter, seed) = match *self {
-            HostClock::Fixed(fps) => (fps, 0.0, 0),
-            HostClock::Jittered { fps, jitter, seed } => (fps, jitter, seed),
-            HostClock::Switch { from, to, at_s } => {
-                let mut dts = vec![1.0 / from];
-                let mut t = 0.0f64;
-                loop {
-                    let dt = 1.0 / if t < at_s as f64 { from } else { to };
-                    if t + dt as f64 > duration {
-                        return dts;
-                    }
-                    t += dt as f64;
-                    dts.push(dt);
-                }
-            }
+        let mut rng = Rng::new(match *self {
+            HostClock::Jittered { seed, .. } => seed,
+            _ => 0,
+        });
+        // The next frame's duration, for a frame that starts at `t` seconds.
+        let mut next = |t: f64| match *self {
+            HostClock::Fixed(fps) => 1.0 / fps,
+            HostClock::Jittered { fps, jitter, .. } => (1.0 + jitter * rng.range(-1.0, 1.0)) / fps,
+            HostClock::Switch { from, to, at_s } => 1.0 / if t < at_s as f64 { from } else { to },
         };
-        let mut rng = Rng::new(seed);
-        let mut dts = vec![1.0 / fps];
+        let mut dts = vec![match *self {
+            HostClock::Fixed(fps) | HostClock::Jittered { fps, .. } => 1.0 / fps,
+            HostClock::Switch { from, .. } => 1.0 / from,
+        }];
         let mut t = 0.0;
         loop {
-            let dt = (1.0 + jitter * rng.range(-1.0, 1.0)) / fps;
+            let dt = next(t);
             if t + dt as f64 > duration {
                 return dts;
             }

@@ -5,10 +5,10 @@
 
 use std::sync::Arc;
 
-use glam::Vec2;
+use glam::Vec3;
 
 use crate::director::Emotion;
-use crate::director::spring::{self, omega_for_damping};
+use crate::director::spring::{Spring3, omega_for_damping};
 use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa};
 use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
@@ -62,40 +62,40 @@ impl OutputFrame {
     }
 }
 
-/// The follow spring's state between frames (docs/MODELS.md, "Output"): started on the first
-/// hips at rest, then stepped once a frame at the model's rate.
-#[derive(Clone, Copy, Debug, Default)]
+/// The follow spring's state between frames (docs/MODELS.md, "Output"): the director's springs
+/// on the ground plane (y = 0), the position one and the one on the hips' velocity.
+#[derive(Clone, Copy, Debug)]
 struct FollowSpring {
-    started: bool,
-    hips: Vec2,
-    position: Spring2,
-    velocity: Spring2,
+    position: Spring3,
+    velocity: Spring3,
 }
 
-#[derive(Clone, Copy, Debug, Default)]
-struct Spring2 {
-    x: Vec2,
-    v: Vec2,
+impl Default for FollowSpring {
+    fn default() -> Self {
+        FollowSpring { position: Spring3::at(Vec3::ZERO), velocity: Spring3::at(Vec3::ZERO) }
+    }
 }
 
 impl FollowSpring {
-    /// F_t's canonical (x', z') for the hips at (x', z') this frame.
-    fn step(&mut self, frame: OutputFrame, hips: Vec2, fps: f32) -> Vec2 {
+    /// F_t's canonical (x', z') for this frame's hips, given the previous frame's (`None` on the
+    /// shot's first frame, which starts the spring on the hips at rest).
+    fn step(&mut self, frame: OutputFrame, hips: Vec3, previous: Option<Vec3>, fps: f32) -> Vec3 {
         let OutputFrame::Follow { damping_s, velocity_omega } = frame else {
-            return Vec2::ZERO;
+            return Vec3::ZERO;
         };
-        if !self.started {
-            *self = FollowSpring { started: true, hips, position: Spring2 { x: hips, v: Vec2::ZERO }, velocity: Spring2::default() };
+        let Some(previous) = previous else {
+            *self = FollowSpring { position: Spring3::at(hips), velocity: Spring3::at(Vec3::ZERO) };
             return hips;
-        }
+        };
         let (dt, omega) = (1.0 / fps, omega_for_damping(damping_s));
-        let v = &mut self.velocity;
-        (v.x, v.v) = spring::step(v.x, v.v, (hips - self.hips) * fps, velocity_omega, dt);
-        let p = &mut self.position;
-        (p.x, p.v) = spring::step(p.x, p.v, hips + self.velocity.x * (2.0 / omega), omega, dt);
-        self.hips = hips;
-        self.position.x
+        let velocity = self.velocity.update((hips - previous) * fps, velocity_omega, dt);
+        self.position.update(hips + velocity * (2.0 / omega), omega, dt)
     }
+}
+
+/// The hips' canonical ground position (x', 0, z') from a frame's M (hips first).
+fn ground_hips(m: &[f64]) -> Vec3 {
+    Vec3::new(m[0] as f32, 0.0, m[2] as f32)
 }
 
 #[derive(Clone, Debug)]
@@ -139,8 +139,8 @@ struct FrameInputs {
     d: Vec<f32>,
     dec: Vec<f32>,
     e: Vec<f32>,
-    /// The output frame's displacement F_t per row, canonical (x', z').
-    follow: Vec<Vec2>,
+    /// The output frame's displacement F_t per row, canonical (x', 0, z').
+    follow: Vec<Vec3>,
 }
 
 impl Generator {
@@ -228,7 +228,7 @@ impl Generator {
             }
             self.camera_inputs(&cf, noise, c_part);
             e[r] = self.check_emotion(emotion.at(t0 + r), &format!("emotion[{}]", t0 + r))?;
-            follow.push(spring.step(self.output_frame, Vec2::new(m[0] as f32, m[2] as f32), self.fps));
+            follow.push(spring.step(self.output_frame, ground_hips(&m), (!prev.is_empty()).then(|| ground_hips(prev)), self.fps));
             prev.clone_from(&m);
         }
         Ok(FrameInputs { rows, d, dec, e, follow })
@@ -279,7 +279,7 @@ impl Generator {
     }
 
     /// The output head and the skip connection, for rows of GRU states.
-    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, follow: &[Vec2], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
+    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, follow: &[Vec3], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
         let rows = states.len() / self.gru.hidden_size();
         let k = self.head1.output;
         let (mut h1, mut y) = (vec![0.0; rows * k], vec![0.0; rows * 6]);
@@ -293,7 +293,7 @@ impl Generator {
             .map(|(row, f)| {
                 let mut origin = base;
                 origin[0] += f.x;
-                origin[2] += f.y;
+                origin[2] += f.z;
                 let c: [f32; 6] = std::array::from_fn(|i| origin[i] + row[i] * self.norm.out_std[i]);
                 frame.placement_to_world(&c)
             })
@@ -413,8 +413,7 @@ impl GeneratorStream {
     /// Back to the first frame: the next push starts a new shot.
     pub fn reset(&mut self) {
         self.frame = None;
-        self.previous.clear();
-        self.follow = FollowSpring::default();
+        self.previous.clear(); // so the next push restarts the follow spring too
         self.state.fill(0.0);
         self.noise = self.generator.noise(self.seed);
         self.t = 0;

@@ -68,14 +68,14 @@ def _threads(n: int) -> None:
 def cmd_psi(a: argparse.Namespace) -> Dict:
     _threads(a.threads)
     p = PRESETS[a.preset]["psi"]
-    overrides = g_overrides(a.set, train_psi.PsiConfig)
+    overrides = set_overrides(a.set, train_psi.PsiConfig)
     steps = int(overrides.pop("steps", p["steps"]))
     return train_psi.train_variants(Path(a.data), Path(a.out), Path(a.cache), steps, p["variant_steps"],
                                     p["train_limit"], p["test_limit"], tuple(a.variants), p["milestones"],
                                     p["distill_weight"], p["distill_lr"], overrides)
 
 
-def g_overrides(pairs: List[str], config: type = train_g.GConfig) -> Dict[str, object]:
+def set_overrides(pairs: List[str], config: type = train_g.GConfig) -> Dict[str, object]:
     """`KEY=VALUE` pairs for the fields of `config` (GConfig, or PsiConfig for `psi`), each parsed
     as its field's type (experiments)."""
     fields = {f.name: f for f in dataclasses.fields(config)}
@@ -91,7 +91,7 @@ def g_overrides(pairs: List[str], config: type = train_g.GConfig) -> Dict[str, o
 
 def cmd_g(a: argparse.Namespace) -> Dict:
     _threads(a.threads)
-    cfg = train_g.GConfig(**{**PRESETS[a.preset]["g"], **g_overrides(a.set)})
+    cfg = train_g.GConfig(**{**PRESETS[a.preset]["g"], **set_overrides(a.set)})
     return train_g.train_all(cfg, Path(a.data), Path(a.out), Path(a.cache), tuple(a.variants))
 
 

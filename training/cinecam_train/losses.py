@@ -10,7 +10,7 @@ the same; f_amp gets a soft peak/valley count.
 """
 from __future__ import annotations
 
-from typing import Dict
+from typing import Dict, Optional
 
 import numpy as np
 import torch
@@ -49,9 +49,11 @@ def psi_terms(pose_pos: Tensor, c0: Tensor, c0_star: Tensor, intr: pj.Intrinsics
     return {"cmp": dist / intr.width_px, "adj": adj, "vis": vis}
 
 
-def psi_loss(terms: Dict[str, Tensor], use: Dict[str, bool]) -> Tensor:
-    """L_aes = 1·L_cmp + 0.25·L_adj + 0.01·L_vis over the terms a variant keeps."""
-    return sum(PSI_LAMBDA[k] * terms[k].mean() for k in PSI_LAMBDA if use[k])
+def psi_loss(terms: Dict[str, Tensor], use: Dict[str, bool], cmp_weight: Optional[Tensor] = None) -> Tensor:
+    """L_aes = 1·L_cmp + 0.25·L_adj + 0.01·L_vis over the terms a variant keeps; `cmp_weight`
+    weighs each pair's L_cmp (round 3's option for pairs the teacher left unsolved)."""
+    weighted = dict(terms, cmp=terms["cmp"] * cmp_weight) if cmp_weight is not None else terms
+    return sum(PSI_LAMBDA[k] * weighted[k].mean() for k in PSI_LAMBDA if use[k])
 
 
 @torch.no_grad()

@@ -95,7 +95,7 @@ def batch_inputs(model: G, d: Dict[str, Tensor], idx: Tensor, noise_std: float,
     is given), the normalised target y and the output frame's displacement f in the same units
     (y + f is the camera path from C0*)."""
     raw = data.g_batch_raw(d, idx)
-    f = ft.follow(raw.m, model.output_frame) / model.norm.out_std
+    f = d["follow"][idx] / model.norm.out_std
     b, t = raw.m.shape[:2]
     if gen is not None and pose_noise_m:
         m = raw.m.clone()
@@ -285,8 +285,9 @@ def train_all(cfg: GConfig, dataset: Path, out: Path, cache: Optional[Path], var
     train = data.load_g(dataset, "train", _limit(cfg.train_limit), cache)
     test = data.load_g(dataset, "test", _limit(cfg.test_limit), cache)
     run.info(f"train windows {train['m'].shape[0]}, test windows {test['m'].shape[0]}")
-    for d in (train, test):  # targets relative to the output frame, from here on everywhere
-        d["delta"] = d["delta"] - ft.follow(d["m"], frame(cfg))
+    for d in (train, test):  # the output frame once per window; targets relative to it from here on
+        d["follow"] = ft.follow(d["m"], frame(cfg))
+        d["delta"] = d["delta"] - d["follow"]
     results: Dict[str, Dict] = {}
     base = G(output_frame=frame(cfg))
     fit_norm(base, train)

@@ -111,13 +111,10 @@ def train(cfg: PsiConfig, dataset: Path, out: Path, train_set: Dict[str, Tensor]
         c0_star = ft.psi_apply(y, train_set["c0"][idx], train_set["heading"][idx])
         terms = losses.psi_terms(train_set["pos"][idx], train_set["c0"][idx], c0_star,
                                  pj.Intrinsics(train_set["focal"][idx]), train_set["visible0"][idx])
-        if cfg.unsolved_cmp_weight != 1.0 and "solved" in train_set:
-            # L_aes with L_cmp down-weighted where the teacher could not keep the visibility.
-            w = torch.where(train_set["solved"][idx], 1.0, cfg.unsolved_cmp_weight)
-            loss = sum(losses.PSI_LAMBDA[k] * (terms[k] * w if k == "cmp" else terms[k]).mean()
-                       for k in losses.PSI_LAMBDA if cfg.uses[k])
-        else:
-            loss = losses.psi_loss(terms, cfg.uses)
+        # L_cmp down-weighted where the teacher could not keep the visibility (an option).
+        cmp_weight = torch.where(train_set["solved"][idx], 1.0, cfg.unsolved_cmp_weight) \
+            if cfg.unsolved_cmp_weight != 1.0 and "solved" in train_set else None
+        loss = losses.psi_loss(terms, cfg.uses, cmp_weight)
         if cfg.vis_weight:
             loss = loss + cfg.vis_weight * terms["vis"].mean()
         if cfg.distill:
