@@ -561,6 +561,65 @@ enum cinecam_status cinecam_director_stream_latency(const struct cinecam_directo
                                                     double *out_seconds);
 
 /**
+ * Makes G live: push one host frame at a time with `cinecam_generator_live_stream_push`.
+ * G starts from `camera` (6 floats; adjust it onto a third first for the best framing) at the
+ * constant emotion `emotion` (in G's range) with noise drawn from `seed`. The stream shares G's
+ * weights, so `generator` may be freed afterwards. Free with `cinecam_generator_live_stream_free`.
+ *
+ * # Safety
+ * `generator` must be live; `camera` valid for `camera_len` floats; `out` must point to a
+ * writable pointer.
+ */
+enum cinecam_status cinecam_generator_live_stream_new(const struct cinecam_generator *generator,
+                                                      const float *camera,
+                                                      size_t camera_len,
+                                                      float emotion,
+                                                      uint64_t seed,
+                                                      struct cinecam_generator_live_stream **out);
+
+/**
+ * Frees a G live stream; NULL is ignored.
+ *
+ * # Safety
+ * `stream` must come from `cinecam_generator_live_stream_new` and not be used afterwards.
+ */
+void cinecam_generator_live_stream_free(struct cinecam_generator_live_stream *stream);
+
+/**
+ * `cinecam_director_stream_push` for G: one host frame in, G's camera
+ * `cinecam_generator_live_stream_latency` seconds ago out, with the same frame-time rules.
+ *
+ * # Safety
+ * `stream` must be a live stream; `pose` valid for `pose_len` floats; `out_camera` for
+ * `out_camera_len` floats.
+ */
+enum cinecam_status cinecam_generator_live_stream_push(const struct cinecam_generator_live_stream *stream,
+                                                       const float *pose,
+                                                       size_t pose_len,
+                                                       float dt_s,
+                                                       float *out_camera,
+                                                       size_t out_camera_len);
+
+/**
+ * `cinecam_director_stream_reset` for G: a cut, restarting from `camera` (or the first camera).
+ *
+ * # Safety
+ * `stream` must be a live stream; `camera` NULL or valid for `camera_len` floats.
+ */
+enum cinecam_status cinecam_generator_live_stream_reset(const struct cinecam_generator_live_stream *stream,
+                                                        const float *camera,
+                                                        size_t camera_len);
+
+/**
+ * How far the returned camera lags the host's time, seconds: one G step (1/30 s).
+ *
+ * # Safety
+ * `stream` must be a live stream; `out_seconds` writable.
+ */
+enum cinecam_status cinecam_generator_live_stream_latency(const struct cinecam_generator_live_stream *stream,
+                                                          double *out_seconds);
+
+/**
  * The trained ψ compiled into the library; `CINECAM_STATUS_NOT_AVAILABLE` if this build has none.
  *
  * # Safety
@@ -836,70 +895,6 @@ enum cinecam_status cinecam_scene_direct(const struct cinecam_adjustor *adjustor
                                          uint64_t seed,
                                          float *out_cameras,
                                          size_t out_cameras_len);
-
-/**
- * Makes G live: push one host frame at a time with `cinecam_generator_live_stream_push`.
- * G starts from `camera` (6 floats; adjust it onto a third first for the best framing) at the
- * constant emotion `emotion` (in G's range) with noise drawn from `seed`. The stream shares G's
- * weights, so `generator` may be freed afterwards. Free with `cinecam_generator_live_stream_free`.
- *
- * # Safety
- * `generator` must be live; `camera` valid for `camera_len` floats; `out` must point to a
- * writable pointer.
- */
-enum cinecam_status cinecam_generator_live_stream_new(const struct cinecam_generator *generator,
-                                                      const float *camera,
-                                                      size_t camera_len,
-                                                      float emotion,
-                                                      uint64_t seed,
-                                                      struct cinecam_generator_live_stream **out);
-
-/**
- * Frees a G live stream; NULL is ignored.
- *
- * # Safety
- * `stream` must come from `cinecam_generator_live_stream_new` and not be used afterwards.
- */
-void cinecam_generator_live_stream_free(struct cinecam_generator_live_stream *stream);
-
-/**
- * Pushes one host frame: the actor's `pose` (126 floats) and `dt_s`, the seconds since the
- * previous push (ignored on the first, which is time 0). Writes the camera for this frame
- * (6 floats), which is G's camera `cinecam_generator_live_stream_latency` seconds ago. The
- * frame-time rules are those of `cinecam_director_stream_push`: `dt_s` NaN/infinite:
- * `CINECAM_STATUS_NON_FINITE`, negative: `CINECAM_STATUS_INVALID_ARGUMENT`, and nothing
- * changes; 0: the last camera again; over 0.5 s: G restarts from the last camera.
- *
- * # Safety
- * `stream` must be a live stream; `pose` valid for `pose_len` floats; `out_camera` for
- * `out_camera_len` floats.
- */
-enum cinecam_status cinecam_generator_live_stream_push(const struct cinecam_generator_live_stream *stream,
-                                                       const float *pose,
-                                                       size_t pose_len,
-                                                       float dt_s,
-                                                       float *out_camera,
-                                                       size_t out_camera_len);
-
-/**
- * Ends the running shot (a cut): the next push starts G again from `camera` (6 floats), or,
- * when `camera` is NULL, from the camera the stream was made with.
- *
- * # Safety
- * `stream` must be a live stream; `camera` NULL or valid for `camera_len` floats.
- */
-enum cinecam_status cinecam_generator_live_stream_reset(const struct cinecam_generator_live_stream *stream,
-                                                        const float *camera,
-                                                        size_t camera_len);
-
-/**
- * How far the returned camera lags the host's time, seconds: one G step (1/30 s).
- *
- * # Safety
- * `stream` must be a live stream; `out_seconds` writable.
- */
-enum cinecam_status cinecam_generator_live_stream_latency(const struct cinecam_generator_live_stream *stream,
-                                                          double *out_seconds);
 
 #ifdef __cplusplus
 }  // extern "C"

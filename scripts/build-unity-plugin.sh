@@ -10,7 +10,7 @@ profile=debug
 cargo_flags=()
 if [ "${1:-}" = "--release" ]; then profile=release; cargo_flags=(--release); fi
 target_dir=${CARGO_TARGET_DIR:-target}
-cargo build --lib "${cargo_flags[@]}"
+cargo build -p cinecam --lib "${cargo_flags[@]}"
 
 pkg=unity-sample/Packages/com.cinecam.camera
 case "$(uname -s)" in

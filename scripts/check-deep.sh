@@ -53,13 +53,13 @@ step_miri() {
   # scalar/portable paths under Miri (no AVX target features).
   export MIRIFLAGS=${MIRIFLAGS:-"-Zmiri-disable-isolation"}
   local miri_dir=$CARGO_TARGET_DIR/miri-deep
-  CARGO_TARGET_DIR=$miri_dir cargo +nightly miri test --locked --lib -- \
+  CARGO_TARGET_DIR=$miri_dir cargo +nightly miri test --locked -p cinecam --lib -- \
       ffi:: error:: placement:: pose:: intrinsics:: composition:: kernels::softmax kernels::norm kernels::activation || return 1
   # Cheap rows only: rows that run the adjuster's solver or parse big JSON take tens of minutes
   # under Miri. row_buffer_too_small is left out because Miri deliberately perturbs float
   # rounding (atan2, exp, ...), so the size query and the fill format different JSON
-  # (698 vs 701 bytes, observed); natively the two calls are bit-identical (tests/determinism.rs).
-  CARGO_TARGET_DIR=$miri_dir cargo +nightly miri test --locked --features test-hooks --test errors -- \
+  # (698 vs 701 bytes, observed); natively the two calls are bit-identical (tools/tests/determinism.rs).
+  CARGO_TARGET_DIR=$miri_dir cargo +nightly miri test --locked -p cinecam --features test-hooks --test errors -- \
       row_misaligned_pointers row_wrong_abi_version row_zero_frames row_emotion_out_of_range \
       row_adjust_options_out_of_range the_message_is_per_thread
 }

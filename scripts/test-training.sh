@@ -14,7 +14,7 @@ if ! "$VENV/bin/python" -c "import torch, numpy, safetensors, tqdm, pytest" 2>/d
   "$VENV/bin/pip" install --quiet torch==2.5.1 numpy safetensors tqdm pytest
 fi
 echo "== cargo build (libcinecam.so for the parity test; reuses the test build)"
-cargo build --lib --locked
+cargo build -p cinecam --lib --locked
 export CINECAM_LIBRARY="${CINECAM_LIBRARY:-$PWD/${CARGO_TARGET_DIR:-target}/debug/libcinecam.so}"
 echo "== training/tests"
 cd training

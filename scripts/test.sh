@@ -9,10 +9,10 @@ cd "$(dirname "$0")/.."
 command -v cc >/dev/null || { echo "installing gcc"; apt-get update -qq && apt-get install -y -qq gcc; }
 
 echo "== cargo test (unit, integration, C ABI, header freshness, CLI)"
-cargo test --all-targets --locked
+cargo test --workspace --all-targets --locked
 
 echo "== bad-input contract incl. a panic forced through every export (feature test-hooks)"
-cargo test --locked --features test-hooks --test errors
+cargo test --locked -p cinecam --features test-hooks --test errors
 
 echo "== bindings: C#, Unity (compile + Mono), Python, C++"
 bash scripts/test-bindings.sh

@@ -6,7 +6,9 @@ use serde_json::{Map, Value, json};
 
 use crate::composition::{self, CompositionParams};
 use crate::error::{Error, Result};
+use crate::full_shot::full_shot_camera;
 use crate::intrinsics::{GateFit, Intrinsics};
+use crate::limits::{EMOTION_MAX, MAX_FRAMES};
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::screenplay::{self, Segment, Transition};
@@ -15,8 +17,6 @@ use crate::skeleton::{JOINT_COUNT, JOINT_NAMES};
 pub const SCENE_FORMAT: &str = "cinecam-scene";
 pub const TRAJECTORY_FORMAT: &str = "cinecam-trajectory";
 pub const FORMAT_VERSION: u64 = 1;
-/// Longest accepted motion: one hour at 30 fps. Longer requests are refused, not attempted.
-pub const MAX_FRAMES: usize = 108_000;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -141,10 +141,10 @@ fn parse_frames(v: &Value, path: &str) -> Result<Vec<Pose>> {
 /// An emotion E in the range the director and the networks accept, named by `path`.
 fn emotion_value(v: &Value, path: &str) -> Result<f32> {
     let e = number(v, path)?;
-    if e > 0.0 && e <= crate::director::EMOTION_MAX {
+    if e > 0.0 && e <= EMOTION_MAX {
         Ok(e)
     } else {
-        Err(Error::parse(format!("{path}: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {e}", crate::director::EMOTION_MAX)))
+        Err(Error::parse(format!("{path}: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {e}", EMOTION_MAX)))
     }
 }
 
@@ -232,7 +232,7 @@ impl Scene {
             return Err(Error::length(format!("motion: {} frames is more than the maximum of {MAX_FRAMES}; split the shot", frames.len())));
         }
         let intrinsics = Intrinsics::default();
-        let camera = crate::sampling::full_shot_camera(first, &intrinsics, 30.0);
+        let camera = full_shot_camera(first, &intrinsics, 30.0);
         Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, actor_name: name.to_string(), frames, other_actors: Vec::new(), segments: Vec::new() })
     }
 
@@ -289,6 +289,18 @@ impl Scene {
     pub fn focused_pose(&self, t: usize) -> &Pose {
         let actor = self.segments.iter().find(|s| (s.start..s.end).contains(&t)).map_or(0, |s| s.actor);
         if actor == 0 { &self.frames[t] } else { &self.other_actors[actor - 1].1[t] }
+    }
+
+    /// [`screenplay::shoot_segments`] over the scene's segments (one continuous shot when it
+    /// has none): the first cut starts from the scene's camera, later cuts without a camera
+    /// from a full shot of their focused actor.
+    pub fn shoot(
+        &self,
+        adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
+        shoot: impl FnMut(&[Pose], f32, &Placement) -> Result<Vec<Placement>>,
+    ) -> Result<Vec<Placement>> {
+        let rough = |i: usize, pose: &Pose| if i == 0 { self.camera } else { full_shot_camera(pose, &self.intrinsics, 30.0) };
+        screenplay::shoot_segments(&self.shot_segments(), &self.actors(), rough, adjust, shoot)
     }
 
     pub fn to_json(&self) -> String {

@@ -123,16 +123,3 @@ mod tests {
         assert_eq!(starts[2].position.x, 2.0, "the cut starts from its own rough camera");
     }
 }
-
-/// [`shoot_segments`] over a scene's segments (one continuous shot when it has none): the
-/// first cut starts from the scene's camera, later cuts without a camera from a full shot
-/// of their focused actor.
-pub fn shoot_scene(
-    scene: &crate::scene::Scene,
-    adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
-    shoot: impl FnMut(&[Pose], f32, &Placement) -> Result<Vec<Placement>>,
-) -> Result<Vec<Placement>> {
-    let actors = scene.actors();
-    let rough = |i: usize, pose: &Pose| if i == 0 { scene.camera } else { crate::sampling::full_shot_camera(pose, &scene.intrinsics, 30.0) };
-    shoot_segments(&scene.shot_segments(), &actors, rough, adjust, shoot)
-}

@@ -43,7 +43,7 @@ struct Fixture {
 }
 
 fn fixture() -> Fixture {
-    let s = cinecam::demo::demo_scene("standing_talk").unwrap();
+    let s = cinecam::Scene::from_json(include_str!("../examples/standing_talk.json")).unwrap();
     let mut intr = unsafe { std::mem::zeroed() };
     assert_eq!(unsafe { cinecam_intrinsics_default(&mut intr) }, CINECAM_STATUS_OK);
     let mut short = s.clone();
@@ -210,7 +210,7 @@ fn row_zero_frames() {
 
 #[test]
 fn row_too_many_frames_is_refused_not_attempted() {
-    assert_eq!(cinecam::scene::MAX_FRAMES, 108_000);
+    assert_eq!(cinecam::limits::MAX_FRAMES, 108_000);
     // The count is checked before any frame is read, so 108,001 placeholder frames
     // ("0") make a cheap 216 KB string that is refused with the limit in the message.
     let frames = format!("[{}0]", "0,".repeat(108_000));
@@ -221,7 +221,7 @@ fn row_too_many_frames_is_refused_not_attempted() {
     let (s, _) = parse(&scene_with("", &frames));
     expect(s, CINECAM_STATUS_PARSE_ERROR, "cinecam_scene_from_json", "actor.frames[0]: expected 21 joints, got a number");
     // The director refuses the same way (Rust API; no C export yet).
-    let pose = cinecam::demo::demo_scene("standing_talk").unwrap().frames[0];
+    let pose = cinecam::Scene::from_json(include_str!("../examples/standing_talk.json")).unwrap().frames[0];
     let motion = vec![pose; 108_001];
     let e = cinecam::director::direct(
         &motion,
@@ -310,7 +310,7 @@ fn row_huge_finite_values_never_give_non_finite_results() {
 
 #[test]
 fn row_emotion_out_of_range() {
-    assert_eq!(cinecam::director::EMOTION_MAX, 3.0);
+    assert_eq!(cinecam::limits::EMOTION_MAX, 3.0);
     for e in ["0", "-1", "3.0001", "1e30"] {
         let (s, _) = parse(&scene_with(&format!("\"emotion\":{e},"), &one_frame()));
         expect(s, CINECAM_STATUS_PARSE_ERROR, "cinecam_scene_from_json", "emotion: expected 0 < E <= 3");
@@ -320,7 +320,7 @@ fn row_emotion_out_of_range() {
         expect(s, CINECAM_STATUS_OK, "", "");
         unsafe { cinecam_scene_free(scene) };
     }
-    let e = cinecam::director::check_emotion(3.5, "emotion").unwrap_err();
+    let e = cinecam::limits::check_emotion(3.5, "emotion").unwrap_err();
     assert_eq!(e.kind, cinecam::ErrorKind::InvalidArgument);
 }
 
@@ -765,7 +765,7 @@ const DIRECTOR_BYTES_PER_FRAME: usize = 256;
 
 #[test]
 fn limits_memory_per_frame_is_bounded() {
-    let s = cinecam::demo::demo_scene("walking_past").unwrap();
+    let s = cinecam::Scene::from_json(include_str!("../examples/walking_past.json")).unwrap();
     let frames = s.frames.len();
     let json = s.to_json();
     let (scene, parse_peak) = alloc_count::peak(|| parse(&json));
@@ -1273,7 +1273,7 @@ fn row_neural_zero_and_too_many_frames() {
         let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 0, 5, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), 0, 1, 0, 4, out.as_mut_ptr(), 0);
         expect(s, CINECAM_STATUS_OK, "", "");
         // T = 108,001 (above scene::MAX_FRAMES) is refused before anything runs.
-        let t = cinecam::scene::MAX_FRAMES + 1;
+        let t = cinecam::limits::MAX_FRAMES + 1;
         let mo: Vec<f32> = motion(&f, t);
         out.resize(t * 6, 0.0);
         let s = cinecam_generate(m.g, std::ptr::null(), &f.intr, mo.as_ptr(), mo.len(), [1.0f32].as_ptr(), 1, f.camera.as_ptr(), 6, 7, 0, out.as_mut_ptr(), out.len());

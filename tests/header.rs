@@ -1,4 +1,4 @@
-//! include/cinecam.h must be exactly what cbindgen makes of src/ffi.rs.
+//! include/cinecam.h must be exactly what cbindgen makes of src/ffi.rs and src/ffi/*.rs.
 //! Regenerate with `scripts/gen-header.sh` (CINECAM_BLESS=1).
 
 use std::path::Path;
@@ -8,12 +8,13 @@ fn header_is_fresh() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
     let mut generated = Vec::new();
-    cbindgen::Builder::new()
-        .with_config(config)
-        .with_src(root.join("src/ffi.rs"))
-        .with_src(root.join("src/ffi/models.rs"))
-        .with_src(root.join("src/ffi/shots.rs"))
-        .with_src(root.join("src/ffi/live_generator.rs"))
+    // The ABI's core, then its parts in name order (live_loop, models, shots). None may share
+    // a name with a top-level module: cbindgen resolves `mod` from src/ and would read that one.
+    let mut parts: Vec<_> = std::fs::read_dir(root.join("src/ffi")).unwrap().map(|e| e.unwrap().path()).collect();
+    parts.sort();
+    parts
+        .into_iter()
+        .fold(cbindgen::Builder::new().with_config(config).with_src(root.join("src/ffi.rs")), |b, p| b.with_src(p))
         .generate()
         .expect("cbindgen parses src/ffi.rs")
         .write(&mut generated);

@@ -79,7 +79,7 @@ pub fn scene_json(data: &[u8]) {
     unsafe {
         let mut info: cinecam_scene_info = std::mem::zeroed();
         assert!(check(cinecam_scene_get_info(scene, &mut info), "cinecam_scene_get_info"));
-        assert!(info.frame_count >= 1 && info.frame_count <= cinecam::scene::MAX_FRAMES);
+        assert!(info.frame_count >= 1 && info.frame_count <= cinecam::limits::MAX_FRAMES);
         assert!(info.fps > 0.0 && info.fps <= 1000.0);
         assert!(info.emotion > 0.0 && info.emotion.is_finite());
         assert!(finite(&info.camera));
@@ -206,7 +206,7 @@ struct Base {
 fn base() -> &'static Base {
     static BASE: OnceLock<Base> = OnceLock::new();
     BASE.get_or_init(|| {
-        let s = cinecam::demo::demo_scene("standing_talk").expect("demo scene");
+        let s = cinecam::Scene::from_json(include_str!("../../examples/standing_talk.json")).expect("example scene");
         Base { pose: s.frames[0].to_flat(), camera: s.camera.to_array(), intrinsics: (&s.intrinsics).into() }
     })
 }

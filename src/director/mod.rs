@@ -20,12 +20,13 @@ use glam::Vec3;
 use crate::composition::{self, CompositionParams};
 use crate::error::{Error, Result};
 use crate::intrinsics::Intrinsics;
+use crate::limits::check_emotion;
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::rng::Rng;
 use shake::{BandNoise, Shake};
 pub use stream::{DEFAULT_RAMP_S, DirectedFrame, DirectorStream};
-pub use style::{EMOTION_MAX, EmotionResponse, Style, StyleKind, check_emotion};
+pub use style::{EmotionResponse, Style, StyleKind};
 
 /// E as one value for the whole shot or one value per frame.
 #[derive(Clone, Debug, PartialEq)]
@@ -163,8 +164,8 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
     if motion.is_empty() {
         return Err(Error::length("motion: expected at least one frame, got 0"));
     }
-    if motion.len() > crate::scene::MAX_FRAMES {
-        return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::scene::MAX_FRAMES)));
+    if motion.len() > crate::limits::MAX_FRAMES {
+        return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::limits::MAX_FRAMES)));
     }
     emotion.validate(motion.len())?;
     let mut stream = DirectorStream::new(start, intrinsics, settings, Some(motion.len()))?;
@@ -181,11 +182,15 @@ pub fn direct(motion: &[Pose], emotion: &Emotion, start: &Placement, intrinsics:
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demo::demo_scene;
+    use crate::scene::Scene;
+
+    fn example(json: &str) -> Scene {
+        Scene::from_json(json).unwrap()
+    }
 
     #[test]
     fn deterministic_for_a_seed_and_different_across_seeds() {
-        let scene = demo_scene("walking_past").unwrap();
+        let scene = example(include_str!("../../examples/walking_past.json"));
         let run = |seed| {
             let settings = DirectorSettings { seed, style: Style::new(StyleKind::Handheld), ..Default::default() };
             direct(&scene.frames, &Emotion::Constant(1.5), &scene.camera, &scene.intrinsics, &settings).unwrap().cameras
@@ -196,7 +201,7 @@ mod tests {
 
     #[test]
     fn bad_emotion_is_refused() {
-        let scene = demo_scene("sitting").unwrap();
+        let scene = example(include_str!("../../examples/sitting.json"));
         let s = DirectorSettings::default();
         let e = direct(&scene.frames, &Emotion::Constant(0.0), &scene.camera, &scene.intrinsics, &s).unwrap_err();
         assert!(e.message.contains("emotion"));

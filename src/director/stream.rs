@@ -12,7 +12,8 @@ use glam::Vec3;
 
 use super::framing::{LineTracker, aim};
 use super::spring::{Spring3, omega_for_damping};
-use super::style::{EmotionResponse, StyleKind, check_emotion};
+use super::style::{EmotionResponse, StyleKind};
+use crate::limits::check_emotion;
 use super::{DirectorSettings, Noises, TREND_OMEGA, VELOCITY_OMEGA, clear, unwrap_near, world_centre};
 use crate::composition;
 use crate::error::{Error, ErrorKind, Result};

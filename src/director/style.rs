@@ -1,11 +1,7 @@
 //! Artist styles (the variety several camera operators would bring) and the
 //! emotional response g(E) that every style shares.
 
-use crate::error::{Error, Result};
 use crate::rng::Rng;
-
-/// The largest emotion the director (and the networks trained on it) accept.
-pub const EMOTION_MAX: f32 = 3.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum StyleKind {
@@ -99,15 +95,6 @@ impl Style {
     }
 }
 
-/// Checks an emotion value, naming where it came from.
-pub fn check_emotion(e: f32, place: &str) -> Result<f32> {
-    if e.is_finite() && e > 0.0 && e <= EMOTION_MAX {
-        Ok(e)
-    } else {
-        Err(Error::invalid(format!("{place} is {e}; expected 0 < E <= {EMOTION_MAX} (below 1 relaxed, above 1 tense)")))
-    }
-}
-
 /// How a style's motion answers the emotion E (the paper's emotional styling).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EmotionResponse {
@@ -154,13 +141,5 @@ mod tests {
         assert!(tense.drift_deg > calm.drift_deg);
         assert!(calm.bob_deg <= 0.05 && calm.tremble_deg <= 0.02, "barely any shake when relaxed");
         assert!(tense.tremble_deg > 0.0);
-    }
-
-    #[test]
-    fn emotion_range_is_enforced() {
-        assert!(check_emotion(0.0, "emotion").is_err());
-        assert!(check_emotion(f32::NAN, "emotion").is_err());
-        assert!(check_emotion(3.5, "emotion").unwrap_err().message.contains("E <= 3"));
-        assert_eq!(check_emotion(1.5, "emotion").unwrap(), 1.5);
     }
 }

@@ -6,7 +6,7 @@ use std::ffi::{CStr, c_char};
 use std::sync::Arc;
 
 use super::{
-    CINECAM_STATUS_BUFFER_TOO_SMALL, CINECAM_STATUS_INVALID_ARGUMENT, CINECAM_STATUS_NULL_POINTER, FfiError, cinecam_adjust_report,
+    AdjustCall, CINECAM_STATUS_BUFFER_TOO_SMALL, CINECAM_STATUS_INVALID_ARGUMENT, CINECAM_STATUS_NULL_POINTER, FfiError, cinecam_adjust_report,
     cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write,
 };
 use crate::adjust::ExactAdjuster;
@@ -171,21 +171,20 @@ pub unsafe extern "C" fn cinecam_adjust(
     out_report: *mut cinecam_adjust_report,
 ) -> cinecam_status {
     guard("cinecam_adjust", || unsafe {
-        let a = reference(adjustor, "adjustor")?;
-        let i = reference(intrinsics, "intrinsics")?.to_core()?;
-        let c0 = read_camera(camera, camera_len)?;
-        let pose = read_pose(pose, pose_len)?;
-        expect_len(out_camera_len, 6, "out_camera", "floats")?;
-        let c1 = a.inner.adjust_checked(Isa::active(), &pose, &c0, &i)?;
-        output(out_camera, 6, "out_camera")?.copy_from_slice(&c1.to_array());
-        if !out_report.is_null() {
-            let params = CompositionParams::default();
-            let (before, after) = (composition::evaluate(&pose, &c0, &i, &params), composition::evaluate(&pose, &c1, &i, &params));
-            let m = adjustment_metrics(&c0, &before, &c1, &after, i.width_px);
-            let solved = m.rotsft_after_px.is_some_and(|d| d <= 1.0) && before.visible == after.visible;
-            write(out_report, cinecam_adjust_report::new(&m, CINECAM_ADJUST_METHOD_NETWORK, solved), "out_report")?;
-        }
-        Ok(())
+        let psi = &reference(adjustor, "adjustor")?.inner;
+        let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
+        one.run(|pose, c0, i, report_wanted| {
+            let c1 = psi.adjust_checked(Isa::active(), pose, c0, i)?;
+            // The report costs two composition evaluations: only when asked for.
+            let report = report_wanted.then(|| {
+                let params = CompositionParams::default();
+                let (before, after) = (composition::evaluate(pose, c0, i, &params), composition::evaluate(pose, &c1, i, &params));
+                let m = adjustment_metrics(c0, &before, &c1, &after, i.width_px);
+                let solved = m.rotsft_after_px.is_some_and(|d| d <= 1.0) && before.visible == after.visible;
+                cinecam_adjust_report::new(&m, CINECAM_ADJUST_METHOD_NETWORK, solved)
+            });
+            Ok((c1, report))
+        })
     })
 }
 

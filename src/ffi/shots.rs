@@ -14,7 +14,6 @@ use crate::kernels::Isa;
 use crate::placement::Placement;
 use crate::pose::{Pose, motion_from_flat};
 use crate::scene::Scene;
-use crate::screenplay::shoot_scene;
 
 type FfiResult<T> = std::result::Result<T, FfiError>;
 
@@ -105,7 +104,7 @@ pub unsafe extern "C" fn cinecam_scene_generate(
         let psi = if adjustor.is_null() { None } else { Some(&(*adjustor)) };
         let s = &reference(scene, "scene")?.inner;
         expect_len(out_cameras_len, s.frames.len() * 6, "out_cameras", "floats (frame_count x 6)")?;
-        let cams = shoot_scene(s, |pose, rough| adjust_cut(psi, pose, rough, s), |m, e, start| g.generate_for(m, e, start, seed))?;
+        let cams = s.shoot(|pose, rough| adjust_cut(psi, pose, rough, s), |m, e, start| g.generate_for(m, e, start, seed))?;
         write_cameras(&cams, output(out_cameras, out_cameras_len, "out_cameras")?);
         Ok(())
     })
@@ -129,7 +128,7 @@ pub unsafe extern "C" fn cinecam_scene_direct(
         let s = &reference(scene, "scene")?.inner;
         expect_len(out_cameras_len, s.frames.len() * 6, "out_cameras", "floats (frame_count x 6)")?;
         let settings = DirectorSettings { style: style(style_code)?, seed, fps: s.fps, ..Default::default() };
-        let cams = shoot_scene(s, |pose, rough| adjust_cut(psi, pose, rough, s), |m, e, start| direct(m, &Emotion::Constant(e), start, &s.intrinsics, &settings).map(|d| d.cameras))?;
+        let cams = s.shoot(|pose, rough| adjust_cut(psi, pose, rough, s), |m, e, start| direct(m, &Emotion::Constant(e), start, &s.intrinsics, &settings).map(|d| d.cameras))?;
         write_cameras(&cams, output(out_cameras, out_cameras_len, "out_cameras")?);
         Ok(())
     })

@@ -53,8 +53,6 @@ pub mod norm;
 mod pack;
 pub mod softmax;
 
-pub mod roofline;
-
 pub use activation::{SIGMOID_MAX_ABS_ERROR, TANH_MAX_ABS_ERROR, leaky_relu, sigmoid, tanh};
 pub use attention::attention;
 pub use dense::{axpy, linear};

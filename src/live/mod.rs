@@ -1,4 +1,4 @@
-//! The live loop: camera models (the director now, the generator G later) in
+//! The live loop: camera models (the reference director and the generator G) in
 //! a real game loop at any frame rate, and trajectories an editor can scrub.
 //!
 //! - [`LiveStream`] drives a fixed-rate [`CameraModel`] from host frames of any

@@ -3,7 +3,8 @@
 //! director implements it now; the generator G implements it with its
 //! streaming API.
 
-use crate::director::{DirectorSettings, DirectorStream, check_emotion};
+use crate::director::{DirectorSettings, DirectorStream};
+use crate::limits::check_emotion;
 use crate::error::{Error, Result};
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;

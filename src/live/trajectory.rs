@@ -6,7 +6,7 @@
 use super::spline::{self, Key, Tangents};
 use crate::error::{Error, Result, require_finite};
 use crate::placement::Placement;
-use crate::scene::MAX_FRAMES;
+use crate::limits::MAX_FRAMES;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory {

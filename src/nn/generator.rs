@@ -337,8 +337,8 @@ impl Generator {
 
     fn run_with(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, mut noise: Noise, mut trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
         let first = motion.first().ok_or_else(|| Error::length("motion: expected at least one frame, got 0"))?;
-        if motion.len() > crate::scene::MAX_FRAMES {
-            return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::scene::MAX_FRAMES)));
+        if motion.len() > crate::limits::MAX_FRAMES {
+            return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::limits::MAX_FRAMES)));
         }
         if let Emotion::PerFrame(v) = emotion {
             if v.len() != motion.len() {

@@ -1,4 +1,4 @@
-"""Reading the datasets `src/dataset/` writes (docs/DATA.md): safetensors shards + manifest.json.
+"""Reading the datasets `tools/src/dataset/` writes (docs/DATA.md): safetensors shards + manifest.json.
 
 The ψ set gives (pose, rough camera, focal) triples; the G set gives 150-frame windows with E,
 C0* and the reference director's trajectory, split by source clip. G windows are converted once

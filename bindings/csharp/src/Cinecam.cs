@@ -456,51 +456,83 @@ namespace Cinecam
     // freed by the finalizer. The trained defaults may be missing from a build: Default() then
     // throws CinecamException(NotAvailable); load a weight file (docs/MODELS.md) instead.
 
+    /// <summary>How ψ and G come from the library's defaults, a weight file or its bytes: they differ only in
+    /// which native constructor they call, so both load through this one path.</summary>
+    unsafe sealed class NetworkLoader<TRaw, TNetwork> where TRaw : AdoptableHandle where TNetwork : TRaw
+    {
+        internal delegate cinecam_status NewDefault(out TRaw raw);
+        internal delegate cinecam_status NewFromFile(byte* path, out TRaw raw);
+        internal delegate cinecam_status NewFromBytes(byte* bytes, UIntPtr len, out TRaw raw);
+
+        readonly Func<TNetwork> make;
+        readonly NewDefault newDefault;
+        readonly NewFromFile newFromFile;
+        readonly NewFromBytes newFromBytes;
+
+        internal NetworkLoader(Func<TNetwork> make, NewDefault newDefault, NewFromFile newFromFile, NewFromBytes newFromBytes)
+        {
+            this.make = make;
+            this.newDefault = newDefault;
+            this.newFromFile = newFromFile;
+            this.newFromBytes = newFromBytes;
+        }
+
+        TNetwork Adopt(cinecam_status status, TRaw raw)
+        {
+            using (raw)
+            {
+                CinecamException.Check(status);
+                var network = make();
+                network.AdoptFrom(raw);
+                return network;
+            }
+        }
+
+        internal TNetwork Default()
+        {
+            TRaw raw;
+            var status = newDefault(out raw);
+            return Adopt(status, raw);
+        }
+
+        internal TNetwork FromFile(string path)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            TRaw raw;
+            cinecam_status status;
+            fixed (byte* p = CinecamLibrary.CString(path))
+                status = newFromFile(p, out raw);
+            return Adopt(status, raw);
+        }
+
+        internal TNetwork FromBytes(byte[] weights)
+        {
+            if (weights == null) throw new ArgumentNullException("weights");
+            TRaw raw;
+            cinecam_status status;
+            fixed (byte* b = weights)
+                status = newFromBytes(b, CinecamLibrary.Len(weights.Length), out raw);
+            return Adopt(status, raw);
+        }
+    }
+
     /// <summary>The aesthetic adjustor network ψ: C0* = ψ(M0, C0). Immutable once loaded: share one across threads.</summary>
     public sealed unsafe class Adjustor : cinecam_adjustor
     {
         Adjustor() { }
 
-        static Adjustor Adopt(cinecam_status status, cinecam_adjustor raw)
-        {
-            using (raw)
-            {
-                CinecamException.Check(status);
-                var a = new Adjustor();
-                a.AdoptFrom(raw);
-                return a;
-            }
-        }
+        static readonly NetworkLoader<cinecam_adjustor, Adjustor> Loader = new NetworkLoader<cinecam_adjustor, Adjustor>(
+            () => new Adjustor(), NativeMethods.cinecam_adjustor_new_default, NativeMethods.cinecam_adjustor_new_from_file,
+            NativeMethods.cinecam_adjustor_new_from_bytes);
 
         /// <summary>The trained ψ compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
-        public static Adjustor Default()
-        {
-            cinecam_adjustor raw;
-            var status = NativeMethods.cinecam_adjustor_new_default(out raw);
-            return Adopt(status, raw);
-        }
+        public static Adjustor Default() { return Loader.Default(); }
 
         /// <summary>ψ from a weight file (safetensors); ParseError names what is wrong with it.</summary>
-        public static Adjustor FromFile(string path)
-        {
-            if (path == null) throw new ArgumentNullException("path");
-            cinecam_adjustor raw;
-            cinecam_status status;
-            fixed (byte* p = CinecamLibrary.CString(path))
-                status = NativeMethods.cinecam_adjustor_new_from_file(p, out raw);
-            return Adopt(status, raw);
-        }
+        public static Adjustor FromFile(string path) { return Loader.FromFile(path); }
 
         /// <summary>ψ from the bytes of a weight file.</summary>
-        public static Adjustor FromBytes(byte[] weights)
-        {
-            if (weights == null) throw new ArgumentNullException("weights");
-            cinecam_adjustor raw;
-            cinecam_status status;
-            fixed (byte* b = weights)
-                status = NativeMethods.cinecam_adjustor_new_from_bytes(b, CinecamLibrary.Len(weights.Length), out raw);
-            return Adopt(status, raw);
-        }
+        public static Adjustor FromBytes(byte[] weights) { return Loader.FromBytes(weights); }
 
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
         public string MetadataJson
@@ -553,46 +585,18 @@ namespace Cinecam
     {
         Generator() { }
 
-        static Generator Adopt(cinecam_status status, cinecam_generator raw)
-        {
-            using (raw)
-            {
-                CinecamException.Check(status);
-                var g = new Generator();
-                g.AdoptFrom(raw);
-                return g;
-            }
-        }
+        static readonly NetworkLoader<cinecam_generator, Generator> Loader = new NetworkLoader<cinecam_generator, Generator>(
+            () => new Generator(), NativeMethods.cinecam_generator_new_default, NativeMethods.cinecam_generator_new_from_file,
+            NativeMethods.cinecam_generator_new_from_bytes);
 
         /// <summary>The trained G compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
-        public static Generator Default()
-        {
-            cinecam_generator raw;
-            var status = NativeMethods.cinecam_generator_new_default(out raw);
-            return Adopt(status, raw);
-        }
+        public static Generator Default() { return Loader.Default(); }
 
         /// <summary>G from a weight file (safetensors); ParseError names what is wrong with it (e.g. a ψ file).</summary>
-        public static Generator FromFile(string path)
-        {
-            if (path == null) throw new ArgumentNullException("path");
-            cinecam_generator raw;
-            cinecam_status status;
-            fixed (byte* p = CinecamLibrary.CString(path))
-                status = NativeMethods.cinecam_generator_new_from_file(p, out raw);
-            return Adopt(status, raw);
-        }
+        public static Generator FromFile(string path) { return Loader.FromFile(path); }
 
         /// <summary>G from the bytes of a weight file.</summary>
-        public static Generator FromBytes(byte[] weights)
-        {
-            if (weights == null) throw new ArgumentNullException("weights");
-            cinecam_generator raw;
-            cinecam_status status;
-            fixed (byte* b = weights)
-                status = NativeMethods.cinecam_generator_new_from_bytes(b, CinecamLibrary.Len(weights.Length), out raw);
-            return Adopt(status, raw);
-        }
+        public static Generator FromBytes(byte[] weights) { return Loader.FromBytes(weights); }
 
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
         public string MetadataJson

@@ -119,70 +119,49 @@ namespace Cinecam.Native
     // Not sealed: the idiomatic Cinecam.Adjustor, Cinecam.Generator and Cinecam.GeneratorStream derive
     // from them and adopt the handle a `new` function returned (AdoptFrom), so they are SafeHandles too.
 
+    /// <summary>What the adoptable handles share: taking over a freshly returned pointer, and counting
+    /// creations and releases for the leak tests. Each subclass names only its free function.</summary>
+    public abstract class AdoptableHandle : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        protected AdoptableHandle() : base(true) { }
+
+        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
+        protected internal void AdoptFrom(AdoptableHandle other)
+        {
+            SetHandle(other.handle);
+            other.SetHandleAsInvalid();
+            HandleCounter.Created();
+        }
+
+        protected abstract void Free(IntPtr pointer);
+
+        protected override bool ReleaseHandle()
+        {
+            Free(handle);
+            HandleCounter.Released();
+            return true;
+        }
+    }
+
     /// <summary>Owns a `cinecam_adjustor *` (the network ψ); freed by Dispose or, failing that, the finalizer.</summary>
-    public class cinecam_adjustor : SafeHandleZeroOrMinusOneIsInvalid
+    public class cinecam_adjustor : AdoptableHandle
     {
         /// <summary>A NULL handle, for the optional `adjustor` of cinecam_generate (a null SafeHandle cannot be marshalled).</summary>
         public static readonly cinecam_adjustor Null = new cinecam_adjustor();
 
-        public cinecam_adjustor() : base(true) { }
-
-        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
-        protected void AdoptFrom(cinecam_adjustor other)
-        {
-            SetHandle(other.handle);
-            other.SetHandleAsInvalid();
-            HandleCounter.Created();
-        }
-
-        protected override bool ReleaseHandle()
-        {
-            NativeMethods.cinecam_adjustor_free(handle);
-            HandleCounter.Released();
-            return true;
-        }
+        protected override void Free(IntPtr pointer) { NativeMethods.cinecam_adjustor_free(pointer); }
     }
 
     /// <summary>Owns a `cinecam_generator *` (the network G). Streams made from it outlive it (they share the weights).</summary>
-    public class cinecam_generator : SafeHandleZeroOrMinusOneIsInvalid
+    public class cinecam_generator : AdoptableHandle
     {
-        public cinecam_generator() : base(true) { }
-
-        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
-        protected void AdoptFrom(cinecam_generator other)
-        {
-            SetHandle(other.handle);
-            other.SetHandleAsInvalid();
-            HandleCounter.Created();
-        }
-
-        protected override bool ReleaseHandle()
-        {
-            NativeMethods.cinecam_generator_free(handle);
-            HandleCounter.Released();
-            return true;
-        }
+        protected override void Free(IntPtr pointer) { NativeMethods.cinecam_generator_free(pointer); }
     }
 
     /// <summary>Owns a `cinecam_stream *` (G frame by frame); one thread at a time.</summary>
-    public class cinecam_stream : SafeHandleZeroOrMinusOneIsInvalid
+    public class cinecam_stream : AdoptableHandle
     {
-        public cinecam_stream() : base(true) { }
-
-        /// <summary>Takes over <paramref name="other"/>'s pointer; <paramref name="other"/> is left closed without freeing it.</summary>
-        protected void AdoptFrom(cinecam_stream other)
-        {
-            SetHandle(other.handle);
-            other.SetHandleAsInvalid();
-            HandleCounter.Created();
-        }
-
-        protected override bool ReleaseHandle()
-        {
-            NativeMethods.cinecam_stream_free(handle);
-            HandleCounter.Released();
-            return true;
-        }
+        protected override void Free(IntPtr pointer) { NativeMethods.cinecam_stream_free(pointer); }
     }
 
     /// <summary>Owns a `cinecam_trajectory *`; freed by Dispose or, failing that, the finalizer.</summary>

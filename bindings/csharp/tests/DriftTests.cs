@@ -220,7 +220,8 @@ namespace Cinecam.Tests
         {
             string source = File.ReadAllText(Path.Combine(Paths.Repo, "bindings/csharp/src/Cinecam.cs"))
                 + File.ReadAllText(Path.Combine(Paths.Repo, "bindings/csharp/src/NativeMethods.cs"));
-            var missing = Header.Functions.Where(f => !Regex.IsMatch(source, @"NativeMethods\." + f.Name + @"\s*\("))
+            // Called, or passed as a method group (the network loaders take their constructors).
+            var missing = Header.Functions.Where(f => !Regex.IsMatch(source, @"NativeMethods\." + f.Name + @"\b"))
                 .Select(f => f.Name + ": not called by the idiomatic layer (Cinecam.cs) or a SafeHandle").ToList();
             Fail(missing);
         }

@@ -652,11 +652,46 @@ class Trajectory(_Handle):
         return keys
 
 
-class DirectorStream(_Handle):
+class _LiveStream(_Handle):
+    """What the director's and G's live streams share: the same push, cut and latency calls, one native
+    family each (``_push``, ``_reset``, ``_latency``). Feed a stream from one thread."""
+
+    _push: Any = None
+    _reset: Any = None
+    _latency: Any = None
+
+    def push(self, pose: ArrayLike, dt: float) -> np.ndarray:
+        """The camera (6,) for this host frame: ``pose`` ((21, 6) or (126,)) and the seconds since the previous
+        push. ``dt == 0`` returns the last camera; a gap over 0.5 s restarts the stream's camera model from it."""
+        p = _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        type(self)._push(self._live(), _ptr(p), p.size, float(dt), _ptr(out), out.size)
+        return out
+
+    def reset(self, camera: Optional[ArrayLike] = None) -> None:
+        """A cut: the next push starts a new shot from ``camera`` (6,), or from the camera the stream was made with."""
+        if camera is None:
+            type(self)._reset(self._live(), None, 0)
+        else:
+            c = _floats(camera, _CAMERA, "camera")
+            type(self)._reset(self._live(), _ptr(c), c.size)
+
+    @property
+    def latency(self) -> float:
+        """Seconds between a push and the model time of the camera it returns (one step, 1/30 s)."""
+        s = ctypes.c_double()
+        type(self)._latency(self._live(), byref(s))
+        return s.value
+
+
+class DirectorStream(_LiveStream):
     """The reference director in a game loop at any frame rate: :meth:`push` each frame's pose and ``dt``
     and get the camera for that frame, :attr:`latency` seconds behind. Feed it from one thread."""
 
     _free = _lib.cinecam_director_stream_free
+    _push = _lib.cinecam_director_stream_push
+    _reset = _lib.cinecam_director_stream_reset
+    _latency = _lib.cinecam_director_stream_latency
 
     def __init__(self, intrinsics: Intrinsics, camera: ArrayLike, emotion: float = 1.0,
                  style: DirectorStyle = DirectorStyle.STEADY, seed: int = 0, duration_s: float = 0.0) -> None:
@@ -668,36 +703,16 @@ class DirectorStream(_Handle):
                                          int(seed), float(duration_s), byref(ptr))
         super().__init__(ptr)
 
-    def push(self, pose: ArrayLike, dt: float) -> np.ndarray:
-        """The camera (6,) for this host frame: ``pose`` ((21, 6) or (126,)) and the seconds since the previous
-        push. ``dt == 0`` returns the last camera; a gap over 0.5 s restarts the director from it."""
-        p = _floats(pose, _POSE, "pose")
-        out = np.zeros(PLACEMENT_FLOATS, np.float32)
-        _lib.cinecam_director_stream_push(self._live(), _ptr(p), p.size, float(dt), _ptr(out), out.size)
-        return out
 
-    def reset(self, camera: Optional[ArrayLike] = None) -> None:
-        """A cut: the next push starts a new shot from ``camera`` (6,), or from the camera the stream was made with."""
-        if camera is None:
-            _lib.cinecam_director_stream_reset(self._live(), None, 0)
-        else:
-            c = _floats(camera, _CAMERA, "camera")
-            _lib.cinecam_director_stream_reset(self._live(), _ptr(c), c.size)
-
-    @property
-    def latency(self) -> float:
-        """Seconds between a push and the director's time of the camera it returns (one step, 1/30 s)."""
-        s = ctypes.c_double()
-        _lib.cinecam_director_stream_latency(self._live(), byref(s))
-        return s.value
-
-
-class GeneratorLiveStream(_Handle):
+class GeneratorLiveStream(_LiveStream):
     """G in a game loop at any frame rate, as :class:`DirectorStream` is the director: :meth:`push` each
     frame's pose and ``dt`` and get the camera for that frame, :attr:`latency` seconds behind. Keeps working
     after its generator is closed (the weights are shared). Feed it from one thread."""
 
     _free = _lib.cinecam_generator_live_stream_free
+    _push = _lib.cinecam_generator_live_stream_push
+    _reset = _lib.cinecam_generator_live_stream_reset
+    _latency = _lib.cinecam_generator_live_stream_latency
 
     def __init__(self, generator: Generator, camera: ArrayLike, emotion: float = 1.0, seed: int = 0) -> None:
         """``camera`` (6,) is the start camera (adjust it onto a third first for the best framing)."""
@@ -707,29 +722,6 @@ class GeneratorLiveStream(_Handle):
         ptr = POINTER(_n.cinecam_generator_live_stream)()
         _lib.cinecam_generator_live_stream_new(generator._live(), _ptr(c), c.size, float(emotion), int(seed), byref(ptr))
         super().__init__(ptr)
-
-    def push(self, pose: ArrayLike, dt: float) -> np.ndarray:
-        """The camera (6,) for this host frame: ``pose`` ((21, 6) or (126,)) and the seconds since the previous
-        push. ``dt == 0`` returns the last camera; a gap over 0.5 s restarts G from it."""
-        p = _floats(pose, _POSE, "pose")
-        out = np.zeros(PLACEMENT_FLOATS, np.float32)
-        _lib.cinecam_generator_live_stream_push(self._live(), _ptr(p), p.size, float(dt), _ptr(out), out.size)
-        return out
-
-    def reset(self, camera: Optional[ArrayLike] = None) -> None:
-        """A cut: the next push starts a new shot from ``camera`` (6,), or from the camera the stream was made with."""
-        if camera is None:
-            _lib.cinecam_generator_live_stream_reset(self._live(), None, 0)
-        else:
-            c = _floats(camera, _CAMERA, "camera")
-            _lib.cinecam_generator_live_stream_reset(self._live(), _ptr(c), c.size)
-
-    @property
-    def latency(self) -> float:
-        """Seconds between a push and G's time of the camera it returns (one step, 1/30 s)."""
-        s = ctypes.c_double()
-        _lib.cinecam_generator_live_stream_latency(self._live(), byref(s))
-        return s.value
 
 
 def direct(motion: ArrayLike, emotion: Union[float, ArrayLike], camera: ArrayLike,

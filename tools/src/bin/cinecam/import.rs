@@ -1,0 +1,58 @@
+//! `cinecam import`: a BVH file retargeted onto the 21-joint skeleton, written as a scene.
+
+use std::path::PathBuf;
+
+use cinecam::Scene;
+use cinecam::bvh::{ImportOptions, import_bvh, load_mapping_json};
+
+use crate::common::{CliResult, read_text, write_text};
+
+/// Import a BVH clip (any rig with a known or mapped skeleton) as a scene JSON.
+#[derive(clap::Args)]
+#[command(after_help = "Examples:\n  cinecam import ../shared/mocap/bandai-1/data/dataset-1_walk_normal_001.bvh --out walk.json\n  cinecam import rig.bvh --map my_rig_map.json --min-frames 150 --out take.json\n\nThe floor of the clip is moved to y = 0 and a rough full-shot camera is added; see docs/IMPORT.md.")]
+pub struct Args {
+    /// The BVH file.
+    bvh: PathBuf,
+    /// Where to write the scene JSON.
+    #[arg(long)]
+    out: PathBuf,
+    /// A JSON joint map for rigs the built-in maps do not know ({"Hips": "pelvis", ...}).
+    #[arg(long)]
+    map: Option<PathBuf>,
+    /// Output frame rate.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f32,
+    /// Refuse clips shorter than this many output frames.
+    #[arg(long, default_value_t = 1)]
+    min_frames: usize,
+    /// The scene's emotion E (> 0).
+    #[arg(long, default_value_t = 1.0)]
+    emotion: f32,
+}
+
+pub fn run(args: Args) -> CliResult {
+    let bytes = std::fs::read(&args.bvh).map_err(|e| format!("cannot read {}: {e}", args.bvh.display()))?;
+    let mapping = match &args.map {
+        Some(path) => Some(load_mapping_json(&read_text(path)?).map_err(|e| format!("{}: {e}", path.display()))?),
+        None => None,
+    };
+    let options = ImportOptions { target_fps: args.fps, min_frames: args.min_frames, mapping, ..ImportOptions::default() };
+    let clip = import_bvh(&bytes, &options).map_err(|e| format!("{}: {e}", args.bvh.display()))?;
+    let name = args.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let mut scene = Scene::from_motion(&name, clip.grounded_frames(), clip.fps, args.emotion).map_err(|e| e.to_string())?;
+    scene.emotion = cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
+    write_text(&args.out, &(scene.to_json() + "\n"))?;
+    println!(
+        "wrote {}: {} frames at {} fps (from {} at {:.1} fps), map {}, unit {}{}{}",
+        args.out.display(),
+        scene.frames.len(),
+        clip.fps,
+        clip.source_frames,
+        clip.source_fps,
+        clip.map_name,
+        clip.unit,
+        if clip.dropped_tpose { format!(", dropped a leading T-pose ({} frames)", clip.dropped_frames) } else { String::new() },
+        if clip.repaired_glitches.is_empty() { String::new() } else { format!(", repaired glitches at file frames {:?}", clip.repaired_glitches) },
+    );
+    Ok(())
+}

@@ -1,0 +1,67 @@
+//! Quality of a directed shot: framing (thirds line, on frame), safety
+//! (distance to the actor, height), and emotion response (f_amp against E).
+
+use cinecam::composition::{self, CompositionParams};
+use cinecam::intrinsics::Intrinsics;
+use cinecam::metrics::mean_amplitude;
+use cinecam::placement::Placement;
+use cinecam::pose::Pose;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FramingStats {
+    /// Share of frames outside line transitions whose centre is within 3 % of the width of its line.
+    pub on_third: f32,
+    /// Share of frames with the body centre on frame.
+    pub centre_on_frame: f32,
+    /// Share of frames with every joint on frame.
+    pub fully_on_frame: f32,
+    pub mean_rotsft_px: f32,
+    pub min_distance_m: f32,
+    pub min_height_m: f32,
+}
+
+pub fn framing_stats(motion: &[Pose], cameras: &[Placement], in_transition: &[bool], intrinsics: &Intrinsics) -> FramingStats {
+    let params = CompositionParams::default();
+    let tolerance = 0.03 * intrinsics.width_px as f32;
+    let (mut on_third, mut counted, mut centre_on, mut full, mut rotsft) = (0usize, 0usize, 0usize, 0usize, 0.0f64);
+    let (mut min_d, mut min_h) = (f32::INFINITY, f32::INFINITY);
+    let size = glam::Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32);
+    for (t, (pose, cam)) in motion.iter().zip(cameras).enumerate() {
+        let c = composition::evaluate(pose, cam, intrinsics, &params);
+        if let Some(b) = c.body_centre {
+            centre_on += (b.x >= 0.0 && b.y >= 0.0 && b.x <= size.x && b.y <= size.y) as usize;
+        }
+        full += c.visible.iter().all(|v| *v) as usize;
+        let d = c.rotsft_px.unwrap_or(f32::INFINITY);
+        rotsft += d.min(size.x) as f64;
+        if !in_transition.get(t).copied().unwrap_or(false) {
+            counted += 1;
+            on_third += (d <= tolerance) as usize;
+        }
+        for j in &pose.joints {
+            min_d = min_d.min((j.position - cam.position).length());
+        }
+        min_h = min_h.min(cam.position.y);
+    }
+    let n = cameras.len().max(1) as f32;
+    FramingStats {
+        on_third: on_third as f32 / counted.max(1) as f32,
+        centre_on_frame: centre_on as f32 / n,
+        fully_on_frame: full as f32 / n,
+        mean_rotsft_px: (rotsft / n as f64) as f32,
+        min_distance_m: min_d,
+        min_height_m: min_h,
+    }
+}
+
+/// The paper's five emotion values.
+pub const EMOTIONS: [f32; 5] = [0.5, 0.75, 1.0, 1.5, 2.0];
+
+/// Mean f_amp of a trajectory for each E, from a function that shoots one E.
+pub fn amplitude_curve(mut shoot: impl FnMut(f32) -> Vec<Placement>) -> [f32; 5] {
+    EMOTIONS.map(|e| mean_amplitude(&shoot(e)))
+}
+
+pub fn strictly_increasing(v: &[f32]) -> bool {
+    v.windows(2).all(|w| w[1] > w[0])
+}

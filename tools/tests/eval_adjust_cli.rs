@@ -1,0 +1,80 @@
+//! `cinecam eval adjust` on real poses: the three camera distributions, the adjustors named,
+//! JSON per case, and errors for bad arguments.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn cinecam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cinecam")).args(args).current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).output().expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+const CLIP: &str = "bindings/testdata/walk.bvh";
+
+#[test]
+fn full_shot_rows_for_psi_and_exact_with_the_import_camera() {
+    let o = cinecam(&["eval", "adjust", CLIP, "--cameras", "full-shot", "--frames", "4"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = stdout(&o);
+    assert!(out.contains("cameras `full-shot`: 8 cases"), "{out}");
+    for row in ["| ψ | import's full shot (30°) | all | 4 |", "| ψ | import's full shot (30°) | frame 0 | 1 |", "| exact | full shot, random azimuth | all | 4 |"] {
+        assert!(out.contains(row), "missing {row}:\n{out}");
+    }
+    assert!(out.contains("ψ: embedded default"), "{out}");
+    assert!(out.contains("frame 0 from the import's full shot ends above 120 px on"));
+}
+
+#[test]
+fn editor_and_sphere_cameras_and_the_json_per_case() {
+    let dir = std::env::temp_dir().join(format!("cinecam-eval-adjust-{}", std::process::id()));
+    let json = dir.join("cases.json");
+    let o = cinecam(&["eval", "adjust", CLIP, "--cameras", "editor", "--frames", "5", "--near-middle-band", "1", "--json", json.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout(&o).contains("| exact, near-middle 1 | editor cameras | all | 5 |"), "{}", stdout(&o));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 5);
+    for c in cases {
+        assert_eq!(c["cameras"], "editor");
+        let f = c["focal_mm"].as_f64().unwrap();
+        assert!((24.0..=85.0).contains(&f));
+        for name in ["ψ", "exact", "exact, near-middle 1"] {
+            assert!(c["adjustors"][name]["after_px"].is_number(), "{c}");
+        }
+    }
+    let o = cinecam(&["eval", "adjust", CLIP, "--cameras", "sphere", "--frames", "3", "--no-exact"]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(out.contains("| ψ | sphere-mesh cameras | all | 3 |") && !out.contains("| exact |"), "{out}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_arguments_are_refused_with_a_reason() {
+    for (args, needle) in [
+        (vec!["eval", "adjust", CLIP, "--cameras", "drone"], "unknown --cameras 'drone'"),
+        (vec!["eval", "adjust", CLIP, "--frames", "0"], "--frames must be at least 1"),
+        (vec!["eval", "adjust", "no/such.bvh"], "no such file or folder"),
+        (vec!["eval", "adjust", CLIP, "--adjustor", "no/such.safetensors"], "cannot read no/such.safetensors"),
+        (vec!["eval", "adjust", CLIP, "--near-middle-band", "2"], "band is 2"),
+    ] {
+        let o = cinecam(&args);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn help_has_examples_and_the_synthetic_benchmark_still_runs() {
+    let o = cinecam(&["eval", "adjust", "--help"]);
+    let help = stdout(&o);
+    assert!(help.contains("cinecam eval adjust ../shared/mocap/bandai-1/data --cameras editor") && help.contains("--cameras"), "{help}");
+    let o = cinecam(&["eval", "adjust", "--pairs", "20", "--seed", "2"]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("Benchmark set: 20 seeded (pose, camera) pairs, seed 2"));
+    assert!(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).join(CLIP).is_file());
+}
