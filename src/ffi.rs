@@ -98,12 +98,17 @@ fn set_last_error(message: &str) {
     let _ = LAST_ERROR.try_with(|e| *e.borrow_mut() = c);
 }
 
-/// Runs `body`, records its error message, and never lets a panic escape.
+/// Runs `body`, records its error message, and never lets a panic escape. Before it returns OK
+/// it checks every output `body` wrote (each one went through [`output`], which recorded it): a
+/// non-finite value turns the call into `CINECAM_STATUS_NON_FINITE` naming the output and index,
+/// so no export returns OK with NaN or infinity whatever path produced it.
 fn guard(function: &str, body: impl FnOnce() -> std::result::Result<(), FfiError>) -> cinecam_status {
     let body = || {
         #[cfg(feature = "test-hooks")]
         test_hooks::maybe_panic(function);
-        body()
+        written::clear();
+        body()?;
+        written::check_finite()
     };
     match catch_unwind(AssertUnwindSafe(body)) {
         Ok(Ok(())) => {
@@ -145,15 +150,140 @@ unsafe fn input<'a, T>(ptr: *const T, len: usize, name: &str) -> std::result::Re
 
 /// # Safety
 /// `ptr` must be NULL or point to `len` writable `T`s not aliased by any input.
-unsafe fn output<'a, T>(ptr: *mut T, len: usize, name: &str) -> std::result::Result<&'a mut [T], FfiError> {
+unsafe fn output<'a, T: written::Checked>(ptr: *mut T, len: usize, name: &'static str) -> std::result::Result<&'a mut [T], FfiError> {
     if ptr.is_null() {
         return Err(null(name));
     }
     if !(ptr as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("{name} is not aligned for its element type")));
     }
+    written::record(ptr, len, name);
     // SAFETY: the caller promises `len` writable elements at `ptr`.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, len) })
+}
+
+/// The outputs an export wrote, for [`guard`]'s finite check. Each call of [`output`] records
+/// (pointer, length, name, checker); the checker knows which of its type's fields are floats.
+/// The list lives per thread and keeps its capacity, so recording allocates nothing after the
+/// first calls.
+mod written {
+    use std::cell::RefCell;
+
+    use super::{
+        CINECAM_STATUS_NON_FINITE, FfiError, cinecam_adjust_options, cinecam_adjust_report, cinecam_composition, cinecam_intrinsics, cinecam_scene_info,
+        cinecam_stream,
+    };
+
+    /// An output element type: `first_non_finite` names the first float field that is NaN or
+    /// infinite (its offset among the element's floats, and the value).
+    pub(super) trait Checked: Sized {
+        /// False for types without floats, whose outputs (JSON bytes, counts) need no scan.
+        const HAS_FLOATS: bool = true;
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            None
+        }
+    }
+
+    fn first(values: &[f32]) -> Option<(usize, f64)> {
+        values.iter().position(|v| !v.is_finite()).map(|i| (i, f64::from(values[i])))
+    }
+
+    impl Checked for f32 {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            first(std::slice::from_ref(self))
+        }
+    }
+    impl Checked for f64 {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            (!self.is_finite()).then_some((0, *self))
+        }
+    }
+    impl Checked for u8 {
+        const HAS_FLOATS: bool = false;
+    }
+    impl Checked for usize {
+        const HAS_FLOATS: bool = false;
+    }
+    impl<T> Checked for *mut T {
+        const HAS_FLOATS: bool = false;
+    }
+    /// A stream handle passed for update, not a value the call produces.
+    impl Checked for cinecam_stream {
+        const HAS_FLOATS: bool = false;
+    }
+    impl Checked for cinecam_adjust_options {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            first(&[self.body_sigma_m, self.lie_threshold_m, self.max_translation_m, self.tolerance_px, self.clearance_m])
+        }
+    }
+    impl Checked for cinecam_intrinsics {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            first(&[self.focal_length_mm, self.sensor_width_mm, self.sensor_height_mm, self.near_clip_m])
+        }
+    }
+    impl Checked for cinecam_composition {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            let c = self;
+            first(&[c.body_centre_px[0], c.body_centre_px[1], c.candidates_px[0], c.candidates_px[1], c.candidates_px[2], c.candidates_px[3]])
+                .or_else(|| first(&[c.rotsft_px, c.relative_angle_deg, c.head_pelvis_height_m]).map(|(i, v)| (i + 6, v)))
+        }
+    }
+    impl Checked for cinecam_adjust_report {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            first(&[self.rotsft_before_px, self.rotsft_after_px, self.adjdis_m, self.visacc_pct, self.aesthetic_loss])
+        }
+    }
+    impl Checked for cinecam_scene_info {
+        fn first_non_finite(&self) -> Option<(usize, f64)> {
+            first(&[self.fps, self.emotion]).or_else(|| first(&self.camera).map(|(i, v)| (i + 2, v))).or_else(|| self.intrinsics.first_non_finite().map(|(i, v)| (i + 8, v)))
+        }
+    }
+
+    struct Record {
+        ptr: *const u8,
+        len: usize,
+        name: &'static str,
+        check: unsafe fn(*const u8, usize) -> Option<(usize, f64)>,
+    }
+
+    /// # Safety
+    /// `ptr` must be valid for `len` initialised `T`.
+    unsafe fn check_slice<T: Checked>(ptr: *const u8, len: usize) -> Option<(usize, f64)> {
+        // SAFETY: recorded by `record` from a `*mut T` the export wrote `len` elements to.
+        let values = unsafe { std::slice::from_raw_parts(ptr.cast::<T>(), len) };
+        values.iter().enumerate().find_map(|(i, v)| v.first_non_finite().map(|(_, x)| (i, x)))
+    }
+
+    thread_local! {
+        static WRITTEN: RefCell<Vec<Record>> = const { RefCell::new(Vec::new()) };
+    }
+
+    pub(super) fn clear() {
+        WRITTEN.with(|w| w.borrow_mut().clear());
+    }
+
+    pub(super) fn record<T: Checked>(ptr: *mut T, len: usize, name: &'static str) {
+        if !T::HAS_FLOATS {
+            return;
+        }
+        WRITTEN.with(|w| w.borrow_mut().push(Record { ptr: ptr.cast::<u8>().cast_const(), len, name, check: check_slice::<T> }));
+    }
+
+    /// The net: the first recorded output holding a non-finite value fails the call.
+    pub(super) fn check_finite() -> Result<(), FfiError> {
+        WRITTEN.with(|w| {
+            for r in w.borrow().iter() {
+                // SAFETY: every record is an output the export just wrote, still owned by the caller.
+                if let Some((i, v)) = unsafe { (r.check)(r.ptr, r.len) } {
+                    return Err(FfiError(
+                        CINECAM_STATUS_NON_FINITE,
+                        format!("{}[{i}] came out {v}: cinecam does not return non-finite values (the inputs are beyond what it can shoot; please report them)", r.name),
+                    ));
+                }
+            }
+            Ok(())
+        })
+    }
 }
 
 /// # Safety
@@ -165,7 +295,7 @@ unsafe fn reference<'a, T>(ptr: *const T, name: &str) -> std::result::Result<&'a
 
 /// # Safety
 /// `ptr` must be NULL or point to a writable `T`.
-unsafe fn write<T>(ptr: *mut T, value: T, name: &str) -> std::result::Result<(), FfiError> {
+unsafe fn write<T: written::Checked>(ptr: *mut T, value: T, name: &'static str) -> std::result::Result<(), FfiError> {
     // SAFETY: forwarded to the caller's contract.
     unsafe { output(ptr, 1, name) }?[0] = value;
     Ok(())

@@ -8,7 +8,7 @@ use crate::composition::{self, CompositionParams};
 use crate::error::{Error, Result};
 use crate::full_shot::full_shot_camera;
 use crate::intrinsics::{GateFit, Intrinsics};
-use crate::limits::{EMOTION_MAX, MAX_FRAMES};
+use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN, MAX_FRAMES, emotion_in_range, fps_in_range};
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::screenplay::{self, Segment, Transition};
@@ -141,10 +141,10 @@ fn parse_frames(v: &Value, path: &str) -> Result<Vec<Pose>> {
 /// An emotion E in the range the director and the networks accept, named by `path`.
 fn emotion_value(v: &Value, path: &str) -> Result<f32> {
     let e = number(v, path)?;
-    if e > 0.0 && e <= EMOTION_MAX {
+    if emotion_in_range(e) {
         Ok(e)
     } else {
-        Err(Error::parse(format!("{path}: expected 0 < E <= {} (below 1 relaxed, above 1 tense), got {e}", EMOTION_MAX)))
+        Err(Error::parse(format!("{path}: expected {EMOTION_MIN} <= E <= {EMOTION_MAX} (below 1 relaxed, above 1 tense), got {e}")))
     }
 }
 
@@ -191,8 +191,8 @@ impl Scene {
             return Err(Error::parse(format!("version: this build reads version {FORMAT_VERSION}, got {version}")));
         }
         let fps = optional(root, "fps").map(|v| number(v, "fps")).transpose()?.unwrap_or(30.0);
-        if fps <= 0.0 || fps > 1000.0 {
-            return Err(Error::parse(format!("fps: expected a frame rate in (0, 1000], got {fps}")));
+        if !fps_in_range(fps) {
+            return Err(Error::parse(format!("fps: expected a frame rate from {FPS_MIN} to {FPS_MAX}, got {fps}")));
         }
         let intrinsics = optional(root, "intrinsics").map(|v| parse_intrinsics(v, "intrinsics")).transpose()?.unwrap_or_default();
         let emotion = optional(root, "emotion").map(|v| emotion_value(v, "emotion")).transpose()?.unwrap_or(1.0);
@@ -228,6 +228,8 @@ impl Scene {
     /// full-shot camera (30° to the actor's right), ready to be adjusted and directed.
     pub fn from_motion(name: &str, frames: Vec<Pose>, fps: f32, emotion: f32) -> Result<Scene> {
         let first = frames.first().ok_or_else(|| Error::length("motion: expected at least one frame, got 0"))?;
+        crate::limits::check_fps(fps, "fps")?;
+        crate::limits::check_emotion(emotion, "emotion")?;
         if frames.len() > MAX_FRAMES {
             return Err(Error::length(format!("motion: {} frames is more than the maximum of {MAX_FRAMES}; split the shot", frames.len())));
         }

@@ -288,8 +288,9 @@ fn row_huge_finite_values_never_give_non_finite_results() {
         for axis in 0..6 {
             let mut cam = f.camera;
             cam[axis] = v;
+            // Pixels of a camera 1e30 m away overflow: refused (the net in `guard`), never inf.
             let s = project(&f.intr, &cam, &f.pose);
-            assert!(matches!(s, CINECAM_STATUS_OK), "{s:?}: {}", message());
+            assert!(matches!(s, CINECAM_STATUS_OK | CINECAM_STATUS_NON_FINITE), "{s:?}: {}", message());
             let (s, c) = evaluate(&f.intr, &cam, &f.pose);
             assert_eq!(s, CINECAM_STATUS_OK);
             if c.has_body_centre == 1 {
@@ -306,16 +307,16 @@ fn row_huge_finite_values_never_give_non_finite_results() {
 }
 
 // ---------------------------------------------------------------------------
-// Row: E <= 0 or E > EMOTION_MAX (3)
+// Row: E < EMOTION_MIN (0.05) or E > EMOTION_MAX (3), the same range everywhere a scene can go
 
 #[test]
 fn row_emotion_out_of_range() {
-    assert_eq!(cinecam::limits::EMOTION_MAX, 3.0);
-    for e in ["0", "-1", "3.0001", "1e30"] {
+    assert_eq!((cinecam::limits::EMOTION_MIN, cinecam::limits::EMOTION_MAX), (0.05, 3.0));
+    for e in ["0", "-1", "0.01", "0.049", "3.0001", "1e30"] {
         let (s, _) = parse(&scene_with(&format!("\"emotion\":{e},"), &one_frame()));
-        expect(s, CINECAM_STATUS_PARSE_ERROR, "cinecam_scene_from_json", "emotion: expected 0 < E <= 3");
+        expect(s, CINECAM_STATUS_PARSE_ERROR, "cinecam_scene_from_json", "emotion: expected 0.05 <= E <= 3");
     }
-    for e in ["0.01", "1", "3"] {
+    for e in ["0.05", "1", "3"] {
         let (s, scene) = parse(&scene_with(&format!("\"emotion\":{e},"), &one_frame()));
         expect(s, CINECAM_STATUS_OK, "", "");
         unsafe { cinecam_scene_free(scene) };
@@ -456,7 +457,7 @@ fn row_malformed_json() {
         (good.replace("\"version\":1", "\"version\":2").into_bytes(), "version: this build reads version 1, got 2"),
         (good.replace(",\"camera\":[0,1.5,4,180,5,0]", "").into_bytes(), "scene: missing required field \"camera\""),
         (good.replace("[0,1,0,0,0,0]]]", "[0,1,0,0,0]]]").into_bytes(), "actor.frames[0][20]: expected 6 numbers, got 5"),
-        (scene_with("\"fps\":0,", &one_frame()).into_bytes(), "fps: expected a frame rate in (0, 1000], got 0"),
+        (scene_with("\"fps\":0,", &one_frame()).into_bytes(), "fps: expected a frame rate from 1 to 1000, got 0"),
         (b"[1,2,3]".to_vec(), "scene: expected an object, got an array"),
         (b"{\"format\":\"cinecam-scene\xff\"}".to_vec(), "json is not UTF-8 at byte 24"),
         (deep.into_bytes(), "recursion limit exceeded"),
@@ -1237,19 +1238,14 @@ fn row_neural_emotion_out_of_range_or_wrong_length() {
             assert!(st.is_null());
             let s = cinecam_generate_batch(m.g, std::ptr::null(), &f.intr, 2, 2, mo.as_ptr(), mo.len(), [1.0, bad].as_ptr(), 2, [f.camera, f.camera].as_flattened().as_ptr(), 12, 1, 0, 2, out.as_mut_ptr(), 24);
             expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generate_batch", "shot 1");
-            // The director's own range is 0 < E <= 3 (row 7), wider than this G's.
-            let director_ok = bad > 0.0 && bad <= 3.0;
+            // The director's range is G's (limits::EMOTION_MIN..=EMOTION_MAX): a scene that
+            // parses can be shot by every method.
             let s = cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), e.as_ptr(), 4, f.camera.as_ptr(), 6, 0, 1, out.as_mut_ptr(), 24);
-            assert_eq!(s, if director_ok { CINECAM_STATUS_OK } else { CINECAM_STATUS_INVALID_ARGUMENT }, "{bad}: {}", message());
+            assert_eq!(s, CINECAM_STATUS_INVALID_ARGUMENT, "{bad}: {}", message());
             let mut ds = std::ptr::dangling_mut();
             let s = cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, bad, 0, 1, 0.0, &mut ds);
-            if director_ok {
-                assert_eq!(s, CINECAM_STATUS_OK);
-                cinecam_director_stream_free(ds);
-            } else {
-                assert_eq!(s, CINECAM_STATUS_INVALID_ARGUMENT, "{bad}: {}", message());
-                assert!(ds.is_null());
-            }
+            assert_eq!(s, CINECAM_STATUS_INVALID_ARGUMENT, "{bad}: {}", message());
+            assert!(ds.is_null());
         }
         // Every value at the ends of the range is accepted.
         expect(generate(m.g, &f, &mo, &[0.05, 3.0, 1.0, 0.05], 0, &mut out), CINECAM_STATUS_OK, "", "");
@@ -1552,7 +1548,7 @@ fn row_malformed_bvh_through_the_c_abi() {
         }
         let mut s = std::ptr::dangling_mut();
         for fps in [-1.0f32, f32::NAN, 1001.0] {
-            expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), fps, &mut s), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_scene_from_bvh", "target fps must be in (0, 1000]");
+            expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), fps, &mut s), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_scene_from_bvh", "expected a frame rate from 1 to 1000 fps");
             assert!(s.is_null());
         }
         expect(cinecam_scene_from_bvh(good.as_ptr(), good.len(), 0.0, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_from_bvh", "out is NULL");
@@ -1662,4 +1658,118 @@ fn row_generator_live_stream_misuse() {
         cinecam_generator_live_stream_free(a);
         cinecam_generator_live_stream_free(b);
     }
+}
+
+// ---------------------------------------------------------------------------
+// Hardening round 2 (the adversarial pass of the "Hardening, round 2" issue): each case through
+// the C ABI; tools/tests/cli.rs runs the same files through the command line.
+
+/// The CMU seed of the bvh_import corpus, split into its HIERARCHY text and its frame lines.
+fn cmu_seed() -> (String, Vec<String>) {
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/bvh_import/cmu_6frames.bvh")).unwrap();
+    let text = String::from_utf8(bytes[1..].to_vec()).unwrap();
+    let motion = text.find("MOTION").unwrap();
+    let frames: Vec<String> = text[motion..].lines().skip(3).filter(|l| !l.trim().is_empty()).map(str::to_string).collect();
+    (text[..motion].to_string(), frames)
+}
+
+fn bvh(hierarchy: &str, frame_time: f64, frames: &[String]) -> Vec<u8> {
+    format!("{hierarchy}MOTION\nFrames: {}\nFrame Time: {frame_time}\n{}\n", frames.len(), frames.join("\n")).into_bytes()
+}
+
+fn from_bvh(bytes: &[u8], fps: f32) -> (cinecam_status, *mut cinecam_scene) {
+    let mut s = std::ptr::dangling_mut();
+    let st = unsafe { cinecam_scene_from_bvh(bytes.as_ptr(), bytes.len(), fps, &mut s) };
+    (st, s)
+}
+
+#[test]
+fn round2_a_subnormal_fps_is_refused_where_it_enters() {
+    // fps 1.4e-45 made dt = 1/fps infinite: the director returned OK with NaN cameras.
+    for fps in ["1.4e-45", "1e-30", "0.5"] {
+        let json = scene_with(&format!(r#""fps": {fps},"#), &one_frame());
+        let (st, s) = parse(&json);
+        assert_eq!(st, CINECAM_STATUS_PARSE_ERROR, "fps {fps}: {}", message());
+        assert!(message().contains("fps: expected a frame rate from 1 to 1000"), "{}", message());
+        assert!(s.is_null());
+    }
+    let pose = fixture().pose;
+    let frames: Vec<cinecam::Pose> = vec![cinecam::Pose::from_flat(&pose, "pose").unwrap(); 3];
+    let e = cinecam::Scene::from_motion("m", frames, 1.4e-45, 1.0).unwrap_err();
+    assert!(e.message.contains("expected a frame rate from 1 to 1000 fps"), "{e}");
+    let settings = cinecam::director::DirectorSettings { fps: 1.4e-45, ..Default::default() };
+    assert!(settings.validate().is_err());
+}
+
+#[test]
+fn round2_huge_bvh_channels_are_refused_not_imported_as_nan() {
+    let (hierarchy, frames) = cmu_seed();
+    // Root positions kept, every rotation channel 1e30 (finite, so the parser accepts it).
+    let hostile: Vec<String> = frames
+        .iter()
+        .map(|l| l.split_whitespace().enumerate().map(|(i, v)| if i < 3 { v.to_string() } else { "1e30".into() }).collect::<Vec<_>>().join(" "))
+        .collect();
+    let (st, s) = from_bvh(&bvh(&hierarchy, 1.0 / 30.0, &hostile), 0.0);
+    if st == CINECAM_STATUS_OK {
+        // Accepted only if every coordinate is finite.
+        let mut info: cinecam_scene_info = unsafe { std::mem::zeroed() };
+        assert_eq!(unsafe { cinecam_scene_get_info(s, &mut info) }, CINECAM_STATUS_OK);
+        let mut out = vec![0.0f32; info.frame_count * 126];
+        assert_eq!(unsafe { cinecam_scene_get_frames(s, out.as_mut_ptr(), out.len()) }, CINECAM_STATUS_OK, "{}", message());
+        assert!(out.iter().all(|x| x.is_finite()), "OK with non-finite poses");
+        unsafe { cinecam_scene_free(s) };
+    } else {
+        println!("refused: {}", message());
+        assert_eq!(st, CINECAM_STATUS_NON_FINITE, "{}", message());
+        assert!(message().contains("frame 0: joint") && message().contains("too large"), "{}", message());
+        assert!(s.is_null());
+    }
+}
+
+#[test]
+fn round2_an_upsampled_long_frame_time_is_refused_before_it_allocates() {
+    // 10,000 frames 1 s apart asked for at 1000 fps: 10 million frames, 5.9 GB, and SIGABRT.
+    let (hierarchy, frames) = cmu_seed();
+    let long: Vec<String> = (0..10_000).map(|i| frames[i % frames.len()].clone()).collect();
+    let file = bvh(&hierarchy, 1.0, &long);
+    for fps in [1000.0f32, 30.0] {
+        let ((st, s), peak) = alloc_count::peak(|| from_bvh(&file, fps));
+        assert_eq!(st, CINECAM_STATUS_INVALID_LENGTH, "{fps} fps: {}", message());
+        assert!(message().contains("more than the limit of 108000") && message().contains("lower --fps"), "{}", message());
+        assert!(s.is_null());
+        // The parsed channels (62 floats a frame) and no more: well under 5 x the file's size.
+        assert!(peak < 5 * file.len(), "{fps} fps: peak {peak} B for a {} B file", file.len());
+    }
+    // The same frames at 0.1 s resample to 30,000 frames: accepted, and bounded by the output.
+    let ((st, s), peak) = alloc_count::peak(|| from_bvh(&bvh(&hierarchy, 0.1, &long), 30.0));
+    assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
+    // ERRORS.md, "Limits": import's peak is at most 600 B a source frame + 2,500 B an output frame.
+    assert!(peak < 600 * 10_000 + 2_500 * 30_000, "peak {peak} B for 10,000 source and 30,000 output frames");
+    unsafe { cinecam_scene_free(s) };
+}
+
+#[test]
+fn round2_weight_metadata_out_of_range_is_refused_at_load() {
+    // Each loaded before and failed on every later call ("accepts 3 <= E <= 0.05").
+    let cases: [(&str, serde_json::Value, &str); 7] = [
+        ("emotion_range", serde_json::json!([3.0, 0.05]), "emotion_range is [3.0,0.05]; expected [lo, hi] with 0.05 <= lo < hi <= 3"),
+        ("emotion_range", serde_json::json!([0.01, 3.0]), "emotion_range is [0.01,3.0]"),
+        ("emotion_range", serde_json::json!("wide"), "emotion_range is \"wide\""),
+        ("fps", serde_json::json!(-30.0), "metadata fps is -30; expected 1 to 1000"),
+        ("fps", serde_json::json!(1e300), "metadata fps is inf; expected 1 to 1000"),
+        ("noise_std", serde_json::json!(1e300), "metadata noise_std is inf; expected 0 to 10"),
+        ("noise_std", serde_json::json!("x"), "metadata noise_std is \"x\"; expected a number"),
+    ];
+    for (key, value, needle) in cases {
+        refuse_weights(&g_file(|_| {}, |m| m[key] = value.clone()), CINECAM_STATUS_PARSE_ERROR, needle, false, true);
+    }
+    // The ends of the ranges load.
+    let ok = g_file(|_| {}, |m| {
+        m["emotion_range"] = serde_json::json!([0.05, 3.0]);
+        m["fps"] = 1000.0.into();
+        m["noise_std"] = 0.0.into();
+    });
+    let (st, g) = load_g(&ok);
+    assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
+    unsafe { cinecam_generator_free(g) };
 }

@@ -83,15 +83,59 @@ impl ImportedClip {
     }
 }
 
+/// The most source frames an import reads: one hour at 120 fps. Import holds one world pose
+/// (about 600 bytes) per source frame, so this bounds its memory at about 260 MB whatever the
+/// file claims; the output is bounded by [`MAX_FRAMES`](crate::limits::MAX_FRAMES).
+pub const MAX_SOURCE_FRAMES: usize = 4 * crate::limits::MAX_FRAMES;
+
+/// Refuses, before anything is allocated per frame, a file with more source frames than
+/// [`MAX_SOURCE_FRAMES`] or one whose span at `target_fps` is more than the frame limit (a
+/// long frame time upsampled: 10,000 frames 1 s apart are 10 million frames at 1000 fps).
+fn check_frame_counts(bvh: &Bvh, target_fps: f32) -> Result<()> {
+    let limit = crate::limits::MAX_FRAMES;
+    if bvh.frame_count > MAX_SOURCE_FRAMES {
+        return Err(Error::length(format!(
+            "the file has {} frames, more than the {MAX_SOURCE_FRAMES} an import reads (one hour at 120 fps); split it",
+            bvh.frame_count
+        )));
+    }
+    let span_s = bvh.frame_count.saturating_sub(1) as f64 * bvh.frame_time;
+    let out = (span_s * f64::from(target_fps) + 1e-4).floor() + 1.0;
+    if out > limit as f64 {
+        return Err(Error::length(format!(
+            "the clip lasts {span_s:.1} s ({} frames of {} s): {out:.0} frames at {target_fps} fps, more than the limit of {limit}; \
+             import at a lower --fps or split the file",
+            bvh.frame_count, bvh.frame_time
+        )));
+    }
+    Ok(())
+}
+
+/// The net under import: every output coordinate finite, or an error naming the first bad
+/// frame and joint (channel values so large that the kinematics overflow, e.g. 1e30 degrees).
+fn check_finite(frames: &[Pose]) -> Result<()> {
+    for (t, pose) in frames.iter().enumerate() {
+        if let Some((j, _)) = pose.joints.iter().enumerate().find(|(_, p)| !p.to_array().iter().all(|x| x.is_finite())) {
+            return Err(Error::new(
+                crate::error::ErrorKind::NonFinite,
+                format!(
+                "frame {t}: joint {} is not finite after import; the file's channel values are too large to be angles or offsets",
+                    crate::skeleton::JOINT_NAMES[j]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Imports a BVH file given as bytes (see `docs/IMPORT.md`).
 pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> {
-    if !(options.target_fps > 0.0 && options.target_fps <= 1000.0) {
-        return Err(Error::invalid(format!("target fps must be in (0, 1000], got {}", options.target_fps)));
-    }
+    crate::limits::check_fps(options.target_fps, "target fps")?;
     if let Some(s) = options.scale.filter(|s| !(s.is_finite() && *s > 0.0)) {
         return Err(Error::invalid(format!("scale must be a positive number of metres per unit, got {s}")));
     }
     let bvh = parse_bvh(text)?;
+    check_frame_counts(&bvh, options.target_fps)?;
     let source_names: Vec<String> = bvh.joints.iter().map(|j| j.name.clone()).collect();
     let (map_name, assignment) = names::choose(options.mapping.as_ref(), &source_names)?;
     let retargeter = retarget::Retargeter::new(&bvh, &assignment, options.scale);
@@ -122,6 +166,7 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
     }
     let lengths = retarget::mean_bone_lengths(&raw);
     let frames: Vec<Pose> = resampled.iter().map(|p| retarget::rigid_pose(p, &lengths)).collect();
+    check_finite(&frames)?;
     let feet = [Joint::LeftFoot, Joint::LeftToes, Joint::RightFoot, Joint::RightToes];
     let floor_height =
         frames.iter().flat_map(|p| feet.map(|j| p.position(j).y)).fold(f32::INFINITY, f32::min);

@@ -20,7 +20,7 @@ use glam::Vec3;
 use crate::composition::{self, CompositionParams};
 use crate::error::{Error, Result};
 use crate::intrinsics::Intrinsics;
-use crate::limits::check_emotion;
+use crate::limits::{check_emotion, check_fps};
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::rng::Rng;
@@ -70,10 +70,7 @@ pub struct DirectorSettings {
 
 impl DirectorSettings {
     pub fn validate(&self) -> Result<()> {
-        if !(self.fps.is_finite() && self.fps > 0.0) {
-            return Err(Error::invalid(format!("fps is {}; expected > 0", self.fps)));
-        }
-        Ok(())
+        check_fps(self.fps, "fps").map(|_| ())
     }
 }
 

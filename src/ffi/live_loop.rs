@@ -192,7 +192,7 @@ pub unsafe extern "C" fn cinecam_trajectory_bake(
                 format!("out_keys holds {out_keys_len} floats; the {} keys need {needed}", keys.len()),
             ));
         }
-        let buf = output(out_keys, out_keys_len, "out_keys")?;
+        let buf = output(out_keys, needed, "out_keys")?;
         for (key, chunk) in keys.iter().zip(buf.chunks_exact_mut(crate::live::BAKED_KEY_FLOATS)) {
             chunk.copy_from_slice(&key.to_array());
         }

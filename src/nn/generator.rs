@@ -11,6 +11,7 @@ use crate::director::Emotion;
 use crate::director::spring::{Spring3, omega_for_damping};
 use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa};
+use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN};
 use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
 use crate::nn::layers::{Block, LEAKY_SLOPE, Linear};
 use crate::nn::psi::Trace;
@@ -143,6 +144,20 @@ struct FrameInputs {
     follow: Vec<Vec3>,
 }
 
+/// The metadata's `emotion_range` [lo, hi] (absent: the whole accepted range), refused unless
+/// lo < hi inside [`EMOTION_MIN`, `EMOTION_MAX`]: a file claiming more than any scene can ask for,
+/// or an empty range, fails at load.
+fn emotion_range(v: &serde_json::Value) -> Result<(f32, f32)> {
+    if v.is_null() {
+        return Ok((EMOTION_MIN, EMOTION_MAX));
+    }
+    match (v.as_array().map(Vec::len), v[0].as_f64(), v[1].as_f64()) {
+        // Compared in f32, the precision the range is used at (0.05 is not exact in either).
+        (Some(2), Some(lo), Some(hi)) if lo < hi && lo as f32 >= EMOTION_MIN && hi as f32 <= EMOTION_MAX => Ok((lo as f32, hi as f32)),
+        _ => Err(Error::parse(format!("weights: metadata emotion_range is {v}; expected [lo, hi] with {EMOTION_MIN} <= lo < hi <= {EMOTION_MAX}"))),
+    }
+}
+
 impl Generator {
     pub fn from_bytes(bytes: &[u8]) -> Result<Generator> {
         let mut w = WeightFile::parse(bytes, "g")?;
@@ -177,11 +192,11 @@ impl Generator {
         if stds.clone().any(|s| *s <= 0.0) {
             return Err(Error::parse("weights: a normalisation std in g.norm is not positive"));
         }
-        let noise_std = w.number("noise_std", 0.0);
+        // G's noise is in normalised units: a few σ at most; beyond that the trajectory is noise.
+        let noise_std = w.number_in("noise_std", 0.0, 0.0, 10.0)?;
         let output_frame = OutputFrame::parse(&w.metadata)?;
-        let fps = w.number("fps", 30.0);
-        let range = &w.metadata["emotion_range"];
-        let emotion_range = (range[0].as_f64().unwrap_or(0.05) as f32, range[1].as_f64().unwrap_or(3.0) as f32);
+        let fps = w.number_in("fps", 30.0, FPS_MIN, FPS_MAX)?;
+        let emotion_range = emotion_range(&w.metadata["emotion_range"])?;
         let metadata = w.finish()?;
         Ok(Generator { parts, latent, saliency, input, gru, head1, head2, norm, latent_width: l, noise_std, output_frame, fps, emotion_range, metadata })
     }

@@ -72,8 +72,16 @@ impl WeightFile {
             .ok_or_else(|| weights_error(format!("weights: metadata sizes.{key} is missing or out of range")))
     }
 
-    pub fn number(&self, key: &str, default: f32) -> f32 {
-        self.metadata[key].as_f64().map_or(default, |v| v as f32)
+    /// A number from the metadata (`default` when absent), refused unless within `lo..=hi`:
+    /// a value outside the range a model can run with fails here, at load, not at every call.
+    pub fn number_in(&self, key: &str, default: f32, lo: f32, hi: f32) -> Result<f32> {
+        let v = &self.metadata[key];
+        let x = if v.is_null() { default } else { v.as_f64().map(|x| x as f32).ok_or_else(|| weights_error(format!("weights: metadata {key} is {v}; expected a number")))? };
+        if (lo..=hi).contains(&x) {
+            Ok(x)
+        } else {
+            Err(weights_error(format!("weights: metadata {key} is {x}; expected {lo} to {hi}")))
+        }
     }
 
     /// Fails if the file holds tensors the model did not use (a mismatched architecture).

@@ -789,12 +789,68 @@ namespace Cinecam
         public void Dispose() { handle.Dispose(); }
     }
 
+    /// <summary>What the director's and G's live streams share: push a host frame (pose and dt) and get the camera
+    /// for it, cut with Reset, and read the latency. Each stream names only its native calls. Feed it from one thread.</summary>
+    public abstract unsafe class LiveStream<THandle> : IDisposable where THandle : SafeHandle
+    {
+        /// <summary>Set by the subclass's constructor from its native `_new` function.</summary>
+        protected THandle handle;
+
+        internal LiveStream() { }
+
+        protected abstract cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen);
+        protected abstract cinecam_status NativeReset(float* camera, UIntPtr cameraLen);
+        protected abstract cinecam_status NativeLatency(double* seconds);
+
+        /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
+        /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts the stream's camera from it.</summary>
+        public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
+        {
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativePush(p, CinecamLibrary.Len(pose.Length), dt, o, CinecamLibrary.Len(outCamera.Length)));
+        }
+
+        public float[] Push(float[] pose, float dt)
+        {
+            var camera = new float[CinecamLibrary.PlacementFloats];
+            Push(pose, dt, camera);
+            return camera;
+        }
+
+        /// <summary>A cut: the next push starts a new shot from <paramref name="camera"/> (6 floats).</summary>
+        public void Reset(ReadOnlySpan<float> camera)
+        {
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeReset(c, CinecamLibrary.Len(camera.Length)));
+        }
+
+        /// <summary>The next push starts the shot again from the camera the stream was made with.</summary>
+        public void Reset()
+        {
+            CinecamException.Check(NativeReset(null, UIntPtr.Zero));
+        }
+
+        /// <summary>Seconds between a push and the model time of the camera it returns (one step, 1/30 s).</summary>
+        public double Latency
+        {
+            get
+            {
+                double l;
+                CinecamException.Check(NativeLatency(&l));
+                return l;
+            }
+        }
+
+        public bool IsDisposed { get { return handle.IsClosed; } }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+
     /// <summary>The reference director in a game loop at any frame rate: push each frame's pose and
     /// Time.deltaTime, get the camera for that frame (Latency seconds behind). Feed it from one thread.</summary>
-    public sealed unsafe class DirectorStream : IDisposable
+    public sealed unsafe class DirectorStream : LiveStream<cinecam_director_stream>
     {
-        readonly cinecam_director_stream handle;
-
         /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
         /// <param name="durationS">The shot's expected length for the push-in/orbit/crane ease; 0 for 5 s.</param>
         public DirectorStream(Intrinsics intrinsics, ReadOnlySpan<float> camera, float emotion, DirectorStyle style = DirectorStyle.Steady,
@@ -807,59 +863,27 @@ namespace Cinecam
             HandleCounter.Created();
         }
 
-        /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
-        /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts the director from it.</summary>
-        public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
+        protected override cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen)
         {
-            fixed (float* p = &MemoryMarshal.GetReference(pose))
-            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
-                CinecamException.Check(NativeMethods.cinecam_director_stream_push(handle, p, CinecamLibrary.Len(pose.Length), dt,
-                    o, CinecamLibrary.Len(outCamera.Length)));
+            return NativeMethods.cinecam_director_stream_push(handle, pose, poseLen, dt, outCamera, outCameraLen);
         }
 
-        public float[] Push(float[] pose, float dt)
+        protected override cinecam_status NativeReset(float* camera, UIntPtr cameraLen)
         {
-            var camera = new float[CinecamLibrary.PlacementFloats];
-            Push(pose, dt, camera);
-            return camera;
+            return NativeMethods.cinecam_director_stream_reset(handle, camera, cameraLen);
         }
 
-        /// <summary>A cut: the next push starts a new shot from <paramref name="camera"/> (6 floats).</summary>
-        public void Reset(ReadOnlySpan<float> camera)
+        protected override cinecam_status NativeLatency(double* seconds)
         {
-            fixed (float* c = &MemoryMarshal.GetReference(camera))
-                CinecamException.Check(NativeMethods.cinecam_director_stream_reset(handle, c, CinecamLibrary.Len(camera.Length)));
+            return NativeMethods.cinecam_director_stream_latency(handle, seconds);
         }
-
-        /// <summary>The next push starts the shot again from the camera the stream was made with.</summary>
-        public void Reset()
-        {
-            CinecamException.Check(NativeMethods.cinecam_director_stream_reset(handle, null, UIntPtr.Zero));
-        }
-
-        /// <summary>Seconds between a push and the director's time of the camera it returns (one step, 1/30 s).</summary>
-        public double Latency
-        {
-            get
-            {
-                double l;
-                CinecamException.Check(NativeMethods.cinecam_director_stream_latency(handle, &l));
-                return l;
-            }
-        }
-
-        public bool IsDisposed { get { return handle.IsClosed; } }
-
-        public void Dispose() { handle.Dispose(); }
     }
 
     /// <summary>G in a game loop at any frame rate, as DirectorStream is the director: push each frame's pose and
     /// Time.deltaTime, get the camera for that frame (Latency seconds behind). Keeps working after its Generator is
     /// disposed (the weights are shared). Feed it from one thread.</summary>
-    public sealed unsafe class GeneratorLiveStream : IDisposable
+    public sealed unsafe class GeneratorLiveStream : LiveStream<cinecam_generator_live_stream>
     {
-        readonly cinecam_generator_live_stream handle;
-
         /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
         public GeneratorLiveStream(Generator generator, ReadOnlySpan<float> camera, float emotion, ulong seed = 0)
         {
@@ -870,50 +894,20 @@ namespace Cinecam
             HandleCounter.Created();
         }
 
-        /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
-        /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts G from it.</summary>
-        public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
+        protected override cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen)
         {
-            fixed (float* p = &MemoryMarshal.GetReference(pose))
-            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
-                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_push(handle, p, CinecamLibrary.Len(pose.Length), dt,
-                    o, CinecamLibrary.Len(outCamera.Length)));
+            return NativeMethods.cinecam_generator_live_stream_push(handle, pose, poseLen, dt, outCamera, outCameraLen);
         }
 
-        public float[] Push(float[] pose, float dt)
+        protected override cinecam_status NativeReset(float* camera, UIntPtr cameraLen)
         {
-            var camera = new float[CinecamLibrary.PlacementFloats];
-            Push(pose, dt, camera);
-            return camera;
+            return NativeMethods.cinecam_generator_live_stream_reset(handle, camera, cameraLen);
         }
 
-        /// <summary>A cut: the next push starts a new shot from <paramref name="camera"/> (6 floats).</summary>
-        public void Reset(ReadOnlySpan<float> camera)
+        protected override cinecam_status NativeLatency(double* seconds)
         {
-            fixed (float* c = &MemoryMarshal.GetReference(camera))
-                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_reset(handle, c, CinecamLibrary.Len(camera.Length)));
+            return NativeMethods.cinecam_generator_live_stream_latency(handle, seconds);
         }
-
-        /// <summary>The next push starts the shot again from the camera the stream was made with.</summary>
-        public void Reset()
-        {
-            CinecamException.Check(NativeMethods.cinecam_generator_live_stream_reset(handle, null, UIntPtr.Zero));
-        }
-
-        /// <summary>Seconds between a push and G's time of the camera it returns (one step, 1/30 s).</summary>
-        public double Latency
-        {
-            get
-            {
-                double l;
-                CinecamException.Check(NativeMethods.cinecam_generator_live_stream_latency(handle, &l));
-                return l;
-            }
-        }
-
-        public bool IsDisposed { get { return handle.IsClosed; } }
-
-        public void Dispose() { handle.Dispose(); }
     }
 
     /// <summary>The reference director on raw arrays (no scene, no handle).</summary>
