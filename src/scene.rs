@@ -78,6 +78,22 @@ fn optional<'a>(obj: &'a Map<String, Value>, key: &str) -> Option<&'a Value> {
     obj.get(key).filter(|v| !v.is_null())
 }
 
+/// JSON text as a value. A leading byte-order mark (what Windows editors save) is skipped;
+/// errors say the line and column.
+fn parse_json(text: &str) -> Result<Value> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    serde_json::from_str(text).map_err(|e| Error::parse(format!("line {}, column {}: {e}", e.line(), e.column())))
+}
+
+/// An optional string field: absent gives `default`, anything but a string is refused (a
+/// number where a name belongs is a mistake to report, not to read as the default).
+fn optional_str<'a>(obj: &'a Map<String, Value>, key: &str, default: &'a str, path: &str) -> Result<&'a str> {
+    match optional(obj, key) {
+        None => Ok(default),
+        Some(v) => v.as_str().ok_or_else(|| Error::parse(format!("{path}: expected a string, got {}", kind(v)))),
+    }
+}
+
 fn parse_intrinsics(v: &Value, path: &str) -> Result<Intrinsics> {
     let o = object(v, path)?;
     let mut i = Intrinsics::default();
@@ -162,7 +178,7 @@ fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
                 return Err(Error::parse(format!("{place}.frames: expected two whole frame numbers [start, end)")));
             }
             let emotion = optional(o, "emotion").map(|e| emotion_value(e, &format!("{place}.emotion"))).transpose()?.unwrap_or(default_emotion);
-            let transition = match optional(o, "transition").and_then(Value::as_str).unwrap_or("cut") {
+            let transition = match optional_str(o, "transition", "cut", &format!("{place}.transition"))? {
                 "continue" => Transition::Continue,
                 "cut" => Transition::Cut,
                 other => return Err(Error::parse(format!("{place}.transition: expected \"continue\" or \"cut\", got \"{other}\""))),
@@ -175,9 +191,7 @@ fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
 
 impl Scene {
     pub fn from_json(text: &str) -> Result<Scene> {
-        let value: Value = serde_json::from_str(text)
-            .map_err(|e| Error::parse(format!("line {}, column {}: {e}", e.line(), e.column())))?;
-        Scene::from_value(&value)
+        Scene::from_value(&parse_json(text)?)
     }
 
     pub fn from_value(value: &Value) -> Result<Scene> {
@@ -198,16 +212,16 @@ impl Scene {
         let emotion = optional(root, "emotion").map(|v| emotion_value(v, "emotion")).transpose()?.unwrap_or(1.0);
         let camera = Placement::from_array(numbers::<6>(field(root, "camera", "scene")?, "camera")?);
         let actor = object(field(root, "actor", "scene")?, "actor")?;
-        let actor_name = optional(actor, "name").and_then(Value::as_str).unwrap_or("actor").to_string();
+        let actor_name = optional_str(actor, "name", "actor", "actor.name")?.to_string();
         let frames = parse_frames(field(actor, "frames", "actor")?, "actor.frames")?;
-        let name = optional(root, "name").and_then(Value::as_str).unwrap_or("").to_string();
+        let name = optional_str(root, "name", "", "name")?.to_string();
         let mut other_actors = Vec::new();
         if let Some(list) = optional(root, "actors") {
             let list = list.as_array().ok_or_else(|| Error::parse(format!("actors: expected an array of actors, got {}", kind(list))))?;
             for (k, a) in list.iter().enumerate() {
                 let place = format!("actors[{k}]");
                 let o = object(a, &place)?;
-                let n = optional(o, "name").and_then(Value::as_str).unwrap_or("").to_string();
+                let n = optional_str(o, "name", "", &format!("{place}.name"))?.to_string();
                 let f = parse_frames(field(o, "frames", &place)?, &format!("{place}.frames"))?;
                 if f.len() != frames.len() {
                     return Err(Error::parse(format!("{place}.frames: {} frames, but actor.frames has {}; actors share one timeline", f.len(), frames.len())));
@@ -331,13 +345,13 @@ pub fn intrinsics_json(i: &Intrinsics) -> Value {
 
 /// Reads a trajectory file's `source` name and cameras (the rest is informative).
 pub fn trajectory_from_json(text: &str) -> Result<(String, Vec<Placement>)> {
-    let value: Value = serde_json::from_str(text).map_err(|e| Error::parse(format!("line {}, column {}: {e}", e.line(), e.column())))?;
+    let value = parse_json(text)?;
     let root = object(&value, "trajectory")?;
     let format = field(root, "format", "trajectory")?;
     if format.as_str() != Some(TRAJECTORY_FORMAT) {
         return Err(Error::parse(format!("format: expected \"{TRAJECTORY_FORMAT}\", got {format}")));
     }
-    let source = optional(root, "source").and_then(Value::as_str).unwrap_or("trajectory").to_string();
+    let source = optional_str(root, "source", "trajectory", "source")?.to_string();
     let cameras = field(root, "cameras", "trajectory")?
         .as_array()
         .ok_or_else(|| Error::parse("cameras: expected an array of cameras"))?

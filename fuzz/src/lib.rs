@@ -224,12 +224,13 @@ fn mut_ptr_or_null<T>(v: &mut [T], null: bool) -> *mut T {
     if null { std::ptr::null_mut() } else { v.as_mut_ptr() }
 }
 
-fn scene_text(frames: usize, pose: &[f32], camera: &[f32; 6], emotion: f32) -> String {
+fn scene_text(frames: usize, pose: &[f32], camera: &[f32; 6], emotion: f32, fps: f32) -> String {
     let num = |x: f32| if x.is_finite() { format!("{x:?}") } else { "0".to_string() };
     let joints: Vec<String> = pose.chunks(6).map(|c| format!("[{}]", c.iter().map(|x| num(*x)).collect::<Vec<_>>().join(","))).collect();
     let frame = format!("[{}]", joints.join(","));
     format!(
-        r#"{{"format":"cinecam-scene","version":1,"emotion":{},"camera":[{}],"actor":{{"frames":[{}]}}}}"#,
+        r#"{{"format":"cinecam-scene","version":1,"fps":{},"emotion":{},"camera":[{}],"actor":{{"frames":[{}]}}}}"#,
+        num(fps),
         num(emotion),
         camera.iter().map(|x| num(*x)).collect::<Vec<_>>().join(","),
         vec![frame; frames].join(",")
@@ -329,6 +330,8 @@ pub fn ffi_calls(data: &[u8]) {
                     )
                 };
                 if check(s, "cinecam_project_pose") {
+                    // The oracle of every export: OK means every output is finite.
+                    assert!(finite(&uv), "OK with pixels {uv:?}");
                     let (w, h) = (intrinsics.width_px as f32, intrinsics.height_px as f32);
                     for j in 0..21 {
                         assert!(vis[j] <= 1);
@@ -388,6 +391,7 @@ pub fn ffi_calls(data: &[u8]) {
                     assert!(created);
                     assert!(finite(&out), "adjusted camera {out:?}");
                     if !null(5) {
+                        assert!(finite(&[report.rotsft_before_px, report.rotsft_after_px, report.aesthetic_loss]), "report {report:?}");
                         assert!(report.method <= 4 && report.solved <= 1);
                         assert!(report.adjdis_m.is_finite() && report.adjdis_m >= 0.0, "adjdis {}", report.adjdis_m);
                         assert!((0.0..=100.0).contains(&report.visacc_pct));
@@ -398,7 +402,9 @@ pub fn ffi_calls(data: &[u8]) {
             8 => {
                 let frames = 1 + input.byte() as usize % MAX_FUZZ_FRAMES;
                 let emotion = input.f32();
-                let text = scene_text(frames, &pose, &camera, emotion);
+                // Any fps the parser lets through must give the director a finite step.
+                let fps = if input.byte() & 1 == 0 { 30.0 } else { input.f32() };
+                let text = scene_text(frames, &pose, &camera, emotion, fps);
                 let mut scene = std::ptr::null_mut();
                 let s = unsafe { cinecam_scene_from_json(text.as_ptr().cast(), text.len(), &mut scene) };
                 if !check(s, "cinecam_scene_from_json") {
@@ -435,6 +441,11 @@ pub fn ffi_calls(data: &[u8]) {
                 let s = unsafe { cinecam_scene_get_frames(scene, mut_ptr_or_null(&mut fb, null(4)), fl) };
                 if check(s, "cinecam_scene_get_frames") {
                     assert!(finite(&fb));
+                }
+                let mut cams = vec![0.0f32; frames * 6];
+                let s = unsafe { cinecam_scene_direct(std::ptr::null(), scene, input.byte() as u32 % 7, 1, cams.as_mut_ptr(), cams.len()) };
+                if check(s, "cinecam_scene_direct") {
+                    assert!(finite(&cams), "the director returned OK with {cams:?}");
                 }
                 unsafe { cinecam_scene_free(scene) };
             }

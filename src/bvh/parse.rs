@@ -77,9 +77,33 @@ pub struct Bvh {
     pub joints: Vec<BvhJoint>,
     pub channel_count: usize,
     pub frame_count: usize,
-    /// Seconds per frame, within [`FRAME_TIME_RANGE`].
+    /// Seconds per frame, within [`FRAME_TIME_RANGE`]: exactly 1/rate when the written value is
+    /// a common rate rounded to its decimals (see [`snap_frame_time`]).
     pub frame_time: f64,
+    /// The frame time as the file wrote it.
+    pub frame_time_written: f64,
     values: Vec<f32>,
+}
+
+/// Frame rates capture and animation files are written at; NTSC variants (× 1000/1001) of the
+/// film and broadcast ones are added by [`snap_frame_time`].
+const COMMON_RATES: [f64; 22] = [12.0, 15.0, 24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 72.0, 90.0, 100.0, 120.0, 144.0, 150.0, 180.0, 200.0, 240.0, 250.0, 300.0, 360.0, 480.0, 1000.0];
+const NTSC_RATES: [f64; 6] = [24.0, 30.0, 48.0, 60.0, 120.0, 240.0];
+
+/// The frame time a written one stands for: when `written` is 1/rate for a common rate (120 fps
+/// written 0.008333, 29.97 fps written 0.033367) rounded to its `decimals` places, and within
+/// 0.1 % of it, 1/rate is used so a clip's span is exact; anything else is kept as written.
+pub fn snap_frame_time(written: f64, decimals: usize) -> f64 {
+    let half_unit = 0.5 * 10f64.powi(-(decimals.min(15) as i32));
+    let ntsc = NTSC_RATES.iter().map(|r| r * 1000.0 / 1001.0);
+    COMMON_RATES
+        .iter()
+        .copied()
+        .chain(ntsc)
+        .map(|r| 1.0 / r)
+        .filter(|t| (t - written).abs() <= half_unit * (1.0 + 1e-9) && (t - written).abs() <= 1e-3 * written)
+        .min_by(|a, b| (a - written).abs().total_cmp(&(b - written).abs()))
+        .unwrap_or(written)
 }
 
 impl Bvh {
@@ -166,8 +190,17 @@ enum Open {
     EndSite(usize),
 }
 
-/// Parses a whole BVH file.
+/// Parses a whole BVH file. Lines may end in LF, CRLF or a lone CR (classic Mac OS exports);
+/// a UTF-8 byte-order mark before `HIERARCHY` is skipped.
 pub fn parse_bvh(text: &[u8]) -> Result<Bvh> {
+    let text = text.strip_prefix(b"\xef\xbb\xbf").unwrap_or(text);
+    let unix: Vec<u8>;
+    let text = if text.iter().enumerate().any(|(i, &b)| b == b'\r' && text.get(i + 1) != Some(&b'\n')) {
+        unix = text.iter().enumerate().map(|(i, &b)| if b == b'\r' && text.get(i + 1) != Some(&b'\n') { b'\n' } else { b }).collect();
+        &unix
+    } else {
+        text
+    };
     let mut lx = Lexer { text, pos: 0, line: 1 };
     lx.expect_keyword("HIERARCHY", "at the start of the file")?;
     lx.expect_keyword("ROOT", "after HIERARCHY")?;
@@ -285,8 +318,11 @@ pub fn parse_bvh(text: &[u8]) -> Result<Bvh> {
             )));
         }
     };
+    let decimals = std::str::from_utf8(ttok).ok().and_then(|s| s.split_once('.')).map_or(0, |(_, f)| f.bytes().take_while(u8::is_ascii_digit).count());
+    let frame_time_written = frame_time;
+    let frame_time = if std::str::from_utf8(ttok).is_ok_and(|s| s.contains(['e', 'E'])) { frame_time } else { snap_frame_time(frame_time, decimals) };
     let values = parse_frames(text, lx.pos, lx.line, channel_count, declared, declared_line)?;
-    Ok(Bvh { joints, channel_count, frame_count: declared, frame_time, values })
+    Ok(Bvh { joints, channel_count, frame_count: declared, frame_time, frame_time_written, values })
 }
 
 fn open_joint(
@@ -379,6 +415,22 @@ fn parse_frames(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn frame_times_snap_to_the_rate_they_round() {
+        use super::snap_frame_time;
+        assert_eq!(snap_frame_time(0.008333, 6), 1.0 / 120.0);
+        assert_eq!(snap_frame_time(0.033333, 6), 1.0 / 30.0);
+        assert_eq!(snap_frame_time(0.0333333, 7), 1.0 / 30.0);
+        assert!((snap_frame_time(0.033367, 6) - 1001.0 / 30000.0).abs() < 1e-15, "29.97 fps");
+        assert_eq!(snap_frame_time(0.0416667, 7), 1.0 / 24.0);
+        // Not within rounding and 0.1 % of a common rate: kept.
+        assert_eq!(snap_frame_time(0.0083, 4), 0.0083);
+        assert_eq!(snap_frame_time(0.033, 3), 0.033);
+        assert_eq!(snap_frame_time(0.03, 2), 0.03, "0.03 is 33.3 fps, not 33");
+        assert_eq!(snap_frame_time(0.01, 2), 0.01);
+        assert_eq!(snap_frame_time(0.0123, 4), 0.0123);
+    }
+
     use super::*;
 
     const TWO_JOINTS: &str = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT Spine\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.0333333\n1 2 3 4 5 6 7 8 9\n-1 -2 -3 -4 -5 -6 -7 -8 -9\n";
@@ -399,7 +451,8 @@ mod tests {
         assert_eq!(b.joints[1].end_site, Some(Vec3::new(0.0, 5.0, 0.0)));
         assert_eq!(b.frame_count, 2);
         assert_eq!(b.frame(1)[8], -9.0);
-        assert!((b.frame_time - 0.0333333).abs() < 1e-9);
+        assert_eq!(b.frame_time, 1.0 / 30.0, "0.0333333 snapped to 30 fps");
+        assert_eq!(b.frame_time_written, 0.0333333);
     }
 
     #[test]
