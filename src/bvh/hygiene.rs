@@ -2,7 +2,7 @@
 //! frame 0, and single-frame glitches (a frame that jumps away and back).
 
 use super::retarget::WorldPose;
-use crate::skeleton::{JOINT_COUNT, Joint};
+use crate::skeleton::{JOINT_COUNT, Joint, PARENTS};
 
 /// An arm counts as horizontal within this angle, and as straight when the
 /// shoulder-to-hand distance is at least this share of the arm's bones.
@@ -45,17 +45,35 @@ pub fn leading_tpose(frames: &[WorldPose], fps: f64) -> usize {
 
 /// A frame sticking out by more than this from its neighbours' midpoint ...
 const GLITCH_POSITION_M: f32 = 0.1;
+/// ... and faster than a hand can move there and back (metres per second × the frame time) ...
+const GLITCH_SPEED_M_S: f32 = 6.0;
 /// ... or a joint rotation more than this away from its neighbours' halfway
-/// rotation, counts as a glitch if it also exceeds the neighbours' own change.
+/// rotation, counts as a glitch if it also exceeds twice the neighbours' own change
+/// (a swing that goes out and comes back at the frame rate is motion, not a glitch).
 const GLITCH_ANGLE_RAD: f32 = 0.785;
+const GLITCH_OVER_SPAN: f32 = 2.0;
 
-/// Finds frames that jump away from both neighbours and back, replaces each by
-/// the average of its neighbours (lerp / slerp at ½), and returns their indices.
-pub fn repair_glitches(frames: &mut [WorldPose]) -> Vec<usize> {
-    let mut repaired = Vec::new();
-    for t in 1..frames.len().saturating_sub(1) {
-        let (prev, cur, next) = (frames[t - 1], frames[t], frames[t + 1]);
-        let mut glitch = false;
+/// Glitches are rare: when more of a clip's frames than this share would be repaired, the
+/// "glitches" are the motion itself (a fast or synthetic clip) and none is repaired.
+const GLITCH_MAX_SHARE: f64 = 0.05;
+
+/// What [`repair_glitches`] did.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GlitchRepair {
+    /// Frames repaired (indices into the frames given).
+    pub repaired: Vec<usize>,
+    /// Frames that looked like glitches but were left alone because there were too many.
+    pub left_alone: usize,
+}
+
+/// Finds frames where a joint jumps away from both neighbours and back, replaces that joint
+/// and the joints below it by the average of the neighbours (lerp / slerp at ½) — the rest of
+/// the body, its hips' bob included, keeps its motion — and returns the frames repaired.
+pub fn repair_glitches(frames: &mut [WorldPose], fps: f64) -> GlitchRepair {
+    let jump = GLITCH_POSITION_M.max(GLITCH_SPEED_M_S / fps as f32);
+    let glitched = |t: usize, frames: &[WorldPose]| -> [bool; JOINT_COUNT] {
+        let (prev, cur, next) = (&frames[t - 1], &frames[t], &frames[t + 1]);
+        let mut hit = [false; JOINT_COUNT];
         for j in 0..JOINT_COUNT {
             let mid = prev.positions[j].lerp(next.positions[j], 0.5);
             let out = (cur.positions[j] - mid).length();
@@ -63,18 +81,28 @@ pub fn repair_glitches(frames: &mut [WorldPose]) -> Vec<usize> {
             let half = prev.rotations[j].slerp(next.rotations[j], 0.5);
             let turn = cur.rotations[j].angle_between(half);
             let turn_span = prev.rotations[j].angle_between(next.rotations[j]);
-            if (out > GLITCH_POSITION_M && out > span) || (turn > GLITCH_ANGLE_RAD && turn > turn_span) {
-                glitch = true;
-                break;
-            }
+            let parent_hit = PARENTS[j].is_some_and(|p| hit[p]);
+            hit[j] = parent_hit || (out > jump && out > GLITCH_OVER_SPAN * span) || (turn > GLITCH_ANGLE_RAD && turn > GLITCH_OVER_SPAN * turn_span);
         }
-        if glitch {
-            frames[t] = WorldPose {
-                positions: std::array::from_fn(|j| prev.positions[j].lerp(next.positions[j], 0.5)),
-                rotations: std::array::from_fn(|j| prev.rotations[j].slerp(next.rotations[j], 0.5)),
-            };
-            repaired.push(t);
-        }
+        hit
+    };
+    let candidates: Vec<usize> = (1..frames.len().saturating_sub(1)).filter(|t| glitched(*t, frames).iter().any(|h| *h)).collect();
+    if candidates.len() as f64 > GLITCH_MAX_SHARE * frames.len() as f64 {
+        return GlitchRepair { repaired: Vec::new(), left_alone: candidates.len() };
     }
-    repaired
+    let mut repaired = Vec::new();
+    for t in candidates {
+        // Re-tested in order: repairing frame t can settle frame t + 1.
+        let hit = glitched(t, frames);
+        if !hit.iter().any(|h| *h) {
+            continue;
+        }
+        let (prev, next) = (frames[t - 1], frames[t + 1]);
+        for j in (0..JOINT_COUNT).filter(|j| hit[*j]) {
+            frames[t].positions[j] = prev.positions[j].lerp(next.positions[j], 0.5);
+            frames[t].rotations[j] = prev.rotations[j].slerp(next.rotations[j], 0.5);
+        }
+        repaired.push(t);
+    }
+    GlitchRepair { repaired, left_alone: 0 }
 }

@@ -40,13 +40,16 @@ fn local_rotation(channels: &[Channel], values: &[f32]) -> Quat {
 pub struct Kinematics<'a> {
     bvh: &'a Bvh,
     needed: Vec<bool>,
+    /// Turns the file's world into a +Y-up one (identity for +Y-up files), applied at the roots.
+    up: Quat,
     pub positions: Vec<Vec3>,
     pub rotations: Vec<Quat>,
 }
 
 impl<'a> Kinematics<'a> {
-    /// `targets` are the joints whose placement is wanted; their ancestors are added.
-    pub fn new(bvh: &'a Bvh, targets: &[usize]) -> Self {
+    /// `targets` are the joints whose placement is wanted; their ancestors are added. `up`
+    /// turns the file's world into a +Y-up one (see `orient`).
+    pub fn new(bvh: &'a Bvh, targets: &[usize], up: Quat) -> Self {
         let n = bvh.joints.len();
         let mut needed = vec![false; n];
         for &t in targets {
@@ -59,7 +62,7 @@ impl<'a> Kinematics<'a> {
                 j = bvh.joints[i].parent;
             }
         }
-        Kinematics { bvh, needed, positions: vec![Vec3::ZERO; n], rotations: vec![Quat::IDENTITY; n] }
+        Kinematics { bvh, needed, up, positions: vec![Vec3::ZERO; n], rotations: vec![Quat::IDENTITY; n] }
     }
 
     /// The rest pose: offsets only, no rotation.
@@ -96,8 +99,8 @@ impl<'a> Kinematics<'a> {
                     self.rotations[i] = (self.rotations[p] * local).normalize();
                 }
                 None => {
-                    self.positions[i] = offset;
-                    self.rotations[i] = local.normalize();
+                    self.positions[i] = self.up * offset;
+                    self.rotations[i] = (self.up * local).normalize();
                 }
             }
         }
@@ -165,7 +168,7 @@ mod tests {
     fn forward_kinematics_of_a_chain() {
         let text = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\nJOINT b\n{\nOFFSET 0 0 10\nCHANNELS 3 Yrotation Xrotation Zrotation\nEnd Site\n{\nOFFSET 0 0 5\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 90 0 0 0 90 0\n";
         let bvh = parse_bvh(text.as_bytes()).unwrap();
-        let mut k = Kinematics::new(&bvh, &[1]);
+        let mut k = Kinematics::new(&bvh, &[1], glam::Quat::IDENTITY);
         k.frame(0);
         // Root yaw 90° about +Y (right-handed) takes +Z to +X.
         assert!((k.positions[1] - Vec3::new(11.0, 2.0, 3.0)).length() < 1e-4, "{}", k.positions[1]);

@@ -5,11 +5,13 @@
 mod hygiene;
 mod kinematics;
 mod names;
+mod orient;
 mod parse;
 mod resample;
 mod retarget;
 
 pub use names::{JointMap, built_in_maps, load_mapping_json};
+pub use orient::UpAxis;
 pub use parse::{Bvh, BvhJoint, Channel, MAX_FRAMES, MAX_JOINTS, parse_bvh};
 
 use crate::error::{Error, Result};
@@ -31,6 +33,8 @@ pub struct ImportOptions {
     pub drop_tpose: bool,
     /// Detect and repair single-frame glitches.
     pub repair_glitches: bool,
+    /// The file's up axis, or `Auto` to detect it from the rest pose and the motion.
+    pub up: UpAxis,
 }
 
 impl Default for ImportOptions {
@@ -42,6 +46,7 @@ impl Default for ImportOptions {
             scale: None,
             drop_tpose: true,
             repair_glitches: true,
+            up: UpAxis::Auto,
         }
     }
 }
@@ -68,8 +73,14 @@ pub struct ImportedClip {
     pub repaired_glitches: Vec<usize>,
     /// Joints the file lacks, interpolated or derived (see `docs/IMPORT.md`).
     pub synthesised: Vec<Joint>,
-    /// Height of the lowest foot or toe joint over the clip (the clip's floor).
+    /// Height of the lowest joint over the clip (the clip's floor: the toes when it stands,
+    /// the back when it lies).
     pub floor_height: f32,
+    /// The file's up axis ("+Y", "+Z", ...) and how it was decided ("rest pose and motion", "given", ...).
+    pub up_axis: String,
+    /// What else the import decided that a user should know (a T-pose kept, a frame time
+    /// snapped to its rate, figures of the file not imported), one sentence each.
+    pub notes: Vec<String>,
 }
 
 impl ImportedClip {
@@ -138,7 +149,9 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
     check_frame_counts(&bvh, options.target_fps)?;
     let source_names: Vec<String> = bvh.joints.iter().map(|j| j.name.clone()).collect();
     let (map_name, assignment) = names::choose(options.mapping.as_ref(), &source_names)?;
-    let retargeter = retarget::Retargeter::new(&bvh, &assignment, options.scale);
+    let orientation = orient::orient(&bvh, &assignment, options.up);
+    orient::check_humanoid(&bvh, &assignment, &orientation)?;
+    let retargeter = retarget::Retargeter::new(&bvh, &assignment, options.scale, orientation.up);
     let mut kin = retargeter.kinematics(&bvh);
     let mut raw: Vec<retarget::WorldPose> = (0..bvh.frame_count)
         .map(|t| {
@@ -148,10 +161,35 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
         .collect();
 
     let source_fps = 1.0 / bvh.frame_time;
-    let dropped_frames = if options.drop_tpose { hygiene::leading_tpose(&raw, source_fps) } else { 0 };
+    let mut notes = Vec::new();
+    if bvh.frame_time != bvh.frame_time_written {
+        notes.push(format!("frame time {} s taken as 1/{} s, the rate it rounds", bvh.frame_time_written, (source_fps * 1000.0).round() / 1000.0));
+    }
+    let tpose = if options.drop_tpose { hygiene::leading_tpose(&raw, source_fps) } else { 0 };
+    // Dropping must leave the clip its motion: at least four times what goes, and half a second.
+    let dropped_frames = if tpose > 0 && (raw.len() - tpose < 4 * tpose || ((raw.len() - tpose) as f64) < 0.5 * source_fps) {
+        notes.push(format!(
+            "kept a leading T-pose ({tpose} frames): dropping it would leave only {} of {} frames",
+            raw.len() - tpose,
+            raw.len()
+        ));
+        0
+    } else {
+        tpose
+    };
     raw.drain(..dropped_frames);
     let repaired_glitches = if options.repair_glitches {
-        hygiene::repair_glitches(&mut raw).into_iter().map(|t| t + dropped_frames).collect()
+        let repair = hygiene::repair_glitches(&mut raw, source_fps);
+        if repair.left_alone > 0 {
+            let n = repair.left_alone;
+            notes.push(format!(
+                "left {n} frame{} that jump{} like glitches as {}: so many is the motion itself, not capture errors",
+                if n == 1 { "" } else { "s" },
+                if n == 1 { "s" } else { "" },
+                if n == 1 { "it is" } else { "they are" }
+            ));
+        }
+        repair.repaired.into_iter().map(|t| t + dropped_frames).collect()
     } else {
         Vec::new()
     };
@@ -167,9 +205,8 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
     let lengths = retarget::mean_bone_lengths(&raw);
     let frames: Vec<Pose> = resampled.iter().map(|p| retarget::rigid_pose(p, &lengths)).collect();
     check_finite(&frames)?;
-    let feet = [Joint::LeftFoot, Joint::LeftToes, Joint::RightFoot, Joint::RightToes];
-    let floor_height =
-        frames.iter().flat_map(|p| feet.map(|j| p.position(j).y)).fold(f32::INFINITY, f32::min);
+    // The lowest joint over the clip: the toes of a standing clip, the back of a lying one.
+    let floor_height = frames.iter().flat_map(|p| p.joints.iter().map(|j| j.position.y)).fold(f32::INFINITY, f32::min);
     Ok(ImportedClip {
         frames,
         fps: options.target_fps,
@@ -183,6 +220,8 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
         repaired_glitches,
         synthesised: retargeter.synthesised(),
         floor_height,
+        up_axis: format!("{} ({})", orientation.axis, orientation.source),
+        notes,
     })
 }
 

@@ -59,6 +59,7 @@ enum Plan {
 pub struct Retargeter {
     plan: [Plan; JOINT_COUNT],
     targets: Vec<usize>,
+    up: Quat,
     pub scale: f32,
     pub unit: &'static str,
 }
@@ -80,10 +81,11 @@ fn arc(from: Vec3, to: Vec3) -> Option<Quat> {
 }
 
 impl Retargeter {
-    /// `scale` overrides the detected unit (metres per file unit).
-    pub fn new(bvh: &Bvh, assignment: &Assignment, scale: Option<f32>) -> Retargeter {
+    /// `scale` overrides the detected unit (metres per file unit); `up` turns the file's world
+    /// +Y-up (see `orient`).
+    pub fn new(bvh: &Bvh, assignment: &Assignment, scale: Option<f32>, up: Quat) -> Retargeter {
         let targets: Vec<usize> = assignment.iter().flatten().copied().collect();
-        let mut kin = Kinematics::new(bvh, &targets);
+        let mut kin = Kinematics::new(bvh, &targets, up);
         kin.rest();
         let src = |j: Joint| assignment[j.index()];
         let at = |s: usize| mirror_point(kin.positions[s]);
@@ -127,7 +129,8 @@ impl Retargeter {
                 matches!(Joint::ALL[j], LeftFoot | RightFoot).then_some(())?;
                 let joint = &bvh.joints[s];
                 let tip = joint.end_site.or_else(|| bvh.joints.iter().find(|c| c.parent == Some(s)).map(|c| c.offset))?;
-                Some((mirror_point(tip), REST_OFFSETS[LeftToes.index()]))
+                // A local offset: in the rest pose only the root's turn to +Y up applies.
+                Some((mirror_point(up * tip), REST_OFFSETS[LeftToes.index()]))
             });
             let lateral = |l: Joint, r: Joint| Some((at(src(r)?) - at(src(l)?), rest[r.index()] - rest[l.index()]));
             let two_axis = match Joint::ALL[j] {
@@ -145,7 +148,7 @@ impl Retargeter {
             };
             plan[j] = Plan::Mapped { src: s, correction: tpose[j].inverse() };
         }
-        Retargeter { plan, targets, scale, unit }
+        Retargeter { plan, targets, up, scale, unit }
     }
 
     /// The joints the recipe synthesises because the file lacks them.
@@ -154,7 +157,7 @@ impl Retargeter {
     }
 
     pub fn kinematics<'a>(&self, bvh: &'a Bvh) -> Kinematics<'a> {
-        Kinematics::new(bvh, &self.targets)
+        Kinematics::new(bvh, &self.targets, self.up)
     }
 
     /// The 21-joint pose of the frame last solved in `kin`.

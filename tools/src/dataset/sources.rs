@@ -76,16 +76,7 @@ pub fn bvh_files(dir: &Path) -> Result<Vec<PathBuf>> {
 fn import_file(path: &Path, min_frames: usize) -> Result<Vec<Pose>> {
     let bytes = std::fs::read(path).map_err(|e| Error::invalid(format!("cannot read: {e}")))?;
     let options = ImportOptions { min_frames, ..ImportOptions::default() };
-    let clip = import_bvh(&bytes, &options)?;
-    let floor = clip.floor_height;
-    Ok(clip
-        .frames
-        .into_iter()
-        .map(|mut p| {
-            p.joints.iter_mut().for_each(|j| j.position.y -= floor);
-            p
-        })
-        .collect())
+    Ok(import_bvh(&bytes, &options)?.grounded_frames())
 }
 
 /// Imports every BVH under `mocap_root/source/sub` that yields at least one

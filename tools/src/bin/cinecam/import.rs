@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use cinecam::Scene;
-use cinecam::bvh::{ImportOptions, import_bvh, load_mapping_json};
+use cinecam::bvh::{ImportOptions, UpAxis, import_bvh, load_mapping_json};
 
 use crate::common::{CliResult, read_text, write_text};
 
@@ -25,9 +25,22 @@ pub struct Args {
     /// Refuse clips shorter than this many output frames.
     #[arg(long, default_value_t = 1)]
     min_frames: usize,
-    /// The scene's emotion E (> 0).
+    /// The scene's emotion E (0.05 to 3).
     #[arg(long, default_value_t = 1.0)]
     emotion: f32,
+    /// The file's up axis: auto (detected from the rest pose and the motion, and reported), y or z.
+    #[arg(long, default_value = "auto", value_parser = parse_up)]
+    up: UpAxis,
+    /// Keep a leading calibration T-pose instead of dropping it.
+    #[arg(long)]
+    keep_tpose: bool,
+    /// Leave single-frame glitches as they are instead of repairing them.
+    #[arg(long)]
+    no_glitch_repair: bool,
+}
+
+fn parse_up(s: &str) -> Result<UpAxis, String> {
+    UpAxis::parse(s).ok_or_else(|| format!("expected auto, y or z, got {s:?}"))
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -36,14 +49,22 @@ pub fn run(args: Args) -> CliResult {
         Some(path) => Some(load_mapping_json(&read_text(path)?).map_err(|e| format!("{}: {e}", path.display()))?),
         None => None,
     };
-    let options = ImportOptions { target_fps: args.fps, min_frames: args.min_frames, mapping, ..ImportOptions::default() };
+    let options = ImportOptions {
+        target_fps: args.fps,
+        min_frames: args.min_frames,
+        mapping,
+        up: args.up,
+        drop_tpose: !args.keep_tpose,
+        repair_glitches: !args.no_glitch_repair,
+        ..ImportOptions::default()
+    };
     let clip = import_bvh(&bytes, &options).map_err(|e| format!("{}: {e}", args.bvh.display()))?;
     let name = args.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let mut scene = Scene::from_motion(&name, clip.grounded_frames(), clip.fps, args.emotion).map_err(|e| e.to_string())?;
     scene.emotion = cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
     write_text(&args.out, &(scene.to_json() + "\n"))?;
     println!(
-        "wrote {}: {} frames at {} fps (from {} at {:.1} fps), map {}, unit {}{}{}",
+        "wrote {}: {} frames at {} fps (from {} at {:.1} fps), map {}, unit {}, up {}{}{}",
         args.out.display(),
         scene.frames.len(),
         clip.fps,
@@ -51,8 +72,12 @@ pub fn run(args: Args) -> CliResult {
         clip.source_fps,
         clip.map_name,
         clip.unit,
+        clip.up_axis,
         if clip.dropped_tpose { format!(", dropped a leading T-pose ({} frames)", clip.dropped_frames) } else { String::new() },
         if clip.repaired_glitches.is_empty() { String::new() } else { format!(", repaired glitches at file frames {:?}", clip.repaired_glitches) },
     );
+    for note in &clip.notes {
+        println!("note: {note}");
+    }
     Ok(())
 }
