@@ -26,7 +26,7 @@ type Table = [&'static [&'static str]; JOINT_COUNT];
 
 /// Rows in [`Joint::ALL`] order: Hips, Spine, Chest, Neck, Head, L shoulder,
 /// upper arm, lower arm, hand, R ..., L upper leg, lower leg, foot, toes, R ....
-const BUILT_IN: [(&str, Table); 7] = [
+const BUILT_IN: [(&str, Table); 11] = [
     ("unity", [
         &["Hips"], &["Spine"], &["Chest", "UpperChest"], &["Neck"], &["Head"],
         &["LeftShoulder"], &["LeftUpperArm"], &["LeftLowerArm"], &["LeftHand"],
@@ -81,6 +81,39 @@ const BUILT_IN: [(&str, Table); 7] = [
         &["UpperLeg_L"], &["LowerLeg_L"], &["Foot_L"], &["Toes_L"],
         &["UpperLeg_R"], &["LowerLeg_R"], &["Foot_R"], &["Toes_R"],
     ]),
+    // The CMU conversion with 3ds Max joint names: each joint is named for the anatomical
+    // joint at its start, so "LeftShoulder" is the upper arm and "LeftCollar" the clavicle.
+    ("cmu-3dsmax", [
+        &["Hips"], &["lowerback", "Spine"], &["Chest2", "Chest", "upperback"], &["Neck", "LowerNeck"], &["Head"],
+        &["LeftCollar"], &["LeftShoulder"], &["LeftElbow"], &["LeftWrist"],
+        &["RightCollar"], &["RightShoulder"], &["RightElbow"], &["RightWrist"],
+        &["LeftHip"], &["LeftKnee"], &["LeftAnkle"], &["LeftToe", "LeftToes"],
+        &["RightHip"], &["RightKnee"], &["RightAnkle"], &["RightToe", "RightToes"],
+    ]),
+    // 3ds Max Biped ("Bip01 L Thigh"; the "Bip01 " / "Bip001 " prefix is stripped before matching).
+    ("biped", [
+        &["Pelvis"], &["Spine"], &["Spine2", "Spine1"], &["Neck"], &["Head"],
+        &["L Clavicle"], &["L UpperArm"], &["L Forearm"], &["L Hand"],
+        &["R Clavicle"], &["R UpperArm"], &["R Forearm"], &["R Hand"],
+        &["L Thigh"], &["L Calf"], &["L Foot"], &["L Toe0"],
+        &["R Thigh"], &["R Calf"], &["R Foot"], &["R Toe0"],
+    ]),
+    // Blender Rigify, metarig or deform bones ("DEF-" / "ORG-" prefixes are stripped).
+    ("rigify", [
+        &["spine", "hips", "pelvis"], &["spine.001"], &["spine.003", "spine.002", "chest"], &["spine.004", "neck"], &["spine.006", "head", "spine.005"],
+        &["shoulder.L"], &["upper_arm.L"], &["forearm.L"], &["hand.L"],
+        &["shoulder.R"], &["upper_arm.R"], &["forearm.R"], &["hand.R"],
+        &["thigh.L"], &["shin.L"], &["foot.L"], &["toe.L"],
+        &["thigh.R"], &["shin.R"], &["foot.R"], &["toe.R"],
+    ]),
+    // Unreal Engine's mannequin.
+    ("unreal", [
+        &["pelvis"], &["spine_01"], &["spine_03", "spine_02"], &["neck_01"], &["head"],
+        &["clavicle_l"], &["upperarm_l"], &["lowerarm_l"], &["hand_l"],
+        &["clavicle_r"], &["upperarm_r"], &["lowerarm_r"], &["hand_r"],
+        &["thigh_l"], &["calf_l"], &["foot_l"], &["ball_l"],
+        &["thigh_r"], &["calf_r"], &["foot_r"], &["ball_r"],
+    ]),
 ];
 
 /// The built-in maps, in the order detection breaks ties.
@@ -124,9 +157,33 @@ pub fn load_mapping_json(text: &str) -> Result<JointMap> {
     Ok(JointMap { name: "custom".to_string(), candidates })
 }
 
-/// A name without namespace (`mixamorig:Hips` → `Hips`), for matching.
+/// A name without namespace (`mixamorig:Hips` → `Hips`), Biped prefix (`Bip01 L Thigh` →
+/// `L Thigh`) or Rigify layer prefix (`DEF-thigh.L` → `thigh.L`), for matching.
 fn bare(name: &str) -> &str {
-    name.rsplit(':').next().unwrap_or(name).trim()
+    let name = name.rsplit(':').next().unwrap_or(name).trim();
+    let name = ["DEF-", "ORG-"].iter().find_map(|p| name.strip_prefix(p)).unwrap_or(name);
+    match name.strip_prefix("Bip").map(|r| r.trim_start_matches(|c: char| c.is_ascii_digit())) {
+        Some(rest) if rest.len() < name.len() - 3 && rest.starts_with([' ', '_']) => rest[1..].trim_start(),
+        _ => name,
+    }
+}
+
+/// The names with a suffix they all share set aside (`Hips_2`, `Spine_2` → `Hips`, `Spine`):
+/// a separator (`_`, `.`, `-`, space) and letters or digits, as a second figure's joints get.
+/// Empty names (joints outside a figure) are kept empty and ignored.
+pub fn without_shared_suffix(names: &[String]) -> Vec<String> {
+    let used: Vec<&str> = names.iter().map(String::as_str).filter(|n| !n.is_empty()).collect();
+    let Some(first) = used.first() else { return names.to_vec() };
+    let suffix = first
+        .char_indices()
+        .filter(|(_, c)| matches!(c, '_' | '.' | '-' | ' '))
+        .map(|(i, _)| &first[i..])
+        .filter(|s| s.len() > 1 && s[1..].chars().all(|c| c.is_ascii_alphanumeric()))
+        .find(|s| used.iter().all(|n| n.ends_with(s) && n.len() > s.len()));
+    match suffix {
+        Some(s) => names.iter().map(|n| n.strip_suffix(s).unwrap_or(n).to_string()).collect(),
+        None => names.to_vec(),
+    }
 }
 
 /// For each cinecam joint, the index of the source joint playing it.
@@ -226,6 +283,40 @@ mod tests {
             "Hand_L", "Shoulder_R", "UpperArm_R", "LowerArm_R", "Hand_R", "UpperLeg_L", "LowerLeg_L", "Foot_L",
             "Toes_L", "UpperLeg_R", "LowerLeg_R", "Foot_R"];
         assert_eq!(detect(&bandai), "bandai");
+    }
+
+    #[test]
+    fn detects_3ds_max_biped_rigify_and_unreal_names() {
+        let max = ["Hips", "LHipJoint", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe", "RHipJoint", "RightHip", "RightKnee",
+            "RightAnkle", "RightToe", "lowerback", "Chest", "Chest2", "Neck", "Head", "LeftCollar", "LeftShoulder",
+            "LeftElbow", "LeftWrist", "RightCollar", "RightShoulder", "RightElbow", "RightWrist"];
+        let (name, a) = choose(None, &names(&max)).unwrap();
+        assert_eq!(name, "cmu-3dsmax");
+        assert_eq!(max[a[Joint::LeftUpperArm.index()].unwrap()], "LeftShoulder", "3ds Max names a bone by the joint it starts at");
+        assert_eq!(max[a[Joint::LeftShoulder.index()].unwrap()], "LeftCollar");
+        let biped: Vec<String> = ["", "Pelvis", "Spine", "Spine1", "Neck", "Head", "L Clavicle", "L UpperArm", "L Forearm",
+            "L Hand", "R Clavicle", "R UpperArm", "R Forearm", "R Hand", "L Thigh", "L Calf", "L Foot", "L Toe0", "R Thigh",
+            "R Calf", "R Foot", "R Toe0"]
+        .iter()
+        .map(|n| if n.is_empty() { "Bip01".to_string() } else { format!("Bip01 {n}") })
+        .collect();
+        let (name, a) = choose(None, &biped).unwrap();
+        assert_eq!(name, "biped");
+        assert_eq!(biped[a[Joint::Hips.index()].unwrap()], "Bip01 Pelvis");
+        assert_eq!(bare("Bip001 R Calf"), "R Calf");
+        let rigify: Vec<String> = ["spine", "spine.001", "spine.002", "spine.003", "spine.004", "spine.005", "spine.006",
+            "shoulder.L", "upper_arm.L", "forearm.L", "hand.L", "shoulder.R", "upper_arm.R", "forearm.R", "hand.R", "thigh.L",
+            "shin.L", "foot.L", "toe.L", "thigh.R", "shin.R", "foot.R", "toe.R"]
+        .iter()
+        .map(|n| format!("DEF-{n}"))
+        .collect();
+        let (name, a) = choose(None, &rigify).unwrap();
+        assert_eq!(name, "rigify");
+        assert_eq!(rigify[a[Joint::Head.index()].unwrap()], "DEF-spine.006");
+        let unreal = ["root", "pelvis", "spine_01", "spine_02", "spine_03", "neck_01", "head", "clavicle_l", "upperarm_l",
+            "lowerarm_l", "hand_l", "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r", "thigh_l", "calf_l", "foot_l", "ball_l",
+            "thigh_r", "calf_r", "foot_r", "ball_r"];
+        assert_eq!(detect(&unreal), "unreal");
     }
 
     #[test]

@@ -122,13 +122,17 @@ pub fn orient(bvh: &Bvh, a: &Assignment, option: UpAxis) -> Orientation {
     Orientation { up: to_y_up(direction), axis, source, rest_upright: shaped && dominant(rest).0 == axis }
 }
 
-/// The orientation for an up axis the caller gave.
-fn given(axis: &'static str, direction: Vec3, bvh: &Bvh, a: &Assignment) -> Orientation {
+/// The axis the rest pose stands along, when it is shaped like a body.
+pub fn rest_axis(bvh: &Bvh, a: &Assignment) -> Option<&'static str> {
     let targets: Vec<usize> = a.iter().flatten().copied().collect();
     let mut kin = Kinematics::new(bvh, &targets, Quat::IDENTITY);
     kin.rest();
-    let upright = rest_is_body(&kin, a) && body_axis(&kin, a).is_some_and(|r| dominant(r).0 == axis);
-    Orientation { up: to_y_up(direction), axis, source: "given", rest_upright: upright }
+    rest_is_body(&kin, a).then(|| body_axis(&kin, a).map(|r| dominant(r).0)).flatten()
+}
+
+/// The orientation for an up axis the caller gave.
+fn given(axis: &'static str, direction: Vec3, bvh: &Bvh, a: &Assignment) -> Orientation {
+    Orientation { up: to_y_up(direction), axis, source: "given", rest_upright: rest_axis(bvh, a) == Some(axis) }
 }
 
 /// The left leg's two bones (hip to knee to ankle) in the pose last solved in `kin`.

@@ -181,9 +181,11 @@ fn short_clips_and_unknown_rigs_are_refused() {
     let e = import_bvh(text.as_bytes(), &options).unwrap_err();
     assert_eq!(e.kind, crate::ErrorKind::InvalidArgument);
     assert!(e.message.contains("10 frames at 30 fps"), "{}", e.message);
+    // An unknown name is placed by structure (the left arm's third joint is its hand).
     let renamed = text.replace("LeftHand", "Paw_L");
-    let e = import_bvh(renamed.as_bytes(), &ImportOptions::default()).unwrap_err();
-    assert!(e.message.contains("LeftHand unmapped"), "{}", e.message);
+    let clip = import_bvh(renamed.as_bytes(), &ImportOptions::default()).unwrap();
+    assert_eq!(clip.map_name, "structure");
+    assert_eq!(clip.frames, import(&text).frames);
     let map = load_mapping_json(
         r#"{"Hips":"Hips","Spine":"Spine","Chest":"Spine2","Neck":"Neck","Head":"Head",
         "LeftShoulder":"LeftShoulder","LeftUpperArm":"LeftArm","LeftLowerArm":"LeftForeArm","LeftHand":"Paw_L",
@@ -205,4 +207,174 @@ fn bad_files_give_parse_errors_with_lines() {
     assert_eq!(e.kind, crate::ErrorKind::Parse);
     assert!(e.message.starts_with("line "), "{}", e.message);
     assert!(import_bvh(b"", &ImportOptions::default()).is_err());
+}
+
+/// The file's text with every joint renamed `j00`, `j01`, ... (names that say nothing).
+fn anonymous(text: &str) -> String {
+    let mut out = text.to_string();
+    for (k, name) in MIXAMO.iter().enumerate() {
+        out = out.replace(&format!(" {name}\n"), &format!(" j{k:02}\n"));
+    }
+    out
+}
+
+/// The same file written +Z up: every offset and position (x, y, z) becomes (x, -z, y), and each
+/// rotation channel turns with it (about X stays X, about Y becomes Z, about Z becomes -Y).
+fn z_up(text: &str) -> String {
+    let (head, motion) = text.split_at(text.find("MOTION").unwrap());
+    let mut out = String::new();
+    for line in head.lines() {
+        let t = line.trim_start();
+        let pad = &line[..line.len() - t.len()];
+        if let Some(v) = t.strip_prefix("OFFSET ") {
+            let v: Vec<f32> = v.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            out.push_str(&format!("{pad}OFFSET {} {} {}\n", v[0], -v[2], v[1]));
+        } else if t.starts_with("CHANNELS 6") {
+            out.push_str(&format!("{pad}CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"));
+        } else if t.starts_with("CHANNELS 3") {
+            out.push_str(&format!("{pad}CHANNELS 3 Yrotation Xrotation Zrotation\n"));
+        } else {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    let mut lines = motion.lines();
+    for _ in 0..3 {
+        out.push_str(lines.next().unwrap());
+        out.push('\n');
+    }
+    for row in lines {
+        let v: Vec<f32> = row.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        let mut w = vec![v[0], -v[2], v[1]];
+        // Each joint's Z, X, Y angles become its -Y, X, Z ones, written as Y, X, Z channels.
+        for a in v[3..].chunks(3) {
+            w.extend([-a[0], a[1], a[2]]);
+        }
+        out.push_str(&w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" "));
+        out.push('\n');
+    }
+    out
+}
+
+fn close(a: &[Pose], b: &[Pose], tol: f32) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.joints.iter().zip(&q.joints).all(|(j, k)| j.position.distance(k.position) < tol))
+}
+
+#[test]
+fn a_rig_whose_names_say_nothing_is_placed_by_structure() {
+    let text = write_bvh(&MIXAMO, &[], &walk(30));
+    let clip = import(&anonymous(&text));
+    assert_eq!(clip.map_name, "structure");
+    // Sides from the rest pose (the toes point forward): the same body as the named file.
+    assert!(close(&clip.frames, &import(&text).frames, 1e-5));
+    // Names that match no map and a structure with no arms: the error names what is missing.
+    let armless = anonymous(&write_bvh(&MIXAMO, &[6, 7, 8, 10, 11, 12], &walk(3)));
+    let e = import_bvh(armless.as_bytes(), &ImportOptions::default()).err().expect("refused");
+    assert!(e.message.contains("nor could the skeleton's structure place LeftUpperArm, LeftLowerArm, LeftHand"), "{}", e.message);
+    let legless = anonymous(&write_bvh(&MIXAMO, &[14, 15, 16, 18, 19, 20], &walk(3)));
+    let e = import_bvh(legless.as_bytes(), &ImportOptions::default()).err().expect("refused");
+    assert!(e.message.contains("nor does its structure hold a human figure"), "{}", e.message);
+}
+
+#[test]
+fn three_ds_max_cmu_names_import_without_a_map() {
+    const MAX: [&str; JOINT_COUNT] = [
+        "Hips", "lowerback", "Chest2", "Neck", "Head", "LeftCollar", "LeftShoulder", "LeftElbow", "LeftWrist",
+        "RightCollar", "RightShoulder", "RightElbow", "RightWrist", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe",
+        "RightHip", "RightKnee", "RightAnkle", "RightToe",
+    ];
+    let frames = walk(20);
+    let clip = import(&write_bvh(&MAX, &[], &frames));
+    assert_eq!(clip.map_name, "cmu-3dsmax");
+    assert!(close(&clip.frames, &import(&write_bvh(&MIXAMO, &[], &frames)).frames, 1e-5));
+}
+
+#[test]
+fn a_z_up_file_is_detected_and_comes_in_standing() {
+    let text = write_bvh(&MIXAMO, &[], &walk(30));
+    let clip = import(&z_up(&text));
+    assert!(clip.up_axis.starts_with("+Z (rest pose"), "{}", clip.up_axis);
+    let y_up = import(&text);
+    assert!(y_up.up_axis.starts_with("+Y"), "{}", y_up.up_axis);
+    assert!(close(&clip.frames, &y_up.frames, 1e-4), "the Z-up file is the same walk");
+    // Told another axis, the import does as told and says what the rest pose says.
+    let options = ImportOptions { up: UpAxis::Y, ..ImportOptions::default() };
+    let told = import_bvh(z_up(&text).as_bytes(), &options).unwrap();
+    assert_eq!(told.up_axis, "+Y (given)");
+    assert!(told.notes.iter().any(|n| n.contains("the rest pose stands along +Z")), "{:?}", told.notes);
+}
+
+#[test]
+fn a_body_that_is_not_human_is_refused_with_the_reason() {
+    // The spine along the ground, as a quadruped's: named like a human, shaped like none.
+    let text = write_bvh(&MIXAMO, &[], &walk(5));
+    let spine_line = text.lines().skip_while(|l| !l.contains("JOINT mixamorig:Spine")).nth(2).unwrap().to_string();
+    let flat = text.replacen(&spine_line, "    OFFSET 0 0 60", 1);
+    let e = import_bvh(flat.as_bytes(), &ImportOptions::default()).unwrap_err();
+    assert!(e.message.contains("not a plausible human body") && e.message.contains("spine"), "{}", e.message);
+}
+
+#[test]
+fn every_figure_of_a_file_becomes_an_actor() {
+    let text = write_bvh(&MIXAMO, &[], &walk(20));
+    let (head, motion) = text.split_at(text.find("MOTION").unwrap());
+    let body = head.trim_start_matches("HIERARCHY\n").replacen("ROOT ", "JOINT ", 1);
+    let second = body.replace("mixamorig:", "mixamorig:").lines().map(|l| if l.contains("JOINT ") { format!("{l}_2") } else { l.to_string() }).collect::<Vec<_>>().join("\n");
+    let indent = |s: &str| s.lines().map(|l| format!("  {l}")).collect::<Vec<_>>().join("\n");
+    let mut file = format!("HIERARCHY\nROOT Stage\n{{\n  OFFSET 0 0 0\n  CHANNELS 0\n{}\n{}\n}}\n", indent(&body), indent(&second));
+    let mut lines = motion.lines();
+    for _ in 0..3 {
+        file.push_str(lines.next().unwrap());
+        file.push('\n');
+    }
+    for row in lines {
+        // The second figure: the same motion 100 cm along +X.
+        let v: Vec<f32> = row.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        let mut w = v.clone();
+        w[0] += 100.0;
+        file.push_str(&format!("{} {}\n", row, w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")));
+    }
+    let clip = import(&file);
+    assert_eq!(clip.others.len(), 1, "two figures");
+    assert_eq!(clip.others[0].name, "mixamorig:Hips_2");
+    assert_eq!(clip.others[0].map_name, "mixamo", "the shared suffix set aside");
+    let shifted: Vec<Pose> = clip.frames.iter().map(|p| Pose { joints: p.joints.map(|j| crate::placement::Placement { position: j.position - Vec3::X, ..j }) }).collect();
+    assert!(close(&clip.others[0].frames, &shifted, 1e-4), "the second figure 1 m to the first's right (cinecam mirrors X)");
+}
+
+#[test]
+fn short_clips_keep_their_frames_and_their_motion() {
+    // A T-pose then 4 frames: dropping the T-pose and its blend would leave one frame.
+    let mut frames = vec![(Vec3::new(0.0, 97.0, 0.0), [[0.0; 3]; JOINT_COUNT])];
+    frames.extend(walk(4));
+    let clip = import(&write_bvh(&MIXAMO, &[], &frames));
+    assert_eq!((clip.dropped_frames, clip.frames.len()), (0, 5));
+    assert!(clip.notes.iter().any(|n| n.contains("kept a leading T-pose")), "{:?}", clip.notes);
+    // A glitch in a 6-frame clip is a sixth of it: motion, not a capture error; left alone.
+    let mut frames = walk(6);
+    frames[3].1[Joint::LeftLowerLeg.index()] = [0.0, 120.0, 0.0];
+    let clip = import(&write_bvh(&MIXAMO, &[], &frames));
+    assert!(clip.repaired_glitches.is_empty());
+    assert!(clip.notes.iter().any(|n| n.contains("like glitches")), "{:?}", clip.notes);
+    // Either rule off by option.
+    let options = ImportOptions { drop_tpose: false, repair_glitches: false, ..ImportOptions::default() };
+    let mut long = vec![(Vec3::new(0.0, 97.0, 0.0), [[0.0; 3]; JOINT_COUNT])];
+    long.extend(walk(40));
+    long[20].1[Joint::LeftLowerLeg.index()] = [0.0, 120.0, 0.0];
+    let clip = import_bvh(write_bvh(&MIXAMO, &[], &long).as_bytes(), &options).unwrap();
+    assert_eq!((clip.dropped_frames, clip.repaired_glitches.len(), clip.frames.len()), (0, 0, 41));
+}
+
+#[test]
+fn a_rounded_frame_time_keeps_the_last_frame_and_lone_cr_lines_parse() {
+    // 121 frames written 0.008333 s apart are one second at 120 fps: 31 frames at 30 fps.
+    let text = write_bvh(&MIXAMO, &[], &walk(121)).replace("Frame Time: 0.0333333", "Frame Time: 0.008333");
+    let clip = import(&text);
+    assert_eq!(clip.frames.len(), 31);
+    assert!(clip.notes.iter().any(|n| n.contains("0.008333 s taken as 1/120 s")), "{:?}", clip.notes);
+    // Classic Mac line ends: the same clip.
+    let cr = text.replace('\n', "\r");
+    assert_eq!(import(&cr).frames, clip.frames);
+    let e = import_bvh(cr.replace("End Site", "End Sight").as_bytes(), &ImportOptions::default()).unwrap_err();
+    assert!(!e.message.starts_with("line 1:"), "{}", e.message);
 }

@@ -44,7 +44,8 @@ pub unsafe extern "C" fn cinecam_scene_from_bvh(bytes: *const u8, len: usize, fp
         let bytes = input(bytes, len, "bytes")?;
         let target_fps = if fps == 0.0 { 30.0 } else { fps };
         let clip = import_bvh(bytes, &ImportOptions { target_fps, ..ImportOptions::default() })?;
-        let inner = Scene::from_motion("bvh", clip.grounded_frames(), clip.fps, 1.0)?;
+        let mut inner = Scene::from_motion("bvh", clip.grounded_frames(), clip.fps, 1.0)?;
+        inner.other_actors = clip.grounded_others();
         out[0] = Box::into_raw(Box::new(cinecam_scene { inner }));
         Ok(())
     })

@@ -130,12 +130,8 @@ pub fn generate_clip(params: &ClipParams) -> Result<Clip> {
             params.frames
         )));
     }
-    if !(params.emotion.is_finite() && params.emotion > 0.0) {
-        return Err(Error::invalid(format!(
-            "emotion must be finite and > 0, got {}",
-            params.emotion
-        )));
-    }
+    // The range every camera model accepts: a clip made for E is one the scene can be shot at.
+    cinecam::limits::check_emotion(params.emotion, "emotion")?;
     let mut rng = Rng::new(params.seed);
     let body = Body::random(&mut rng);
     let duration = params.frames as f32 / FPS;

@@ -9,7 +9,7 @@ use super::label;
 use super::font;
 use super::{MAX_CELL_SIDE, PreviewOptions};
 use cinecam::composition::{self, LineAxis};
-use cinecam::error::{Error, Result};
+use cinecam::error::Result;
 use cinecam::intrinsics::Intrinsics;
 use cinecam::placement::Placement;
 use cinecam::pose::Pose;
@@ -18,19 +18,19 @@ use cinecam::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint, PARENTS};
 /// Radius of the head drawn around the Head joint, metres.
 const HEAD_RADIUS_M: f32 = 0.11;
 
-/// Size in pixels of one view: `cell_width` wide, the height following the
-/// frame's aspect; refused when the height would leave 1..=MAX_CELL_SIDE.
+/// Size in pixels of one view: `cell_width` wide and the height following the frame's aspect,
+/// or, for a frame so tall that would pass MAX_CELL_SIDE, MAX_CELL_SIDE high and as wide as the
+/// aspect gives (at least 1 px): every frame the intrinsics accept can be previewed.
 pub fn view_size(intrinsics: &Intrinsics, options: &PreviewOptions) -> Result<(u32, u32)> {
     options.validate()?;
     intrinsics.validate()?;
-    let h = (options.cell_width as f32 * intrinsics.height_px as f32 / intrinsics.width_px as f32).round();
-    if !(1.0..=MAX_CELL_SIDE as f32).contains(&h) {
-        return Err(Error::invalid(format!(
-            "a {} px wide view of a {} x {} frame would be {h} px high; expected 1..={MAX_CELL_SIDE}",
-            options.cell_width, intrinsics.width_px, intrinsics.height_px
-        )));
+    let aspect = intrinsics.height_px as f64 / intrinsics.width_px as f64;
+    let h = (options.cell_width as f64 * aspect).round();
+    if h > MAX_CELL_SIDE as f64 {
+        let w = (MAX_CELL_SIDE as f64 / aspect).round().max(1.0);
+        return Ok((w as u32, MAX_CELL_SIDE));
     }
-    Ok((options.cell_width, h as u32))
+    Ok((options.cell_width, h.max(1.0) as u32))
 }
 
 /// Maps full-resolution pixels (u, v) to view pixels; u and v scale separately

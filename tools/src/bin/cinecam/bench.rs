@@ -14,7 +14,7 @@ use crate::common::CliResult;
 #[command(after_help = "Example:\n  cinecam bench --pairs 2000")]
 pub struct Args {
     /// Benchmark pairs to cycle through.
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 2000, value_parser = crate::common::count(1_000_000))]
     pairs: usize,
     /// Motion capture to measure BVH import throughput on (skipped if absent).
     #[arg(long, default_value = "../shared/mocap")]

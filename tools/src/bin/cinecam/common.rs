@@ -6,6 +6,27 @@ use cinecam::{Scene, error::Error};
 
 pub type CliResult = Result<(), String>;
 
+/// The parser of a count flag: 1 to `max`, so a slip such as `--pairs 18446744073709551615`
+/// is refused with the range before anything is allocated for it.
+pub fn count(max: u64) -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::<usize>::new().range(1..=max)
+}
+
+/// A panic hook that ends the process quietly, as a shell's SIGPIPE would (status 141), when
+/// stdout is a pipe closed early (`cinecam shoot ... | head -1`): printing then fails with
+/// "Broken pipe", which is not a bug to report with a backtrace.
+pub fn exit_quietly_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let message = payload.downcast_ref::<String>().map(String::as_str).or_else(|| payload.downcast_ref::<&str>().copied()).unwrap_or("");
+        if message.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default(info)
+    }));
+}
+
 pub fn read_text(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }

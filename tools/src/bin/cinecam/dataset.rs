@@ -15,8 +15,8 @@ pub struct Args {
     set: String,
     #[arg(long)]
     out: PathBuf,
-    /// Number of samples (psi, g).
-    #[arg(long)]
+    /// Number of samples (psi, g), 1 to 10,000,000.
+    #[arg(long, value_parser = crate::common::count(10_000_000))]
     samples: Option<usize>,
     #[arg(long, default_value_t = 0)]
     seed: u64,

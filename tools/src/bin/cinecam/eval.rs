@@ -18,9 +18,9 @@ enum Which {
     Adjust(crate::eval_adjust::AdjustArgs),
     /// The procedural action library's constraints over random clips (bones, limits, feet, torso, floor).
     Motion {
-        #[arg(long, default_value_t = 1000)]
+        #[arg(long, default_value_t = 1000, value_parser = crate::common::count(100_000))]
         clips: usize,
-        #[arg(long, default_value_t = 90)]
+        #[arg(long, default_value_t = 90, value_parser = crate::common::count(cinecam_tools::motion::MAX_FRAMES as u64))]
         frames: usize,
         #[arg(long, default_value_t = 2024)]
         seed: u64,
@@ -57,10 +57,10 @@ The test sets are built into --data on first use (seconds) and reused while thei
         #[arg(long, default_value = "docs/img")]
         img: std::path::PathBuf,
         /// ψ test pairs for Table I.
-        #[arg(long, default_value_t = 10_000)]
+        #[arg(long, default_value_t = 10_000, value_parser = crate::common::count(1_000_000))]
         psi_pairs: usize,
         /// Synthetic G test screenplays for the spatial and emotion studies.
-        #[arg(long, default_value_t = 200)]
+        #[arg(long, default_value_t = 200, value_parser = crate::common::count(100_000))]
         synthetic: usize,
     },
     /// Every camera method on real capture (BVH files or folders) at several emotions: framing, lead room, speed, jerk, shake, jumps.
@@ -256,7 +256,7 @@ pub struct ShotsArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Clips longer than this are cut to their first this many frames (keeps the run short).
-    #[arg(long, default_value_t = cinecam_tools::eval::shots::DEFAULT_MAX_FRAMES)]
+    #[arg(long, default_value_t = cinecam_tools::eval::shots::DEFAULT_MAX_FRAMES, value_parser = crate::common::count(cinecam::limits::MAX_FRAMES as u64))]
     max_frames: usize,
     /// A G weight file instead of the embedded default.
     #[arg(long)]

@@ -32,7 +32,7 @@ pub struct AdjustArgs {
     /// BVH files, or folders searched recursively for *.bvh (none: the synthetic benchmark).
     inputs: Vec<PathBuf>,
     /// Synthetic benchmark pairs (without clips).
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, default_value_t = 10_000, value_parser = crate::common::count(1_000_000))]
     pairs: usize,
     /// Seed of the benchmark pairs, or of the sampled frames and cameras.
     #[arg(long, default_value_t = 1)]
@@ -41,7 +41,7 @@ pub struct AdjustArgs {
     #[arg(long, default_value = "full-shot")]
     cameras: String,
     /// Frames per clip: frame 0 plus this many − 1 drawn at random (all frames of shorter clips).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, value_parser = crate::common::count(cinecam::limits::MAX_FRAMES as u64))]
     frames: usize,
     /// ψ weight files to evaluate (repeatable; `default` is the embedded ψ, the default when none is given).
     #[arg(long)]

@@ -23,7 +23,7 @@ pub struct Args {
     #[arg(long, default_value_t = 30.0)]
     fps: f32,
     /// Refuse clips shorter than this many output frames.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = crate::common::count(cinecam::limits::MAX_FRAMES as u64))]
     min_frames: usize,
     /// The scene's emotion E (0.05 to 3).
     #[arg(long, default_value_t = 1.0)]
@@ -61,6 +61,7 @@ pub fn run(args: Args) -> CliResult {
     let clip = import_bvh(&bytes, &options).map_err(|e| format!("{}: {e}", args.bvh.display()))?;
     let name = args.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let mut scene = Scene::from_motion(&name, clip.grounded_frames(), clip.fps, args.emotion).map_err(|e| e.to_string())?;
+    scene.other_actors = clip.grounded_others();
     scene.emotion = cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
     write_text(&args.out, &(scene.to_json() + "\n"))?;
     println!(
@@ -76,6 +77,9 @@ pub fn run(args: Args) -> CliResult {
         if clip.dropped_tpose { format!(", dropped a leading T-pose ({} frames)", clip.dropped_frames) } else { String::new() },
         if clip.repaired_glitches.is_empty() { String::new() } else { format!(", repaired glitches at file frames {:?}", clip.repaired_glitches) },
     );
+    for figure in &clip.others {
+        println!("also imported figure {} (map {}) as a second actor", figure.name, figure.map_name);
+    }
     for note in &clip.notes {
         println!("note: {note}");
     }

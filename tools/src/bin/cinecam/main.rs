@@ -43,6 +43,7 @@ enum Command {
 }
 
 fn main() {
+    common::exit_quietly_on_broken_pipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Shoot(a) => generate::run_shoot(a),

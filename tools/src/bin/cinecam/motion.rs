@@ -16,9 +16,9 @@ pub struct Args {
     family: Option<String>,
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    #[arg(long, default_value_t = 150)]
+    #[arg(long, default_value_t = 150, value_parser = crate::common::count(cinecam_tools::motion::MAX_FRAMES as u64))]
     frames: usize,
-    /// Emotion E (> 0): tense E > 1 plays faster and larger, relaxed E < 1 slower and smaller.
+    /// Emotion E (0.05 to 3): tense E > 1 plays faster and larger, relaxed E < 1 slower and smaller.
     #[arg(long, default_value_t = 1.0)]
     emotion: f32,
     /// Where to write the scene JSON.
@@ -38,6 +38,7 @@ pub fn run(args: Args) -> CliResult {
     }
     let (Some(name), Some(out)) = (args.family, args.out) else { unreachable!("clap requires both without --list") };
     let family = ActionFamily::from_name(&name).map_err(|e| e.to_string())?;
+    cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
     let clip = generate_clip(&ClipParams { family, frames: args.frames, emotion: args.emotion, seed: args.seed }).map_err(|e| e.to_string())?;
     let scene = Scene::from_motion(&format!("{}_{}", family.name(), args.seed), clip.frames, FPS, args.emotion).map_err(|e| e.to_string())?;
     write_text(&out, &(scene.to_json() + "\n"))?;
