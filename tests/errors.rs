@@ -10,6 +10,8 @@ use std::ffi::CStr;
 use cinecam::ffi::cinecam_status::{self, *};
 use cinecam::ffi::*;
 
+#[path = "common/bvh_edits.rs"]
+mod bvh_edits;
 #[path = "../fuzz/src/lib.rs"]
 #[allow(dead_code)]
 mod fuzz_logic;
@@ -1666,11 +1668,9 @@ fn row_generator_live_stream_misuse() {
 
 /// The CMU seed of the bvh_import corpus, split into its HIERARCHY text and its frame lines.
 fn cmu_seed() -> (String, Vec<String>) {
-    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/bvh_import/cmu_6frames.bvh")).unwrap();
-    let text = String::from_utf8(bytes[1..].to_vec()).unwrap();
-    let motion = text.find("MOTION").unwrap();
-    let frames: Vec<String> = text[motion..].lines().skip(3).filter(|l| !l.trim().is_empty()).map(str::to_string).collect();
-    (text[..motion].to_string(), frames)
+    let text = bvh_edits::cmu(std::path::Path::new(env!("CARGO_MANIFEST_DIR")));
+    let (head, rows) = bvh_edits::split(&text);
+    (head.to_string(), rows.into_iter().map(str::to_string).collect())
 }
 
 fn bvh(hierarchy: &str, frame_time: f64, frames: &[String]) -> Vec<u8> {
@@ -1772,4 +1772,36 @@ fn round2_weight_metadata_out_of_range_is_refused_at_load() {
     let (st, g) = load_g(&ok);
     assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
     unsafe { cinecam_generator_free(g) };
+}
+
+#[test]
+fn round2_import_through_the_c_abi_never_distorts() {
+    let text = bvh_edits::cmu(std::path::Path::new(env!("CARGO_MANIFEST_DIR")));
+    let hips_and_head = |bytes: &[u8]| -> (f32, f32, usize) {
+        let (st, s) = from_bvh(bytes, 0.0);
+        assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
+        let mut info: cinecam_scene_info = unsafe { std::mem::zeroed() };
+        assert_eq!(unsafe { cinecam_scene_get_info(s, &mut info) }, CINECAM_STATUS_OK);
+        let mut out = vec![0.0f32; info.frame_count * 126];
+        assert_eq!(unsafe { cinecam_scene_get_frames(s, out.as_mut_ptr(), out.len()) }, CINECAM_STATUS_OK);
+        let mut n = 0;
+        let mut buf = vec![0u8; 1 << 20];
+        let cams: Vec<f32> = (0..info.frame_count).flat_map(|_| info.camera).collect();
+        assert_eq!(unsafe { cinecam_trajectory_to_json(s, cams.as_ptr(), cams.len(), buf.as_mut_ptr().cast(), buf.len(), &mut n) }, CINECAM_STATUS_OK);
+        unsafe { cinecam_scene_free(s) };
+        (out[1], out[4 * 6 + 1], info.frame_count)
+    };
+    // +Z up: the same standing body as the +Y file.
+    let y = hips_and_head(text.as_bytes());
+    let z = hips_and_head(bvh_edits::z_up(&text).as_bytes());
+    assert!((y.0 - z.0).abs() < 1e-3 && (y.1 - z.1).abs() < 1e-3 && y.1 > y.0 + 0.4, "{y:?} vs {z:?}");
+    // Two figures: both imported (the scene's first actor is the first figure).
+    let two = hips_and_head(bvh_edits::two_figures(&text).as_bytes());
+    assert!((two.1 - y.1).abs() < 1e-3, "{two:?}");
+    // Not a human body: refused with the reason.
+    let abdomen = text.lines().skip_while(|l| !l.contains("JOINT abdomen")).nth(2).unwrap().to_string();
+    let (st, s) = from_bvh(text.replacen(&abdomen, "OFFSET 0 0 60", 1).as_bytes(), 0.0);
+    assert_eq!(st, CINECAM_STATUS_INVALID_ARGUMENT);
+    assert!(message().contains("not a plausible human body"), "{}", message());
+    assert!(s.is_null());
 }

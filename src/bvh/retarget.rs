@@ -146,7 +146,9 @@ impl Retargeter {
                 (Some((bs, bc)), None) => arc(bs, bc).unwrap_or(parent_tpose),
                 _ => parent_tpose,
             };
-            plan[j] = Plan::Mapped { src: s, correction: tpose[j].inverse() };
+            // In the rest pose every joint's world rotation is the root's turn to +Y up (its
+            // channels are zero), so the correction undoes that turn as well.
+            plan[j] = Plan::Mapped { src: s, correction: (tpose[j] * mirror_rotation(up)).inverse() };
         }
         Retargeter { plan, targets, up, scale, unit }
     }

@@ -13,8 +13,11 @@ use super::parse::Bvh;
 use crate::skeleton::{JOINT_COUNT, Joint};
 
 /// A branch shorter than this share of its longest sibling is a helper, a prop or a twist
-/// joint, not a limb.
+/// joint, not a limb ...
 const SIGNIFICANT: f32 = 0.2;
+/// ... and so is one shorter than this share of the whole skeleton's reach (eyes, a jaw,
+/// finger tips: short branches among themselves, tiny beside a body).
+const SIGNIFICANT_OF_BODY: f32 = 0.08;
 /// The two legs' lengths agree within this ratio.
 const LEG_MATCH: f32 = 1.3;
 
@@ -24,6 +27,8 @@ struct Tree<'a> {
     children: Vec<Vec<usize>>,
     /// Longest path (sum of offsets, End Sites included) from a joint down to a leaf.
     reach: Vec<f32>,
+    /// The longest reach of any joint: the skeleton's scale.
+    scale: f32,
 }
 
 impl<'a> Tree<'a> {
@@ -41,7 +46,8 @@ impl<'a> Tree<'a> {
             let tip = bvh.joints[i].end_site.map_or(0.0, |e| e.length());
             reach[i] = children[i].iter().map(|&c| bvh.joints[c].offset.length() + reach[c]).fold(tip, f32::max);
         }
-        Tree { bvh, children, reach }
+        let scale = reach.iter().copied().fold(0.0, f32::max);
+        Tree { bvh, children, reach, scale }
     }
 
     /// Length of the bone from `j`'s parent to `j`.
@@ -57,7 +63,11 @@ impl<'a> Tree<'a> {
     /// `j`'s children that start a significant branch.
     fn limbs(&self, j: usize) -> Vec<usize> {
         let longest = self.children[j].iter().map(|&c| self.branch(c)).fold(0.0, f32::max);
-        self.children[j].iter().copied().filter(|&c| longest > 0.0 && self.branch(c) >= SIGNIFICANT * longest).collect()
+        self.children[j]
+            .iter()
+            .copied()
+            .filter(|&c| longest > 0.0 && self.branch(c) >= SIGNIFICANT * longest && self.branch(c) >= SIGNIFICANT_OF_BODY * self.scale)
+            .collect()
     }
 
     /// The chain from `start` following the longest significant child at each step.
@@ -199,8 +209,14 @@ pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assign
     branches.sort_by(|x, y| t.branch(*x).total_cmp(&t.branch(*y)));
     let neck_chain = t.chain(branches[0]);
     let arms = [branches[branches.len() - 2], branches[branches.len() - 1]];
-    // The head: the neck chain's last joint with channels (a channel-less tip is a head-top marker).
-    let head = neck_chain.iter().rev().copied().find(|&j| !bvh.joints[j].channels.is_empty() || neck_chain.len() == 1).unwrap_or(neck_chain[0]);
+    // The head: where the neck chain splits into a face (eyes, jaw), else its last joint with
+    // channels (a channel-less tip is a head-top marker).
+    let head = neck_chain
+        .iter()
+        .copied()
+        .find(|&j| t.limbs(j).len() >= 2)
+        .or_else(|| neck_chain.iter().rev().copied().find(|&j| !bvh.joints[j].channels.is_empty()))
+        .unwrap_or(neck_chain[0]);
     a[Joint::Head.index()] = Some(head);
     if head != neck_chain[0] {
         a[Joint::Neck.index()] = Some(neck_chain[0]);
