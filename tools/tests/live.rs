@@ -12,12 +12,10 @@ mod live_ffi;
 use std::path::Path;
 
 use cinecam::ffi::*;
-use live_ffi::{Stream, angle_deg, as_core, check, director_stream};
+use live_ffi::{Stream, angle_deg, as_core, check, director_stream, start_camera};
 use cinecam::live::frame_rate::{FrameRateReport, HostClock, HostRun, compare, run_host};
 use cinecam::live::{MAX_GAP_S, MODEL_FPS};
-use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
-use cinecam::full_shot::full_shot_camera;
-use cinecam::{ExactAdjuster, Intrinsics, Placement, Pose};
+use cinecam::{Intrinsics, Placement, Pose};
 
 // ---------------------------------------------------------------------------------------------
 // Thin safe wrappers over the C functions under test
@@ -72,26 +70,10 @@ struct Take {
     emotion: f32,
 }
 
-fn start_camera(pose: &Pose, azimuth: f32) -> Placement {
-    let i = Intrinsics::default();
-    ExactAdjuster::default().adjust(pose, &full_shot_camera(pose, &i, azimuth), &i).unwrap().placement
-}
-
 fn procedural_takes() -> Vec<Take> {
-    let families = [ActionFamily::Walk, ActionFamily::Talk, ActionFamily::TurnAround, ActionFamily::DanceStep, ActionFamily::Run, ActionFamily::SitDown];
-    families
-        .iter()
-        .enumerate()
-        .map(|(k, &family)| {
-            let clip = generate_clip(&ClipParams { frames: 300, ..ClipParams::new(family, 40 + k as u64) }).unwrap();
-            Take {
-                name: family.name().to_string(),
-                start: start_camera(&clip.frames[0], 30.0 + 15.0 * k as f32),
-                frames: clip.frames,
-                style: (k % 6) as u32,
-                emotion: [1.0, 1.6, 0.7][k % 3],
-            }
-        })
+    live_ffi::procedural_takes()
+        .into_iter()
+        .map(|(name, frames, start, k)| Take { name, frames, start, style: (k % 6) as u32, emotion: [1.0, 1.6, 0.7][k % 3] })
         .collect()
 }
 

@@ -14,15 +14,13 @@ use std::sync::Arc;
 
 use cinecam::director::Emotion;
 use cinecam::ffi::*;
-use live_ffi::{Stream, as_core, check, generator_stream};
+use live_ffi::{Stream, as_core, check, generator_stream, start_camera};
 use cinecam::kernels::Isa;
 use cinecam::live::frame_rate::{FrameRateReport, HostClock, HostRun, compare, pose_at, run_host};
 use cinecam::live::model::GeneratorModel;
 use cinecam::live::{CameraModel, MODEL_FPS};
-use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
 use cinecam::nn::Generator;
-use cinecam::full_shot::full_shot_camera;
-use cinecam::{ExactAdjuster, Intrinsics, Placement, Pose};
+use cinecam::{Placement, Pose};
 
 struct G(*mut cinecam_generator);
 
@@ -55,21 +53,9 @@ struct Take {
     emotion: f32,
 }
 
-fn start_camera(pose: &Pose, azimuth: f32) -> Placement {
-    let i = Intrinsics::default();
-    ExactAdjuster::default().adjust(pose, &full_shot_camera(pose, &i, azimuth), &i).unwrap().placement
-}
-
 fn takes() -> Vec<Take> {
-    let families = [ActionFamily::Walk, ActionFamily::Talk, ActionFamily::TurnAround, ActionFamily::DanceStep, ActionFamily::Run, ActionFamily::SitDown];
-    let mut takes: Vec<Take> = families
-        .iter()
-        .enumerate()
-        .map(|(k, &family)| {
-            let clip = generate_clip(&ClipParams { frames: 300, ..ClipParams::new(family, 40 + k as u64) }).unwrap();
-            Take { name: family.name().to_string(), start: start_camera(&clip.frames[0], 30.0 + 15.0 * k as f32), frames: clip.frames, emotion: [1.0, 1.6, 0.7][k % 3] }
-        })
-        .collect();
+    let mut takes: Vec<Take> =
+        live_ffi::procedural_takes().into_iter().map(|(name, frames, start, k)| Take { name, frames, start, emotion: [1.0, 1.6, 0.7][k % 3] }).collect();
     let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).join("../shared/mocap");
     for (k, file) in ["bandai-1/data/dataset-1_walk_normal_001.bvh", "bandai-1/data/dataset-1_dance-short_normal_001.bvh", "cmu/07/07_01.bvh"].iter().enumerate() {
         let Ok(text) = std::fs::read(root.join(file)) else {

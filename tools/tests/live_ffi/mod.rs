@@ -1,12 +1,15 @@
 //! Thin safe wrappers over the live loop's C functions, shared by tests/live.rs (the director
 //! stream and trajectories) and tests/live_generator.rs (G's stream): both stream families have
-//! the same push / reset / latency / free calls, so one wrapper drives either.
+//! the same push / reset / latency / free calls, so one wrapper drives either. Also the takes
+//! both feed their streams: the same procedural clips from the same adjusted start cameras.
 
 #![allow(dead_code)]
 
 use cinecam::ffi::*;
+use cinecam::full_shot::full_shot_camera;
 use cinecam::pose::POSE_FLOATS;
-use cinecam::{Error, ErrorKind, Intrinsics, Placement, Pose};
+use cinecam::{Error, ErrorKind, ExactAdjuster, Intrinsics, Placement, Pose};
+use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
 
 pub type FfiResult<T> = Result<T, (cinecam_status, String)>;
 
@@ -111,4 +114,25 @@ pub fn generator_stream(g: *const cinecam_generator, start: &Placement, emotion:
 pub fn angle_deg(a: &Placement, b: &Placement) -> f64 {
     use cinecam::live::spline::{rotation_angle, rotation_of};
     rotation_angle(rotation_of(a), rotation_of(b)).to_degrees()
+}
+
+/// The exact adjuster's camera for `pose` from import's full shot at `azimuth`.
+pub fn start_camera(pose: &Pose, azimuth: f32) -> Placement {
+    let i = Intrinsics::default();
+    ExactAdjuster::default().adjust(pose, &full_shot_camera(pose, &i, azimuth), &i).unwrap().placement
+}
+
+/// Six procedural 300-frame clips (walk, talk, turn, dance, run, sit down), each with its start
+/// camera and its index: (name, frames, start, k).
+pub fn procedural_takes() -> Vec<(String, Vec<Pose>, Placement, usize)> {
+    let families = [ActionFamily::Walk, ActionFamily::Talk, ActionFamily::TurnAround, ActionFamily::DanceStep, ActionFamily::Run, ActionFamily::SitDown];
+    families
+        .iter()
+        .enumerate()
+        .map(|(k, &family)| {
+            let clip = generate_clip(&ClipParams { frames: 300, ..ClipParams::new(family, 40 + k as u64) }).unwrap();
+            let start = start_camera(&clip.frames[0], 30.0 + 15.0 * k as f32);
+            (family.name().to_string(), clip.frames, start, k)
+        })
+        .collect()
 }
