@@ -1749,6 +1749,23 @@ fn round2_an_upsampled_long_frame_time_is_refused_before_it_allocates() {
 }
 
 #[test]
+fn round2_wrong_json_types_are_refused_not_defaulted() {
+    for (extra, needle) in [
+        (r#""name": 7,"#, "name: expected a string, got a number"),
+        (r#""segments": [{"actor": 0, "frames": [0, 1], "transition": 5}],"#, "segments[0].transition: expected a string, got a number"),
+    ] {
+        let (st, s) = parse(&scene_with(extra, &one_frame()));
+        assert_eq!(st, CINECAM_STATUS_PARSE_ERROR, "{extra}: {}", message());
+        assert!(message().contains(needle), "{}", message());
+        assert!(s.is_null());
+    }
+    // A byte-order mark is skipped.
+    let (st, s) = parse(&format!("\u{feff}{}", scene_with("", &one_frame())));
+    assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
+    unsafe { cinecam_scene_free(s) };
+}
+
+#[test]
 fn round2_weight_metadata_out_of_range_is_refused_at_load() {
     // Each loaded before and failed on every later call ("accepts 3 <= E <= 0.05").
     let cases: [(&str, serde_json::Value, &str); 7] = [
@@ -1798,6 +1815,17 @@ fn round2_import_through_the_c_abi_never_distorts() {
     // Two figures: both imported (the scene's first actor is the first figure).
     let two = hips_and_head(bvh_edits::two_figures(&text).as_bytes());
     assert!((two.1 - y.1).abs() < 1e-3, "{two:?}");
+    // 3ds Max names for the same skeleton: mapped by name, the same body.
+    let mut max = text.clone();
+    for (from, to) in [("hip", "Hips"), ("abdomen", "lowerback"), ("chest", "Chest2"), ("neck", "Neck"), ("head", "Head"), ("lCollar", "LeftCollar"),
+        ("lShldr", "LeftShoulder"), ("lForeArm", "LeftElbow"), ("lHand", "LeftWrist"), ("rCollar", "RightCollar"), ("rShldr", "RightShoulder"),
+        ("rForeArm", "RightElbow"), ("rHand", "RightWrist"), ("lThigh", "LeftHip"), ("lShin", "LeftKnee"), ("lFoot", "LeftAnkle"),
+        ("rThigh", "RightHip"), ("rShin", "RightKnee"), ("rFoot", "RightAnkle")]
+    {
+        max = max.replace(&format!("JOINT {from}\n"), &format!("JOINT {to}\n")).replace(&format!("ROOT {from}\n"), &format!("ROOT {to}\n"));
+    }
+    let m = hips_and_head(max.as_bytes());
+    assert!((m.0 - y.0).abs() < 1e-3 && (m.1 - y.1).abs() < 1e-3, "{m:?} vs {y:?}");
     // Not a human body: refused with the reason.
     let abdomen = text.lines().skip_while(|l| !l.contains("JOINT abdomen")).nth(2).unwrap().to_string();
     let (st, s) = from_bvh(text.replacen(&abdomen, "OFFSET 0 0 60", 1).as_bytes(), 0.0);

@@ -89,6 +89,9 @@ pub struct ImportedClip {
     pub floor_height: f32,
     /// The file's up axis ("+Y", "+Z", ...) and how it was decided ("rest pose and motion", "given", ...).
     pub up_axis: String,
+    /// For each of the 21 joints (in `Joint::ALL` order), the file joint that plays it (`None`:
+    /// synthesised): the mapping `map_name` chose, which `cinecam import` prints for `structure`.
+    pub joint_sources: Vec<Option<String>>,
     /// What else the import decided that a user should know (a T-pose kept, a frame time
     /// snapped to its rate, figures of the file not imported), one sentence each.
     pub notes: Vec<String>,
@@ -321,6 +324,7 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
         synthesised: retargeters[0].synthesised(),
         floor_height,
         up_axis: format!("{} ({})", orientation.axis, orientation.source),
+        joint_sources: first.assignment.iter().map(|s| s.map(|i| bvh.joints[i].name.clone())).collect(),
         notes,
     })
 }

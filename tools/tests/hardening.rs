@@ -178,6 +178,7 @@ fn rigs_by_name_scheme_and_by_structure() {
     let anonymous: Vec<(&str, String)> = max.iter().enumerate().map(|(k, (a, _))| (*a, format!("bone{k}"))).collect();
     let o = cinecam(&["import", &write("anon.bvh", &rename(&anonymous)), "--out", out.to_str().unwrap()]);
     assert!(o.status.success() && text(&o).contains("map structure"), "{}", text(&o));
+    assert!(text(&o).contains("joints placed by structure: Hips = bone0, Spine = bone1"), "the mapping is reported: {}", text(&o));
     let by_structure = heights(&scene_frames(out.to_str().unwrap()));
     assert!((named.0 - by_structure.0).abs() < 1e-3 && (named.1 - by_structure.1).abs() < 1e-3, "{named:?} vs {by_structure:?}");
 }
@@ -241,4 +242,70 @@ fn short_clips_and_rounded_frame_times_keep_their_frames() {
     // Lone-CR line ends parse as lines.
     let o = cinecam(&["import", &write("cr.bvh", &t.replace('\n', "\r")), "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", text(&o));
+}
+
+/// The shipped G with its "cinecam" metadata edited by `edit`.
+fn edited_g(edit: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    let bytes = std::fs::read(root().join("models/g.safetensors")).unwrap();
+    let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
+    let mut header: serde_json::Value = serde_json::from_slice(&bytes[8..8 + n]).unwrap();
+    let mut meta: serde_json::Value = serde_json::from_str(header["__metadata__"]["cinecam"].as_str().unwrap()).unwrap();
+    edit(&mut meta);
+    header["__metadata__"]["cinecam"] = serde_json::Value::String(meta.to_string());
+    let json = header.to_string().into_bytes();
+    // Data offsets are relative to the end of the header, so the tensors stay where they are.
+    let mut out = (json.len() as u64).to_le_bytes().to_vec();
+    out.extend(json);
+    out.extend(&bytes[8 + n..]);
+    out
+}
+
+#[test]
+fn weight_metadata_out_of_range_is_refused_when_the_file_loads() {
+    for (edit, needle) in [
+        (serde_json::json!({"emotion_range": [3.0, 0.05]}), "emotion_range is [3.0,0.05]"),
+        (serde_json::json!({"fps": -30.0}), "metadata fps is -30"),
+        (serde_json::json!({"noise_std": 1e300}), "metadata noise_std is inf"),
+    ] {
+        let bytes = edited_g(|m| {
+            for (k, v) in edit.as_object().unwrap() {
+                m[k] = v.clone();
+            }
+        });
+        let path = temp("bad_g.safetensors");
+        std::fs::write(&path, bytes).unwrap();
+        let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--model", path.to_str().unwrap(), "--json"]);
+        assert!(!o.status.success() && text(&o).contains(needle), "{needle}: {}", text(&o));
+    }
+    // The edit itself keeps a valid file: the unedited metadata loads and shoots.
+    let path = temp("same_g.safetensors");
+    std::fs::write(&path, edited_g(|_| {})).unwrap();
+    let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--model", path.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", text(&o));
+}
+
+#[test]
+fn a_weight_file_declaring_a_huge_tensor_is_refused_under_a_memory_limit() {
+    // A header that claims 2^40 floats over a few bytes of data.
+    let bytes = std::fs::read(root().join("models/g.safetensors")).unwrap();
+    let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
+    let mut header: serde_json::Value = serde_json::from_slice(&bytes[8..8 + n]).unwrap();
+    let name = header.as_object().unwrap().keys().find(|k| *k != "__metadata__").unwrap().clone();
+    header[&name]["shape"] = serde_json::json!([1u64 << 20, 1u64 << 20]);
+    let json = header.to_string().into_bytes();
+    let mut out = (json.len() as u64).to_le_bytes().to_vec();
+    out.extend(json);
+    out.extend(&bytes[8 + n..]);
+    let path = temp("huge_g.safetensors");
+    std::fs::write(&path, out).unwrap();
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 1000000; exec \"$0\" shoot examples/sitting.json --generator --model \"$1\" --json")
+        .arg(env!("CARGO_BIN_EXE_cinecam"))
+        .arg(&path)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "refused, not killed: {}", text(&o));
+    assert!(text(&o).contains("weights"), "{}", text(&o));
 }

@@ -77,6 +77,14 @@ pub fn run(args: Args) -> CliResult {
         if clip.dropped_tpose { format!(", dropped a leading T-pose ({} frames)", clip.dropped_frames) } else { String::new() },
         if clip.repaired_glitches.is_empty() { String::new() } else { format!(", repaired glitches at file frames {:?}", clip.repaired_glitches) },
     );
+    if clip.map_name == "structure" {
+        let placed: Vec<String> = cinecam::skeleton::Joint::ALL
+            .iter()
+            .zip(&clip.joint_sources)
+            .map(|(j, s)| format!("{} = {}", j.name(), s.as_deref().unwrap_or("(synthesised)")))
+            .collect();
+        println!("joints placed by structure: {}", placed.join(", "));
+    }
     for figure in &clip.others {
         println!("also imported figure {} (map {}) as a second actor", figure.name, figure.map_name);
     }
