@@ -269,10 +269,10 @@ fn a_rig_whose_names_say_nothing_is_placed_by_structure() {
     assert!(close(&clip.frames, &import(&text).frames, 1e-5));
     // Names that match no map and a structure with no arms: the error names what is missing.
     let armless = anonymous(&write_bvh(&MIXAMO, &[6, 7, 8, 10, 11, 12], &walk(3)));
-    let e = import_bvh(armless.as_bytes(), &ImportOptions::default()).err().expect("refused");
+    let Err(e) = import_bvh(armless.as_bytes(), &ImportOptions::default()) else { panic!("an armless rig was imported") };
     assert!(e.message.contains("nor could the skeleton's structure place LeftUpperArm, LeftLowerArm, LeftHand"), "{}", e.message);
     let legless = anonymous(&write_bvh(&MIXAMO, &[14, 15, 16, 18, 19, 20], &walk(3)));
-    let e = import_bvh(legless.as_bytes(), &ImportOptions::default()).err().expect("refused");
+    let Err(e) = import_bvh(legless.as_bytes(), &ImportOptions::default()) else { panic!("a legless rig was imported") };
     assert!(e.message.contains("nor does its structure hold a human figure"), "{}", e.message);
 }
 
@@ -319,7 +319,7 @@ fn every_figure_of_a_file_becomes_an_actor() {
     let text = write_bvh(&MIXAMO, &[], &walk(20));
     let (head, motion) = text.split_at(text.find("MOTION").unwrap());
     let body = head.trim_start_matches("HIERARCHY\n").replacen("ROOT ", "JOINT ", 1);
-    let second = body.replace("mixamorig:", "mixamorig:").lines().map(|l| if l.contains("JOINT ") { format!("{l}_2") } else { l.to_string() }).collect::<Vec<_>>().join("\n");
+    let second = body.lines().map(|l| if l.contains("JOINT ") { format!("{l}_2") } else { l.to_string() }).collect::<Vec<_>>().join("\n");
     let indent = |s: &str| s.lines().map(|l| format!("  {l}")).collect::<Vec<_>>().join("\n");
     let mut file = format!("HIERARCHY\nROOT Stage\n{{\n  OFFSET 0 0 0\n  CHANNELS 0\n{}\n{}\n}}\n", indent(&body), indent(&second));
     let mut lines = motion.lines();

@@ -127,13 +127,23 @@ pub fn subtree(bvh: &Bvh, root: usize) -> Vec<bool> {
     inside
 }
 
-/// Along a limb chain, the joints playing (root of the limb, middle, end, one past the end): the
-/// two longest consecutive bones start at the first and end at the third.
-fn limb_joints(t: &Tree, chain: &[usize]) -> Option<(Option<usize>, usize, usize, usize, Option<usize>)> {
+/// The joints of one limb chain: the upper and lower limb are its two longest consecutive bones.
+struct Limb {
+    /// The joint before the upper limb (a clavicle), if any.
+    before: Option<usize>,
+    upper: usize,
+    lower: usize,
+    /// The hand or foot.
+    end: usize,
+    /// The joint after the end (toes), if any.
+    after: Option<usize>,
+}
+
+fn limb_joints(t: &Tree, chain: &[usize]) -> Option<Limb> {
     // Bone k runs from chain[k] to chain[k + 1].
     let bones: Vec<f32> = chain.windows(2).map(|w| t.bone(w[1])).collect();
     let k = (0..bones.len().checked_sub(1)?).max_by(|a, b| (bones[*a] + bones[a + 1]).total_cmp(&(bones[*b] + bones[b + 1])))?;
-    Some((k.checked_sub(1).map(|i| chain[i]), chain[k], chain[k + 1], chain[k + 2], chain.get(k + 3).copied()))
+    Some(Limb { before: k.checked_sub(1).map(|i| chain[i]), upper: chain[k], lower: chain[k + 1], end: chain[k + 2], after: chain.get(k + 3).copied() })
 }
 
 /// A side marker in a joint name: `Some(true)` left, `Some(false)` right.
@@ -227,7 +237,7 @@ pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assign
     let leg_chains = [t.chain(legs[0]), t.chain(legs[1])];
     let toe_dir: Vec3 = leg_chains
         .iter()
-        .filter_map(|c| limb_joints(&t, c).and_then(|(_, _, _, foot, toe)| Some(rest[toe?] - rest[foot])))
+        .filter_map(|c| limb_joints(&t, c).and_then(|l| Some(rest[l.after?] - rest[l.end])))
         .sum();
     let forward = {
         let f = toe_dir - up * toe_dir.dot(up);
@@ -249,8 +259,8 @@ pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assign
     for (start, roles) in limbs {
         let chain = t.chain(start);
         match limb_joints(&t, &chain) {
-            Some((before, upper, lower, end, after)) => {
-                for (role, joint) in roles.iter().zip([before, Some(upper), Some(lower), Some(end), after]) {
+            Some(l) => {
+                for (role, joint) in roles.iter().zip([l.before, Some(l.upper), Some(l.lower), Some(l.end), l.after]) {
                     if let (Some(role), Some(joint)) = (role, joint) {
                         a[role.index()] = Some(joint);
                     }
