@@ -56,7 +56,7 @@ fn editor_and_sphere_cameras_and_the_json_per_case() {
 fn bad_arguments_are_refused_with_a_reason() {
     for (args, needle) in [
         (vec!["eval", "adjust", CLIP, "--cameras", "drone"], "unknown --cameras 'drone'"),
-        (vec!["eval", "adjust", CLIP, "--frames", "0"], "--frames must be at least 1"),
+        (vec!["eval", "adjust", CLIP, "--frames", "0"], "invalid value '0' for '--frames <FRAMES>': 0 is not in 1..=108000"),
         (vec!["eval", "adjust", "no/such.bvh"], "no such file or folder"),
         (vec!["eval", "adjust", CLIP, "--adjustor", "no/such.safetensors"], "cannot read no/such.safetensors"),
         (vec!["eval", "adjust", CLIP, "--near-middle-band", "2"], "band is 2"),

@@ -130,8 +130,12 @@ pub fn generate_clip(params: &ClipParams) -> Result<Clip> {
             params.frames
         )));
     }
-    // The range every camera model accepts: a clip made for E is one the scene can be shot at.
-    cinecam::limits::check_emotion(params.emotion, "emotion")?;
+    // The actor's tension is any finite E > 0 here (the action library's test set reaches 3.3);
+    // `cinecam motion` and `Scene::from_motion` hold a clip written as a scene to the range
+    // every camera model accepts.
+    if !(params.emotion.is_finite() && params.emotion > 0.0) {
+        return Err(Error::invalid(format!("emotion must be finite and > 0, got {}", params.emotion)));
+    }
     let mut rng = Rng::new(params.seed);
     let body = Body::random(&mut rng);
     let duration = params.frames as f32 / FPS;

@@ -65,7 +65,7 @@ fn time_per_op(iterations: usize, mut f: impl FnMut(usize)) -> f64 {
 }
 
 pub fn run(args: Args) -> CliResult {
-    let set = benchmark_set(args.pairs.max(1), 7);
+    let set = benchmark_set(args.pairs, 7);
     let n = set.len();
     let params = CompositionParams::default();
     let projection = time_per_op(200_000, |i| {

@@ -203,9 +203,6 @@ fn paper(
     synthetic: usize,
 ) -> CliResult {
     use cinecam_tools::eval::paper::{PaperConfig, replace_section, run};
-    if psi_pairs == 0 || synthetic == 0 {
-        return Err("--psi-pairs and --synthetic must be at least 1".into());
-    }
     let cfg = PaperConfig {
         img_link: link_prefix(write.as_deref(), &img),
         models,

@@ -78,9 +78,6 @@ pub fn run(a: AdjustArgs) -> CliResult {
     }
     let clock = Instant::now();
     let cameras = CameraDistribution::from_name(&a.cameras).ok_or_else(|| format!("unknown --cameras '{}'; expected full-shot, editor or sphere", a.cameras))?;
-    if a.frames == 0 {
-        return Err("--frames must be at least 1".into());
-    }
     let (clips, skipped, cases, dropped) = match &a.psi_set {
         Some(dir) => {
             if !a.inputs.is_empty() {
@@ -216,9 +213,6 @@ fn evaluate(
 }
 
 fn benchmark(pairs: usize, seed: u64) -> CliResult {
-    if pairs == 0 {
-        return Err("--pairs must be at least 1".into());
-    }
     let set = adjustment::benchmark_set(pairs, seed);
     let adjuster = ExactAdjuster::new(AdjustOptions::default()).map_err(|e| e.to_string())?;
     let bar = progress_bar(pairs as u64, "adjusting");
