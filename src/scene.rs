@@ -23,7 +23,7 @@ pub struct Scene {
     pub name: String,
     pub fps: f32,
     pub intrinsics: Intrinsics,
-    /// E > 0: below 1 relaxed, above 1 tense.
+    /// 0.05 <= E <= 3 (`limits`): below 1 relaxed, above 1 tense.
     pub emotion: f32,
     pub camera: Placement,
     pub actor_name: String,

@@ -202,7 +202,7 @@ pub unsafe extern "C" fn cinecam_trajectory_bake(
 
 /// Makes a live director: push one host frame at a time with `cinecam_director_stream_push`.
 /// The director starts from `camera` (6 floats; adjust it onto a third first for the best
-/// framing) at the constant emotion `emotion` (0 < E <= 3) in `style` (0 steady, 1 handheld,
+/// framing) at the constant emotion `emotion` (0.05 <= E <= 3) in `style` (0 steady, 1 handheld,
 /// 2 push-in, 3 lateral-track, 4 orbit-drift, 5 crane) with noise drawn from `seed`.
 /// `duration_s` is the shot's expected length, over which push-in, orbit and crane ease
 /// their move (0: 5 s; afterwards the move holds). Free with `cinecam_director_stream_free`.

@@ -16,7 +16,7 @@ use crate::common::{CliResult, load_scene, write_text};
 #[command(after_help = "Examples:\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam direct examples/sitting.json --style handheld --seed 4 --json\n  cinecam direct examples/standing_talk.json --baseline yu --out yu.json\n\nStyles: steady, handheld, push-in, lateral-track, orbit-drift, crane.")]
 pub struct Args {
     scene: PathBuf,
-    /// Override the scene's emotion E (0 < E <= 3; below 1 relaxed, above 1 tense).
+    /// Override the scene's emotion E (0.05 <= E <= 3; below 1 relaxed, above 1 tense).
     #[arg(long)]
     emotion: Option<f32>,
     /// Artist style.

@@ -246,7 +246,7 @@ pub struct ShotsArgs {
     /// Import frame rate (as `cinecam import --fps`).
     #[arg(long, default_value_t = 30.0)]
     fps: f32,
-    /// The emotions E every method shoots each clip at (comma-separated, 0 < E <= 3).
+    /// The emotions E every method shoots each clip at (comma-separated, 0.05 <= E <= 3).
     #[arg(long, value_delimiter = ',', default_value = "0.5,1,2,3")]
     emotions: Vec<f32>,
     /// Seed of G's noise and the director's shake.

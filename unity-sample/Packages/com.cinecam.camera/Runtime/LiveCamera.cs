@@ -14,7 +14,7 @@ namespace Cinecam.Unity
     {
         [Tooltip("The actor's humanoid Animator.")]
         public Animator actor;
-        [Tooltip("E > 0: below 1 relaxed, above 1 tense.")]
+        [Tooltip("Emotion E (0.05 <= E <= 3): below 1 relaxed, above 1 tense.")]
         public float emotion = 1f;
         public int seed;
         [Tooltip("Move the start camera onto a rule-of-thirds line first (flag 2).")]

@@ -14,7 +14,7 @@ namespace Cinecam.Unity
     {
         [Tooltip("The actor's humanoid Animator.")]
         public Animator actor;
-        [Tooltip("Emotion E: below 1 relaxed, above 1 tense (0 < E <= 3).")]
+        [Tooltip("Emotion E: below 1 relaxed, above 1 tense (0.05 <= E <= 3).")]
         public float emotion = 1f;
         public DirectorStyle style = DirectorStyle.Steady;
         public int seed;

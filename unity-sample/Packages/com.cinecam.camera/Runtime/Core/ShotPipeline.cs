@@ -11,7 +11,7 @@ namespace Cinecam.Shots
     [Serializable]
     public sealed class ShotSettings
     {
-        /// <summary>E > 0: below 1 relaxed, above 1 tense (input of the generator G).</summary>
+        /// <summary>0.05 <= E <= 3: below 1 relaxed, above 1 tense (input of the generator G).</summary>
         public float Emotion = 1f;
         /// <summary>Seed of G's sampling, so a take can be regenerated exactly.</summary>
         public int Seed;
