@@ -92,10 +92,20 @@ thread_local! {
 }
 
 fn set_last_error(message: &str) {
-    let c = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
     // `try_with`: during thread teardown (a host's thread-local destructor calling cinecam)
     // the slot may be gone; `with` would panic outside any catch_unwind and abort the host.
-    let _ = LAST_ERROR.try_with(|e| *e.borrow_mut() = c);
+    let _ = LAST_ERROR.try_with(|e| {
+        let mut e = e.borrow_mut();
+        // Every successful call clears the message: when it is already clear that allocates
+        // nothing (a live stream is pushed every host frame).
+        if message.is_empty() {
+            if !e.as_bytes().is_empty() {
+                *e = CString::default();
+            }
+            return;
+        }
+        *e = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
+    });
 }
 
 /// Runs `body`, records its error message, and never lets a panic escape. Before it returns OK

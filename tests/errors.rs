@@ -1833,3 +1833,25 @@ fn round2_import_through_the_c_abi_never_distorts() {
     assert!(message().contains("not a plausible human body"), "{}", message());
     assert!(s.is_null());
 }
+
+#[test]
+fn a_successful_call_on_a_warm_stream_allocates_nothing() {
+    // Clearing the message on success, and the outputs `guard` checks, reuse their storage: a
+    // director-stream push with dt = 0 (a paused game, every frame) and its latency query
+    // allocate no bytes once the stream has run.
+    let f = fixture();
+    let mut s = std::ptr::null_mut();
+    assert_eq!(unsafe { cinecam_director_stream_new(&f.intr, f.camera.as_ptr(), 6, 1.0, 0, 1, 0.0, &mut s) }, CINECAM_STATUS_OK);
+    let mut cam = [0.0f32; 6];
+    let push = |dt: f32, cam: &mut [f32; 6]| unsafe { cinecam_director_stream_push(s, f.pose.as_ptr(), f.pose.len(), dt, cam.as_mut_ptr(), 6) };
+    for _ in 0..3 {
+        assert_eq!(push(1.0 / 30.0, &mut cam), CINECAM_STATUS_OK);
+    }
+    let (status, peak) = alloc_count::peak(|| push(0.0, &mut cam));
+    assert_eq!(status, CINECAM_STATUS_OK);
+    assert_eq!(peak, 0, "a paused push allocated {peak} bytes");
+    let mut l = 0.0;
+    let (status, peak) = alloc_count::peak(|| unsafe { cinecam_director_stream_latency(s, &mut l) });
+    assert_eq!((status, peak), (CINECAM_STATUS_OK, 0));
+    unsafe { cinecam_director_stream_free(s) };
+}
