@@ -184,28 +184,28 @@ mod written {
         cinecam_stream,
     };
 
-    /// An output element type: `first_non_finite` names the first float field that is NaN or
-    /// infinite (its offset among the element's floats, and the value).
+    /// An output element type: `first_non_finite` is its first float field that is NaN or
+    /// infinite (the message names the element's index and this value).
     pub(super) trait Checked: Sized {
         /// False for types without floats, whose outputs (JSON bytes, counts) need no scan.
         const HAS_FLOATS: bool = true;
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
+        fn first_non_finite(&self) -> Option<f64> {
             None
         }
     }
 
-    fn first(values: &[f32]) -> Option<(usize, f64)> {
-        values.iter().position(|v| !v.is_finite()).map(|i| (i, f64::from(values[i])))
+    fn first(values: &[f32]) -> Option<f64> {
+        values.iter().find(|v| !v.is_finite()).map(|v| f64::from(*v))
     }
 
     impl Checked for f32 {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
+        fn first_non_finite(&self) -> Option<f64> {
             first(std::slice::from_ref(self))
         }
     }
     impl Checked for f64 {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
-            (!self.is_finite()).then_some((0, *self))
+        fn first_non_finite(&self) -> Option<f64> {
+            (!self.is_finite()).then_some(*self)
         }
     }
     impl Checked for u8 {
@@ -222,30 +222,28 @@ mod written {
         const HAS_FLOATS: bool = false;
     }
     impl Checked for cinecam_adjust_options {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
+        fn first_non_finite(&self) -> Option<f64> {
             first(&[self.body_sigma_m, self.lie_threshold_m, self.max_translation_m, self.tolerance_px, self.clearance_m])
         }
     }
     impl Checked for cinecam_intrinsics {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
+        fn first_non_finite(&self) -> Option<f64> {
             first(&[self.focal_length_mm, self.sensor_width_mm, self.sensor_height_mm, self.near_clip_m])
         }
     }
     impl Checked for cinecam_composition {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
-            let c = self;
-            first(&[c.body_centre_px[0], c.body_centre_px[1], c.candidates_px[0], c.candidates_px[1], c.candidates_px[2], c.candidates_px[3]])
-                .or_else(|| first(&[c.rotsft_px, c.relative_angle_deg, c.head_pelvis_height_m]).map(|(i, v)| (i + 6, v)))
+        fn first_non_finite(&self) -> Option<f64> {
+            first(&self.body_centre_px).or_else(|| first(&self.candidates_px)).or_else(|| first(&[self.rotsft_px, self.relative_angle_deg, self.head_pelvis_height_m]))
         }
     }
     impl Checked for cinecam_adjust_report {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
+        fn first_non_finite(&self) -> Option<f64> {
             first(&[self.rotsft_before_px, self.rotsft_after_px, self.adjdis_m, self.visacc_pct, self.aesthetic_loss])
         }
     }
     impl Checked for cinecam_scene_info {
-        fn first_non_finite(&self) -> Option<(usize, f64)> {
-            first(&[self.fps, self.emotion]).or_else(|| first(&self.camera).map(|(i, v)| (i + 2, v))).or_else(|| self.intrinsics.first_non_finite().map(|(i, v)| (i + 8, v)))
+        fn first_non_finite(&self) -> Option<f64> {
+            first(&[self.fps, self.emotion]).or_else(|| first(&self.camera)).or_else(|| self.intrinsics.first_non_finite())
         }
     }
 
@@ -253,6 +251,7 @@ mod written {
         ptr: *const u8,
         len: usize,
         name: &'static str,
+        /// The index of the first element holding a non-finite float, and that value.
         check: unsafe fn(*const u8, usize) -> Option<(usize, f64)>,
     }
 
@@ -261,7 +260,7 @@ mod written {
     unsafe fn check_slice<T: Checked>(ptr: *const u8, len: usize) -> Option<(usize, f64)> {
         // SAFETY: recorded by `record` from a `*mut T` the export wrote `len` elements to.
         let values = unsafe { std::slice::from_raw_parts(ptr.cast::<T>(), len) };
-        values.iter().enumerate().find_map(|(i, v)| v.first_non_finite().map(|(_, x)| (i, x)))
+        values.iter().enumerate().find_map(|(i, v)| v.first_non_finite().map(|x| (i, x)))
     }
 
     thread_local! {

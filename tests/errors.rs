@@ -1816,19 +1816,10 @@ fn round2_import_through_the_c_abi_never_distorts() {
     let two = hips_and_head(bvh_edits::two_figures(&text).as_bytes());
     assert!((two.1 - y.1).abs() < 1e-3, "{two:?}");
     // 3ds Max names for the same skeleton: mapped by name, the same body.
-    let mut max = text.clone();
-    for (from, to) in [("hip", "Hips"), ("abdomen", "lowerback"), ("chest", "Chest2"), ("neck", "Neck"), ("head", "Head"), ("lCollar", "LeftCollar"),
-        ("lShldr", "LeftShoulder"), ("lForeArm", "LeftElbow"), ("lHand", "LeftWrist"), ("rCollar", "RightCollar"), ("rShldr", "RightShoulder"),
-        ("rForeArm", "RightElbow"), ("rHand", "RightWrist"), ("lThigh", "LeftHip"), ("lShin", "LeftKnee"), ("lFoot", "LeftAnkle"),
-        ("rThigh", "RightHip"), ("rShin", "RightKnee"), ("rFoot", "RightAnkle")]
-    {
-        max = max.replace(&format!("JOINT {from}\n"), &format!("JOINT {to}\n")).replace(&format!("ROOT {from}\n"), &format!("ROOT {to}\n"));
-    }
-    let m = hips_and_head(max.as_bytes());
+    let m = hips_and_head(bvh_edits::renamed(&text, &bvh_edits::THREE_DS_MAX_NAMES).as_bytes());
     assert!((m.0 - y.0).abs() < 1e-3 && (m.1 - y.1).abs() < 1e-3, "{m:?} vs {y:?}");
     // Not a human body: refused with the reason.
-    let abdomen = text.lines().skip_while(|l| !l.contains("JOINT abdomen")).nth(2).unwrap().to_string();
-    let (st, s) = from_bvh(text.replacen(&abdomen, "OFFSET 0 0 60", 1).as_bytes(), 0.0);
+    let (st, s) = from_bvh(bvh_edits::spine_along_the_ground(&text).as_bytes(), 0.0);
     assert_eq!(st, CINECAM_STATUS_INVALID_ARGUMENT);
     assert!(message().contains("not a plausible human body"), "{}", message());
     assert!(s.is_null());

@@ -130,11 +130,11 @@ fn check_frame_counts(bvh: &Bvh, target_fps: f32) -> Result<()> {
             bvh.frame_count
         )));
     }
-    let span_s = bvh.frame_count.saturating_sub(1) as f64 * bvh.frame_time;
-    let out = (span_s * f64::from(target_fps) + 1e-4).floor() + 1.0;
-    if out > limit as f64 {
+    let out = resample::output_len(bvh.frame_count, 1.0 / bvh.frame_time, f64::from(target_fps));
+    if out > limit {
+        let span_s = bvh.frame_count.saturating_sub(1) as f64 * bvh.frame_time;
         return Err(Error::length(format!(
-            "the clip lasts {span_s:.1} s ({} frames of {} s): {out:.0} frames at {target_fps} fps, more than the limit of {limit}; \
+            "the clip lasts {span_s:.1} s ({} frames of {} s): {out} frames at {target_fps} fps, more than the limit of {limit}; \
              import at a lower --fps or split the file",
             bvh.frame_count, bvh.frame_time
         )));
@@ -176,7 +176,8 @@ struct MappedFigure {
 /// share (`Hips_2`) set aside — or else by structure. The error, when a figure fits neither,
 /// names what is missing both ways.
 fn map_figures(bvh: &Bvh, mapping: Option<&JointMap>) -> Result<(Vec<MappedFigure>, Vec<String>)> {
-    let hips = topology::figure_hips(bvh);
+    let tree = topology::Tree::new(bvh);
+    let hips = tree.figure_hips();
     let all: Vec<String> = bvh.joints.iter().map(|j| j.name.clone()).collect();
     if hips.is_empty() {
         let (map_name, assignment) = names::choose(mapping, &all).map_err(|e| {
@@ -202,7 +203,7 @@ fn map_figures(bvh: &Bvh, mapping: Option<&JointMap>) -> Result<(Vec<MappedFigur
             (Ok(found), _) => found,
             // A given map is the caller's word: no guessing past it.
             (Err(e), Some(_)) => return Err(e),
-            (Err(e), None) => match topology::assign_by_structure(bvh, h) {
+            (Err(e), None) => match topology::assign_by_structure(&tree, h) {
                 Ok(a) => ("structure".to_string(), a),
                 Err(missing) => {
                     return Err(Error::invalid(format!(
@@ -237,10 +238,10 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
     if bvh.frame_time != bvh.frame_time_written {
         notes.push(format!("frame time {} s taken as 1/{} s, the rate it rounds", bvh.frame_time_written, (source_fps * 1000.0).round() / 1000.0));
     }
-    // The first figure decides the up axis and the unit for all: they share one world.
+    // The first figure decides the up axis for all: they share one world.
     let first = &figures[0];
     let orientation = orient::orient(&bvh, &first.assignment, options.up);
-    if let Some(rest) = orient::rest_axis(&bvh, &first.assignment).filter(|r| orientation.source == "given" && *r != orientation.axis) {
+    if let Some(rest) = orientation.rest_axis.filter(|r| orientation.source == "given" && *r != orientation.axis) {
         notes.push(format!("the rest pose stands along {rest}; imported {} up as asked", orientation.axis));
     }
     for f in &figures {
@@ -262,7 +263,7 @@ pub fn import_bvh(text: &[u8], options: &ImportOptions) -> Result<ImportedClip> 
         .collect();
 
     // A leading T-pose is the first figure's calibration; the figures share one timeline.
-    let frame_count = raws[0].len();
+    let frame_count = bvh.frame_count;
     let tpose = if options.drop_tpose { hygiene::leading_tpose(&raws[0], source_fps) } else { 0 };
     // Dropping must leave the clip its motion: at least four times what goes, and half a second.
     let dropped_frames = if tpose > 0 && (frame_count - tpose < 4 * tpose || ((frame_count - tpose) as f64) < 0.5 * source_fps) {

@@ -159,7 +159,7 @@ pub fn load_mapping_json(text: &str) -> Result<JointMap> {
 
 /// A name without namespace (`mixamorig:Hips` → `Hips`), Biped prefix (`Bip01 L Thigh` →
 /// `L Thigh`) or Rigify layer prefix (`DEF-thigh.L` → `thigh.L`), for matching.
-fn bare(name: &str) -> &str {
+pub fn bare(name: &str) -> &str {
     let name = name.rsplit(':').next().unwrap_or(name).trim();
     let name = ["DEF-", "ORG-"].iter().find_map(|p| name.strip_prefix(p)).unwrap_or(name);
     match name.strip_prefix("Bip").map(|r| r.trim_start_matches(|c: char| c.is_ascii_digit())) {

@@ -42,8 +42,15 @@ pub struct Orientation {
     pub axis: &'static str,
     /// "given", "rest pose", "rest pose and motion", "motion; ..." or "motion".
     pub source: &'static str,
+    /// The axis the rest pose stands along, when it is shaped like a body.
+    pub rest_axis: Option<&'static str>,
+}
+
+impl Orientation {
     /// Whether the rest pose, turned by `up`, stands upright (so its directions can be checked).
-    pub rest_upright: bool,
+    pub fn rest_upright(&self) -> bool {
+        self.rest_axis == Some(self.axis)
+    }
 }
 
 const AXES: [(&str, Vec3); 6] =
@@ -74,7 +81,7 @@ fn body_axis(kin: &Kinematics, a: &Assignment) -> Option<Vec3> {
     Some(at(Joint::Head)? - 0.5 * (at(Joint::LeftFoot)? + at(Joint::RightFoot)?))
 }
 
-/// Whether the rest pose (turned by `up`) is shaped like a body: the spine and the legs leave
+/// Whether the rest pose is shaped like a body (whichever way it is turned): the spine and the legs leave
 /// the hips in roughly opposite directions (at least 100° apart) and the head is away from the
 /// hips. Rigs whose every offset lies along one bone axis (Maya-style joint orients, as the
 /// Bandai set has) are not: their shape lives in the rotation channels only.
@@ -84,64 +91,46 @@ fn rest_is_body(kin: &Kinematics, a: &Assignment) -> bool {
         return false;
     };
     let (spine, legs) = (head - hips, 0.5 * (lf + rf) - hips);
-    let leg = leg_length(kin, a);
+    let leg = chain_length(kin, a, [Joint::LeftUpperLeg, Joint::LeftLowerLeg, Joint::LeftFoot]).unwrap_or(0.0);
     spine.length() > 0.25 * leg && legs.length() > 0.25 * leg && spine.normalize().dot(legs.normalize()) < (100f32).to_radians().cos()
 }
 
 /// Decides the up axis: the direction from the feet to the head in the rest pose when that is
 /// shaped like a body, or else the same averaged over the motion.
 pub fn orient(bvh: &Bvh, a: &Assignment, option: UpAxis) -> Orientation {
-    match option {
-        UpAxis::Y => return given("+Y", Vec3::Y, bvh, a),
-        UpAxis::Z => return given("+Z", Vec3::Z, bvh, a),
-        UpAxis::Auto => {}
-    }
     let targets: Vec<usize> = a.iter().flatten().copied().collect();
     let mut kin = Kinematics::new(bvh, &targets, Quat::IDENTITY);
     kin.rest();
     let rest = body_axis(&kin, a).unwrap_or(Vec3::ZERO);
-    let shaped = rest_is_body(&kin, a);
+    let rest_axis = rest_is_body(&kin, a).then(|| dominant(rest));
+    let given = |(axis, direction): (&'static str, Vec3)| Orientation { up: to_y_up(direction), axis, source: "given", rest_axis: rest_axis.map(|r| r.0) };
+    match option {
+        UpAxis::Y => return given(("+Y", Vec3::Y)),
+        UpAxis::Z => return given(("+Z", Vec3::Z)),
+        UpAxis::Auto => {}
+    }
     let step = (bvh.frame_count / 64).max(1);
-    let mut motion = Vec3::ZERO;
+    let (mut motion, mut frames) = (Vec3::ZERO, 0usize);
     for t in (0..bvh.frame_count).step_by(step) {
         kin.frame(t);
         motion += body_axis(&kin, a).unwrap_or(Vec3::ZERO).normalize_or_zero();
+        frames += 1;
     }
-    let frames = (0..bvh.frame_count).step_by(step).count().max(1) as f32;
-    let motion = motion / frames;
-    let ((axis, direction), source) = match (shaped, clear(motion)) {
+    let motion = motion / frames.max(1) as f32;
+    let ((axis, direction), source) = match (rest_axis, clear(motion)) {
         // The motion stands clearly along an axis exporters use as up, over the whole clip,
         // where the rest pose points elsewhere: a rig built +Y up animated in a +Z-up world.
-        (true, Some(m)) if m.0 != dominant(rest).0 && matches!(m.0, "+Y" | "+Z") => (m, "motion; the rest pose points elsewhere"),
-        (true, m) => {
-            let d = dominant(rest);
-            (d, if m.is_some_and(|m| m.0 == d.0) { "rest pose and motion" } else { "rest pose" })
-        }
-        (false, _) => (dominant(motion), "motion"),
+        (Some(r), Some(m)) if m.0 != r.0 && matches!(m.0, "+Y" | "+Z") => (m, "motion; the rest pose points elsewhere"),
+        (Some(r), m) => (r, if m.is_some_and(|m| m.0 == r.0) { "rest pose and motion" } else { "rest pose" }),
+        (None, _) => (dominant(motion), "motion"),
     };
-    Orientation { up: to_y_up(direction), axis, source, rest_upright: shaped && dominant(rest).0 == axis }
+    Orientation { up: to_y_up(direction), axis, source, rest_axis: rest_axis.map(|r| r.0) }
 }
 
-/// The axis the rest pose stands along, when it is shaped like a body.
-pub fn rest_axis(bvh: &Bvh, a: &Assignment) -> Option<&'static str> {
-    let targets: Vec<usize> = a.iter().flatten().copied().collect();
-    let mut kin = Kinematics::new(bvh, &targets, Quat::IDENTITY);
-    kin.rest();
-    rest_is_body(&kin, a).then(|| body_axis(&kin, a).map(|r| dominant(r).0)).flatten()
-}
-
-/// The orientation for an up axis the caller gave.
-fn given(axis: &'static str, direction: Vec3, bvh: &Bvh, a: &Assignment) -> Orientation {
-    Orientation { up: to_y_up(direction), axis, source: "given", rest_upright: rest_axis(bvh, a) == Some(axis) }
-}
-
-/// The left leg's two bones (hip to knee to ankle) in the pose last solved in `kin`.
-fn leg_length(kin: &Kinematics, a: &Assignment) -> f32 {
-    let at = |j: Joint| a[j.index()].map(|s| kin.positions[s]);
-    match (at(Joint::LeftUpperLeg), at(Joint::LeftLowerLeg), at(Joint::LeftFoot)) {
-        (Some(u), Some(l), Some(f)) => (l - u).length() + (f - l).length(),
-        _ => 0.0,
-    }
+/// The length of a three-joint chain (e.g. hip, knee, ankle) in the pose last solved in `kin`.
+fn chain_length(kin: &Kinematics, a: &Assignment, joints: [Joint; 3]) -> Option<f32> {
+    let p = joints.map(|j| a[j.index()].map(|s| kin.positions[s]));
+    Some((p[1]? - p[0]?).length() + (p[2]? - p[1]?).length())
 }
 
 /// Refuses a skeleton that is not a plausible human body in its rest pose (turned +Y up by
@@ -166,15 +155,12 @@ pub fn check_humanoid(bvh: &Bvh, a: &Assignment, orientation: &Orientation) -> R
     let tilt = |v: Vec3| v.normalize_or_zero().dot(Vec3::Y).clamp(-1.0, 1.0).acos().to_degrees();
     // Directions only mean something in a rest pose shaped like a body and standing along the
     // up axis used; lengths always do.
-    let shaped = rest_is_body(&kin, a) && orientation.rest_upright;
+    let shaped = orientation.rest_upright();
     let spine = tilt(head - hips);
     if shaped && spine > 50.0 {
         return refuse(format!("the spine (hips to head) leans {spine:.0}° from up, a standing body's within 50°"));
     }
-    let chain = |joints: [Joint; 3]| -> Option<f32> {
-        let p = joints.map(at);
-        Some((p[1]? - p[0]?).length() + (p[2]? - p[1]?).length())
-    };
+    let chain = |joints: [Joint; 3]| chain_length(&kin, a, joints);
     for (side, upper, foot) in [("left", LeftUpperLeg, LeftFoot), ("right", RightUpperLeg, RightFoot)] {
         if let (true, Some(u), Some(f)) = (shaped, at(upper), at(foot)) {
             let down = 180.0 - tilt(f - u);

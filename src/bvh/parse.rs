@@ -194,9 +194,10 @@ enum Open {
 /// a UTF-8 byte-order mark before `HIERARCHY` is skipped.
 pub fn parse_bvh(text: &[u8]) -> Result<Bvh> {
     let text = text.strip_prefix(b"\xef\xbb\xbf").unwrap_or(text);
+    let lone_cr = |i: usize| text[i] == b'\r' && text.get(i + 1) != Some(&b'\n');
     let unix: Vec<u8>;
-    let text = if text.iter().enumerate().any(|(i, &b)| b == b'\r' && text.get(i + 1) != Some(&b'\n')) {
-        unix = text.iter().enumerate().map(|(i, &b)| if b == b'\r' && text.get(i + 1) != Some(&b'\n') { b'\n' } else { b }).collect();
+    let text = if (0..text.len()).any(lone_cr) {
+        unix = (0..text.len()).map(|i| if lone_cr(i) { b'\n' } else { text[i] }).collect();
         &unix
     } else {
         text
@@ -306,8 +307,8 @@ pub fn parse_bvh(text: &[u8]) -> Result<Bvh> {
     lx.expect_keyword("Frame", "after the frame count")?;
     lx.expect_keyword("Time:", "after 'Frame'")?;
     let (ttok, tline) = lx.expect_token("a frame time")?;
-    let frame_time = std::str::from_utf8(ttok).ok().and_then(|s| s.parse::<f64>().ok());
-    let frame_time = match frame_time {
+    let ttext = std::str::from_utf8(ttok).ok();
+    let frame_time = match ttext.and_then(|s| s.parse::<f64>().ok()) {
         Some(t) if t >= FRAME_TIME_RANGE.0 && t <= FRAME_TIME_RANGE.1 => t,
         _ => {
             return Err(Error::parse(format!(
@@ -318,9 +319,13 @@ pub fn parse_bvh(text: &[u8]) -> Result<Bvh> {
             )));
         }
     };
-    let decimals = std::str::from_utf8(ttok).ok().and_then(|s| s.split_once('.')).map_or(0, |(_, f)| f.bytes().take_while(u8::is_ascii_digit).count());
+    // A frame time written in exponent form is taken as written; otherwise its decimals say
+    // how finely it was rounded.
     let frame_time_written = frame_time;
-    let frame_time = if std::str::from_utf8(ttok).is_ok_and(|s| s.contains(['e', 'E'])) { frame_time } else { snap_frame_time(frame_time, decimals) };
+    let frame_time = match ttext.filter(|s| !s.contains(['e', 'E'])) {
+        Some(s) => snap_frame_time(frame_time, s.split_once('.').map_or(0, |(_, f)| f.bytes().take_while(u8::is_ascii_digit).count())),
+        None => frame_time,
+    };
     let values = parse_frames(text, lx.pos, lx.line, channel_count, declared, declared_line)?;
     Ok(Bvh { joints, channel_count, frame_count: declared, frame_time, frame_time_written, values })
 }

@@ -7,16 +7,30 @@ use super::retarget::WorldPose;
 /// at 0.0333333 s per frame keeps all its frames at 30 fps.
 const SAME_RATE: f64 = 1e-3;
 
+/// Whether a clip of `source_frames` frames is kept frame for frame (too short, or the rates
+/// are the same within [`SAME_RATE`]).
+fn kept_as_is(source_frames: usize, from_fps: f64, to_fps: f64) -> bool {
+    source_frames < 2 || ((from_fps - to_fps) / to_fps).abs() < SAME_RATE
+}
+
+/// How many frames [`resample`] makes of `source_frames` frames: known from the header alone,
+/// so import can refuse a clip that would pass the frame limit before it allocates any.
+pub fn output_len(source_frames: usize, from_fps: f64, to_fps: f64) -> usize {
+    if kept_as_is(source_frames, from_fps, to_fps) {
+        return source_frames;
+    }
+    // A small tolerance keeps the last frame when the span is a whole number of output frames.
+    ((source_frames - 1) as f64 / (from_fps / to_fps) + 1e-4).floor() as usize + 1
+}
+
 /// `frames` sampled at `from_fps`, resampled at `to_fps` over the same span.
 pub fn resample(frames: &[WorldPose], from_fps: f64, to_fps: f64) -> Vec<WorldPose> {
-    if frames.len() < 2 || ((from_fps - to_fps) / to_fps).abs() < SAME_RATE {
+    if kept_as_is(frames.len(), from_fps, to_fps) {
         return frames.to_vec();
     }
     let last = frames.len() - 1;
     let ratio = from_fps / to_fps;
-    // A small tolerance keeps the last frame when the span is a whole number of output frames.
-    let count = (last as f64 / ratio + 1e-4).floor() as usize + 1;
-    (0..count)
+    (0..output_len(frames.len(), from_fps, to_fps))
         .map(|k| {
             let u = k as f64 * ratio;
             let i = (u.floor() as usize).min(last);

@@ -5,6 +5,10 @@ use glam::{Quat, Vec3};
 use super::*;
 use crate::skeleton::{JOINT_COUNT, JOINT_NAMES, PARENTS, REST_OFFSETS};
 
+#[path = "../../tests/common/bvh_edits.rs"]
+mod bvh_edits;
+use bvh_edits::{two_figures, z_up};
+
 const MIXAMO: [&str; JOINT_COUNT] = [
     "mixamorig:Hips", "mixamorig:Spine", "mixamorig:Spine2", "mixamorig:Neck", "mixamorig:Head",
     "mixamorig:LeftShoulder", "mixamorig:LeftArm", "mixamorig:LeftForeArm", "mixamorig:LeftHand",
@@ -218,44 +222,6 @@ fn anonymous(text: &str) -> String {
     out
 }
 
-/// The same file written +Z up: every offset and position (x, y, z) becomes (x, -z, y), and each
-/// rotation channel turns with it (about X stays X, about Y becomes Z, about Z becomes -Y).
-fn z_up(text: &str) -> String {
-    let (head, motion) = text.split_at(text.find("MOTION").unwrap());
-    let mut out = String::new();
-    for line in head.lines() {
-        let t = line.trim_start();
-        let pad = &line[..line.len() - t.len()];
-        if let Some(v) = t.strip_prefix("OFFSET ") {
-            let v: Vec<f32> = v.split_whitespace().map(|x| x.parse().unwrap()).collect();
-            out.push_str(&format!("{pad}OFFSET {} {} {}\n", v[0], -v[2], v[1]));
-        } else if t.starts_with("CHANNELS 6") {
-            out.push_str(&format!("{pad}CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"));
-        } else if t.starts_with("CHANNELS 3") {
-            out.push_str(&format!("{pad}CHANNELS 3 Yrotation Xrotation Zrotation\n"));
-        } else {
-            out.push_str(line);
-            out.push('\n');
-        }
-    }
-    let mut lines = motion.lines();
-    for _ in 0..3 {
-        out.push_str(lines.next().unwrap());
-        out.push('\n');
-    }
-    for row in lines {
-        let v: Vec<f32> = row.split_whitespace().map(|x| x.parse().unwrap()).collect();
-        let mut w = vec![v[0], -v[2], v[1]];
-        // Each joint's Z, X, Y angles become its -Y, X, Z ones, written as Y, X, Z channels.
-        for a in v[3..].chunks(3) {
-            w.extend([-a[0], a[1], a[2]]);
-        }
-        out.push_str(&w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" "));
-        out.push('\n');
-    }
-    out
-}
-
 fn close(a: &[Pose], b: &[Pose], tol: f32) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.joints.iter().zip(&q.joints).all(|(j, k)| j.position.distance(k.position) < tol))
 }
@@ -316,24 +282,8 @@ fn a_body_that_is_not_human_is_refused_with_the_reason() {
 
 #[test]
 fn every_figure_of_a_file_becomes_an_actor() {
-    let text = write_bvh(&MIXAMO, &[], &walk(20));
-    let (head, motion) = text.split_at(text.find("MOTION").unwrap());
-    let body = head.trim_start_matches("HIERARCHY\n").replacen("ROOT ", "JOINT ", 1);
-    let second = body.lines().map(|l| if l.contains("JOINT ") { format!("{l}_2") } else { l.to_string() }).collect::<Vec<_>>().join("\n");
-    let indent = |s: &str| s.lines().map(|l| format!("  {l}")).collect::<Vec<_>>().join("\n");
-    let mut file = format!("HIERARCHY\nROOT Stage\n{{\n  OFFSET 0 0 0\n  CHANNELS 0\n{}\n{}\n}}\n", indent(&body), indent(&second));
-    let mut lines = motion.lines();
-    for _ in 0..3 {
-        file.push_str(lines.next().unwrap());
-        file.push('\n');
-    }
-    for row in lines {
-        // The second figure: the same motion 100 cm along +X.
-        let v: Vec<f32> = row.split_whitespace().map(|x| x.parse().unwrap()).collect();
-        let mut w = v.clone();
-        w[0] += 100.0;
-        file.push_str(&format!("{} {}\n", row, w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")));
-    }
+    // The second figure: the same motion 100 cm along +X.
+    let file = two_figures(&write_bvh(&MIXAMO, &[], &walk(20)));
     let clip = import(&file);
     assert_eq!(clip.others.len(), 1, "two figures");
     assert_eq!(clip.others[0].name, "mixamorig:Hips_2");

@@ -6,9 +6,10 @@
 //! side markers when they have them, else from the rest pose (the limb on the body's left of
 //! its facing, which the toes or, lacking them, the file's +Z give).
 
-use glam::Vec3;
+use glam::{Quat, Vec3};
 
-use super::names::Assignment;
+use super::kinematics::Kinematics;
+use super::names::{Assignment, bare};
 use super::parse::Bvh;
 use crate::skeleton::{JOINT_COUNT, Joint};
 
@@ -21,8 +22,9 @@ const SIGNIFICANT_OF_BODY: f32 = 0.08;
 /// The two legs' lengths agree within this ratio.
 const LEG_MATCH: f32 = 1.3;
 
-/// The skeleton as a tree with lengths.
-struct Tree<'a> {
+/// The skeleton as a tree with lengths, built once per file for finding its figures and
+/// placing their joints.
+pub struct Tree<'a> {
     bvh: &'a Bvh,
     children: Vec<Vec<usize>>,
     /// Longest path (sum of offsets, End Sites included) from a joint down to a leaf.
@@ -32,7 +34,7 @@ struct Tree<'a> {
 }
 
 impl<'a> Tree<'a> {
-    fn new(bvh: &'a Bvh) -> Self {
+    pub fn new(bvh: &'a Bvh) -> Self {
         let n = bvh.joints.len();
         let mut children = vec![Vec::new(); n];
         for (i, j) in bvh.joints.iter().enumerate() {
@@ -111,10 +113,11 @@ fn is_hips(t: &Tree, j: usize) -> Option<(usize, [usize; 2])> {
     best.map(|(_, legs)| (spine, legs))
 }
 
-/// Every figure's hips, in file order: a file may hold several people under one root.
-pub fn figure_hips(bvh: &Bvh) -> Vec<usize> {
-    let t = Tree::new(bvh);
-    (0..bvh.joints.len()).filter(|&j| is_hips(&t, j).is_some()).collect()
+impl Tree<'_> {
+    /// Every figure's hips, in file order: a file may hold several people under one root.
+    pub fn figure_hips(&self) -> Vec<usize> {
+        (0..self.bvh.joints.len()).filter(|&j| is_hips(self, j).is_some()).collect()
+    }
 }
 
 /// The joints of the subtree at `root`.
@@ -148,7 +151,7 @@ fn limb_joints(t: &Tree, chain: &[usize]) -> Option<Limb> {
 
 /// A side marker in a joint name: `Some(true)` left, `Some(false)` right.
 fn side_from_name(name: &str) -> Option<bool> {
-    let n = name.rsplit(':').next().unwrap_or(name);
+    let n = bare(name);
     let lower = n.to_ascii_lowercase();
     let has = |words: &[&str]| words.iter().any(|w| lower.contains(w));
     if has(&["left"]) {
@@ -173,15 +176,6 @@ fn side_from_name(name: &str) -> Option<bool> {
     None
 }
 
-/// The rest-pose world positions (file frame) of every joint.
-fn rest_positions(bvh: &Bvh) -> Vec<Vec3> {
-    let mut p = vec![Vec3::ZERO; bvh.joints.len()];
-    for (i, j) in bvh.joints.iter().enumerate() {
-        p[i] = j.parent.map_or(Vec3::ZERO, |q| p[q]) + j.offset;
-    }
-    p
-}
-
 /// Orders two limbs (left, right): by their names' side markers, else by the rest pose.
 fn sides(bvh: &Bvh, pair: [usize; 2], chains: [&[usize]; 2], left_dir: Vec3, hips: Vec3, rest: &[Vec3]) -> [usize; 2] {
     let named = |chain: &[usize]| chain.iter().find_map(|&j| side_from_name(&bvh.joints[j].name));
@@ -196,14 +190,17 @@ fn sides(bvh: &Bvh, pair: [usize; 2], chains: [&[usize]; 2], left_dir: Vec3, hip
 
 /// The 21-joint assignment of the figure whose hips are `hips`, from its structure; the error
 /// names the joints it could not place.
-pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assignment, Vec<&'static str>> {
-    let t = Tree::new(bvh);
-    let Some((spine_start, legs)) = is_hips(&t, hips) else {
+pub fn assign_by_structure(t: &Tree, hips: usize) -> std::result::Result<Assignment, Vec<&'static str>> {
+    let bvh = t.bvh;
+    let Some((spine_start, legs)) = is_hips(t, hips) else {
         return Err(vec!["Hips", "LeftUpperLeg", "RightUpperLeg"]);
     };
     let mut a: Assignment = [None; JOINT_COUNT];
     a[Joint::Hips.index()] = Some(hips);
-    let rest = rest_positions(bvh);
+    // The rest pose of every joint, in the file's frame.
+    let mut kin = Kinematics::new(bvh, &(0..bvh.joints.len()).collect::<Vec<_>>(), Quat::IDENTITY);
+    kin.rest();
+    let rest = kin.positions;
     let mut missing = Vec::new();
 
     // Spine: hips .. fork (chest); the joint after the hips is the spine when there is one.
@@ -237,7 +234,7 @@ pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assign
     let leg_chains = [t.chain(legs[0]), t.chain(legs[1])];
     let toe_dir: Vec3 = leg_chains
         .iter()
-        .filter_map(|c| limb_joints(&t, c).and_then(|l| Some(rest[l.after?] - rest[l.end])))
+        .filter_map(|c| limb_joints(t, c).and_then(|l| Some(rest[l.after?] - rest[l.end])))
         .sum();
     let forward = {
         let f = toe_dir - up * toe_dir.dot(up);
@@ -258,7 +255,7 @@ pub fn assign_by_structure(bvh: &Bvh, hips: usize) -> std::result::Result<Assign
     ];
     for (start, roles) in limbs {
         let chain = t.chain(start);
-        match limb_joints(&t, &chain) {
+        match limb_joints(t, &chain) {
             Some(l) => {
                 for (role, joint) in roles.iter().zip([l.before, Some(l.upper), Some(l.lower), Some(l.end), l.after]) {
                     if let (Some(role), Some(joint)) = (role, joint) {

@@ -11,8 +11,8 @@ use super::models::cinecam_generator;
 use super::{FfiError, cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, reference, write};
 use crate::error::Result;
 use crate::kernels::Isa;
-use crate::live::LiveStream;
 use crate::live::model::GeneratorModel;
+use crate::live::{DirectorModel, LiveStream};
 use crate::placement::Placement;
 
 /// Floats per baked key: [time, x, y, z, yaw, pitch, roll, then the 6 slopes per second].
@@ -26,7 +26,7 @@ pub struct cinecam_trajectory {
 /// Opaque: the reference director run live from host frames of any length. Calls on one
 /// stream are serialised by a lock; feed it from one thread, since frames must come in order.
 pub struct cinecam_director_stream {
-    inner: std::sync::Mutex<crate::live::LiveStream<crate::live::DirectorModel>>,
+    inner: Mutex<LiveStream<DirectorModel>>,
 }
 
 /// # Safety
@@ -238,8 +238,8 @@ pub unsafe extern "C" fn cinecam_director_stream_new(
         }
         let settings = DirectorSettings { style: Style::new(kind), seed, fps: crate::live::MODEL_FPS, ..Default::default() };
         let shot_frames = (duration_s > 0.0).then(|| (duration_s * settings.fps).round() as usize + 1);
-        let model = crate::live::DirectorModel::new(&i, &settings, emotion, shot_frames)?;
-        let inner = std::sync::Mutex::new(crate::live::LiveStream::new(model, &camera)?);
+        let model = DirectorModel::new(&i, &settings, emotion, shot_frames)?;
+        let inner = Mutex::new(LiveStream::new(model, &camera)?);
         out[0] = Box::into_raw(Box::new(cinecam_director_stream { inner }));
         Ok(())
     })

@@ -207,7 +207,9 @@ impl Generator {
 
     fn check_emotion(&self, e: f32, place: &str) -> Result<f32> {
         let (lo, hi) = self.emotion_range;
-        if e.is_finite() && e > 0.0 && e >= lo && e <= hi {
+        // The range is checked at load to lie within limits' 0.05..=3, so this also refuses
+        // NaN, infinities and E <= 0.
+        if (lo..=hi).contains(&e) {
             Ok(e.ln())
         } else {
             Err(Error::invalid(format!("{place} is {e}; this model accepts {lo} <= E <= {hi}")))

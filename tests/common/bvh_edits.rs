@@ -1,5 +1,6 @@
-//! Edits of a BVH file that keep its body and change how the file says it: written +Z up, two
-//! copies as two figures. Shared by tests/errors.rs (the C ABI) and tools/tests/hardening.rs
+//! Edits of the CMU seed that keep its body and change how the file says it (written +Z up, two
+//! copies as two figures, 3ds Max or meaningless joint names), and one that makes it no human
+//! body at all. Shared by tests/errors.rs (the C ABI) and tools/tests/hardening.rs
 //! (the command line), which feed both the same hostile files.
 
 #![allow(dead_code)]
@@ -76,3 +77,29 @@ pub fn two_figures(text: &str) -> String {
     out
 }
 
+
+/// The seed's Daz joint names and the 3ds Max names of the same joints (a bone named for the
+/// anatomical joint at its start).
+pub const THREE_DS_MAX_NAMES: [(&str, &str); 21] = [
+    ("hip", "Hips"), ("abdomen", "lowerback"), ("chest", "Chest2"), ("neck", "Neck"), ("head", "Head"), ("lCollar", "LeftCollar"),
+    ("lShldr", "LeftShoulder"), ("lForeArm", "LeftElbow"), ("lHand", "LeftWrist"), ("rCollar", "RightCollar"), ("rShldr", "RightShoulder"),
+    ("rForeArm", "RightElbow"), ("rHand", "RightWrist"), ("lButtock", "LHipJoint"), ("lThigh", "LeftHip"), ("lShin", "LeftKnee"),
+    ("lFoot", "LeftAnkle"), ("rButtock", "RHipJoint"), ("rThigh", "RightHip"), ("rShin", "RightKnee"), ("rFoot", "RightAnkle"),
+];
+
+/// The file with each `(from, to)` joint renamed.
+pub fn renamed<S: AsRef<str>>(text: &str, pairs: &[(&str, S)]) -> String {
+    let mut t = text.to_string();
+    for (from, to) in pairs {
+        let to = to.as_ref();
+        t = t.replace(&format!("JOINT {from}\n"), &format!("JOINT {to}\n")).replace(&format!("ROOT {from}\n"), &format!("ROOT {to}\n"));
+    }
+    t
+}
+
+/// The seed with its spine laid along the ground, as a quadruped's: named like a human, shaped
+/// like none.
+pub fn spine_along_the_ground(text: &str) -> String {
+    let abdomen = text.lines().skip_while(|l| !l.contains("JOINT abdomen")).nth(2).unwrap().to_string();
+    text.replacen(&abdomen, "OFFSET 0 0 60", 1)
+}

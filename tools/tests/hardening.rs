@@ -9,7 +9,7 @@ mod bvh_edits;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-use bvh_edits::{motion_header, split, two_figures, z_up};
+use bvh_edits::{THREE_DS_MAX_NAMES, motion_header, renamed, spine_along_the_ground, split, two_figures, z_up};
 
 fn cmu() -> String {
     bvh_edits::cmu(root())
@@ -21,6 +21,20 @@ fn root() -> &'static Path {
 
 fn cinecam(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_cinecam")).args(args).current_dir(root()).output().expect("the binary runs")
+}
+
+/// `cinecam` with 1 GB of address space (`ulimit -v`): a run that tried to allocate what a
+/// hostile file declares is killed instead of refusing it.
+fn cinecam_limited(args: &[&str]) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 1000000; exec \"$@\"")
+        .arg("sh")
+        .arg(env!("CARGO_BIN_EXE_cinecam"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap()
 }
 
 fn text(o: &Output) -> String {
@@ -107,15 +121,7 @@ fn an_inflating_bvh_is_refused_under_a_memory_limit() {
     let out = temp("never.json");
     for (path, fps, needle) in [(&file, "1000", "more than the limit of 108000"), (&file, "30", "more than the limit of 108000"), (&lying, "30", "frames")] {
         // 1 GB of address space: the old import needed 5.9 GB here.
-        let o = Command::new("sh")
-            .arg("-c")
-            .arg(format!("ulimit -v 1000000; exec \"$0\" import \"$1\" --fps {fps} --out \"$2\""))
-            .arg(env!("CARGO_BIN_EXE_cinecam"))
-            .arg(path)
-            .arg(&out)
-            .current_dir(root())
-            .output()
-            .unwrap();
+        let o = cinecam_limited(&["import", path, "--fps", fps, "--out", out.to_str().unwrap()]);
         assert_eq!(o.status.code(), Some(1), "refused, not killed: {}", text(&o));
         assert!(text(&o).contains(needle), "{}", text(&o));
         assert!(!out.exists());
@@ -156,27 +162,13 @@ fn a_second_figure_is_imported_as_a_second_actor() {
 #[test]
 fn rigs_by_name_scheme_and_by_structure() {
     // 3ds Max names for the CMU skeleton: imported without a map.
-    let max = [
-        ("hip", "Hips"), ("abdomen", "lowerback"), ("chest", "Chest2"), ("neck", "Neck"), ("head", "Head"), ("lCollar", "LeftCollar"),
-        ("lShldr", "LeftShoulder"), ("lForeArm", "LeftElbow"), ("lHand", "LeftWrist"), ("rCollar", "RightCollar"), ("rShldr", "RightShoulder"),
-        ("rForeArm", "RightElbow"), ("rHand", "RightWrist"), ("lButtock", "LHipJoint"), ("lThigh", "LeftHip"), ("lShin", "LeftKnee"),
-        ("lFoot", "LeftAnkle"), ("rButtock", "RHipJoint"), ("rThigh", "RightHip"), ("rShin", "RightKnee"), ("rFoot", "RightAnkle"),
-    ];
-    let rename = |pairs: &[(&str, String)]| {
-        let mut t = cmu();
-        for (from, to) in pairs {
-            t = t.replace(&format!("JOINT {from}\n"), &format!("JOINT {to}\n")).replace(&format!("ROOT {from}\n"), &format!("ROOT {to}\n"));
-        }
-        t
-    };
     let out = temp("max.json");
-    let owned: Vec<(&str, String)> = max.iter().map(|(a, b)| (*a, b.to_string())).collect();
-    let o = cinecam(&["import", &write("max.bvh", &rename(&owned)), "--out", out.to_str().unwrap()]);
+    let o = cinecam(&["import", &write("max.bvh", &renamed(&cmu(), &THREE_DS_MAX_NAMES)), "--out", out.to_str().unwrap()]);
     assert!(o.status.success() && text(&o).contains("map cmu-3dsmax"), "{}", text(&o));
     let named = heights(&scene_frames(out.to_str().unwrap()));
     // Every joint renamed to nothing: placed by structure, the same body.
-    let anonymous: Vec<(&str, String)> = max.iter().enumerate().map(|(k, (a, _))| (*a, format!("bone{k}"))).collect();
-    let o = cinecam(&["import", &write("anon.bvh", &rename(&anonymous)), "--out", out.to_str().unwrap()]);
+    let anonymous: Vec<(&str, String)> = THREE_DS_MAX_NAMES.iter().enumerate().map(|(k, (a, _))| (*a, format!("bone{k}"))).collect();
+    let o = cinecam(&["import", &write("anon.bvh", &renamed(&cmu(), &anonymous)), "--out", out.to_str().unwrap()]);
     assert!(o.status.success() && text(&o).contains("map structure"), "{}", text(&o));
     assert!(text(&o).contains("joints placed by structure: Hips = bone0, Spine = bone1"), "the mapping is reported: {}", text(&o));
     let by_structure = heights(&scene_frames(out.to_str().unwrap()));
@@ -185,9 +177,7 @@ fn rigs_by_name_scheme_and_by_structure() {
 
 #[test]
 fn a_body_that_is_not_human_is_refused_with_the_reason() {
-    let t = cmu();
-    let abdomen = t.lines().skip_while(|l| !l.contains("JOINT abdomen")).nth(2).unwrap().to_string();
-    let o = cinecam(&["import", &write("flat.bvh", &t.replacen(&abdomen, "OFFSET 0 0 60", 1)), "--out", temp("flat.json").to_str().unwrap()]);
+    let o = cinecam(&["import", &write("flat.bvh", &spine_along_the_ground(&cmu())), "--out", temp("flat.json").to_str().unwrap()]);
     assert!(!o.status.success() && text(&o).contains("not a plausible human body"), "{}", text(&o));
 }
 
@@ -244,20 +234,27 @@ fn short_clips_and_rounded_frame_times_keep_their_frames() {
     assert!(o.status.success(), "{}", text(&o));
 }
 
-/// The shipped G with its "cinecam" metadata edited by `edit`.
-fn edited_g(edit: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+/// The shipped G with its safetensors header edited by `edit`. Data offsets are relative to
+/// the end of the header, so the tensors stay where they are.
+fn g_with_header(edit: impl FnOnce(&mut serde_json::Value)) -> Vec<u8> {
     let bytes = std::fs::read(root().join("models/g.safetensors")).unwrap();
     let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
     let mut header: serde_json::Value = serde_json::from_slice(&bytes[8..8 + n]).unwrap();
-    let mut meta: serde_json::Value = serde_json::from_str(header["__metadata__"]["cinecam"].as_str().unwrap()).unwrap();
-    edit(&mut meta);
-    header["__metadata__"]["cinecam"] = serde_json::Value::String(meta.to_string());
+    edit(&mut header);
     let json = header.to_string().into_bytes();
-    // Data offsets are relative to the end of the header, so the tensors stay where they are.
     let mut out = (json.len() as u64).to_le_bytes().to_vec();
     out.extend(json);
     out.extend(&bytes[8 + n..]);
     out
+}
+
+/// The shipped G with its "cinecam" metadata edited by `edit`.
+fn edited_g(edit: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    g_with_header(|header| {
+        let mut meta: serde_json::Value = serde_json::from_str(header["__metadata__"]["cinecam"].as_str().unwrap()).unwrap();
+        edit(&mut meta);
+        header["__metadata__"]["cinecam"] = serde_json::Value::String(meta.to_string());
+    })
 }
 
 #[test]
@@ -287,25 +284,13 @@ fn weight_metadata_out_of_range_is_refused_when_the_file_loads() {
 #[test]
 fn a_weight_file_declaring_a_huge_tensor_is_refused_under_a_memory_limit() {
     // A header that claims 2^40 floats over a few bytes of data.
-    let bytes = std::fs::read(root().join("models/g.safetensors")).unwrap();
-    let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
-    let mut header: serde_json::Value = serde_json::from_slice(&bytes[8..8 + n]).unwrap();
-    let name = header.as_object().unwrap().keys().find(|k| *k != "__metadata__").unwrap().clone();
-    header[&name]["shape"] = serde_json::json!([1u64 << 20, 1u64 << 20]);
-    let json = header.to_string().into_bytes();
-    let mut out = (json.len() as u64).to_le_bytes().to_vec();
-    out.extend(json);
-    out.extend(&bytes[8 + n..]);
+    let out = g_with_header(|header| {
+        let name = header.as_object().unwrap().keys().find(|k| *k != "__metadata__").unwrap().clone();
+        header[&name]["shape"] = serde_json::json!([1u64 << 20, 1u64 << 20]);
+    });
     let path = temp("huge_g.safetensors");
     std::fs::write(&path, out).unwrap();
-    let o = Command::new("sh")
-        .arg("-c")
-        .arg("ulimit -v 1000000; exec \"$0\" shoot examples/sitting.json --generator --model \"$1\" --json")
-        .arg(env!("CARGO_BIN_EXE_cinecam"))
-        .arg(&path)
-        .current_dir(root())
-        .output()
-        .unwrap();
+    let o = cinecam_limited(&["shoot", "examples/sitting.json", "--generator", "--model", path.to_str().unwrap(), "--json"]);
     assert_eq!(o.status.code(), Some(1), "refused, not killed: {}", text(&o));
     assert!(text(&o).contains("weights"), "{}", text(&o));
 }

@@ -58,11 +58,11 @@ pub fn run(args: Args) -> CliResult {
         repair_glitches: !args.no_glitch_repair,
         ..ImportOptions::default()
     };
+    cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
     let clip = import_bvh(&bytes, &options).map_err(|e| format!("{}: {e}", args.bvh.display()))?;
     let name = args.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let mut scene = Scene::from_motion(&name, clip.grounded_frames(), clip.fps, args.emotion).map_err(|e| e.to_string())?;
     scene.other_actors = clip.grounded_others();
-    scene.emotion = cinecam::limits::check_emotion(args.emotion, "--emotion").map_err(|e| e.to_string())?;
     write_text(&args.out, &(scene.to_json() + "\n"))?;
     println!(
         "wrote {}: {} frames at {} fps (from {} at {:.1} fps), map {}, unit {}, up {}{}{}",
