@@ -1738,11 +1738,13 @@ fn round2_an_upsampled_long_frame_time_is_refused_before_it_allocates() {
         assert!(message().contains("more than the limit of 108000") && message().contains("lower --fps"), "{}", message());
         assert!(s.is_null());
         // The parsed channels (62 floats a frame) and no more: well under 5 x the file's size.
+        println!("refused at {fps} fps: peak {peak} B for a {} B file ({:.2} x)", file.len(), peak as f64 / file.len() as f64);
         assert!(peak < 5 * file.len(), "{fps} fps: peak {peak} B for a {} B file", file.len());
     }
     // The same frames at 0.1 s resample to 30,000 frames: accepted, and bounded by the output.
     let ((st, s), peak) = alloc_count::peak(|| from_bvh(&bvh(&hierarchy, 0.1, &long), 30.0));
     assert_eq!(st, CINECAM_STATUS_OK, "{}", message());
+    println!("imported 10,000 source frames as 30,000 at 30 fps: peak {:.1} MB", peak as f64 / 1e6);
     // ERRORS.md, "Limits": import's peak is at most 600 B a source frame + 2,500 B an output frame.
     assert!(peak < 600 * 10_000 + 2_500 * 30_000, "peak {peak} B for 10,000 source and 30,000 output frames");
     unsafe { cinecam_scene_free(s) };
