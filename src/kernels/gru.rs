@@ -222,51 +222,51 @@ mod x86 {
     use super::*;
     use std::arch::x86_64::*;
 
-    /// Sequences 8 at a time (24 accumulators), then 4, then 1. Each group
-    /// streams the packed weights from L2 (16 B a cycle at full FMA rate)
-    /// while its 8 state rows stay in L1.
+    /// Block-major: each 16-unit block of the packed weights (48 KiB) is read
+    /// from L3 once a step and stays in L2 while every sequence uses it,
+    /// sequences 8 at a time (24 accumulators), then 4, then 1.
     #[target_feature(enable = "avx512f")]
     pub(super) fn recur_avx512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32]) {
         let batch = prev.len() / g.hidden;
-        let mut b0 = 0;
-        while b0 + 8 <= batch {
-            tile512::<8>(g, gi, prev, next, b0);
-            b0 += 8;
-        }
-        while b0 + 4 <= batch {
-            tile512::<4>(g, gi, prev, next, b0);
-            b0 += 4;
-        }
-        for b in b0..batch {
-            row512(g, gi, prev, next, b);
+        for (blk, wb) in g.packed.chunks_exact(g.hidden * STRIDE).enumerate() {
+            let mut b0 = 0;
+            while b0 + 8 <= batch {
+                tile512::<8>(g, gi, prev, next, b0, blk, wb);
+                b0 += 8;
+            }
+            while b0 + 4 <= batch {
+                tile512::<4>(g, gi, prev, next, b0, blk, wb);
+                b0 += 4;
+            }
+            for b in b0..batch {
+                row512(g, gi, prev, next, b, blk, wb);
+            }
         }
     }
 
-    /// R sequences × one block × three gates in registers, one pass over k.
+    /// R sequences × block `blk` × three gates in registers, one pass over k.
     #[inline]
     #[target_feature(enable = "avx512f")]
-    fn tile512<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize) {
+    fn tile512<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, blk: usize, wb: &[f32]) {
         let hd = g.hidden;
         let rows = &prev[b0 * hd..(b0 + R) * hd];
-        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
-            let mut acc = [[_mm512_setzero_ps(); 3]; R];
-            for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
-                // SAFETY: `w` holds STRIDE = 48 floats; k < hd and `rows` holds R rows of hd.
-                unsafe {
-                    let wr = _mm512_loadu_ps(w.as_ptr());
-                    let wz = _mm512_loadu_ps(w.as_ptr().add(BLOCK));
-                    let wn = _mm512_loadu_ps(w.as_ptr().add(2 * BLOCK));
-                    for (i, a) in acc.iter_mut().enumerate() {
-                        let hk = _mm512_set1_ps(*rows.get_unchecked(i * hd + k));
-                        a[0] = _mm512_fmadd_ps(wr, hk, a[0]);
-                        a[1] = _mm512_fmadd_ps(wz, hk, a[1]);
-                        a[2] = _mm512_fmadd_ps(wn, hk, a[2]);
-                    }
+        let mut acc = [[_mm512_setzero_ps(); 3]; R];
+        for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
+            // SAFETY: `w` holds STRIDE = 48 floats; k < hd and `rows` holds R rows of hd.
+            unsafe {
+                let wr = _mm512_loadu_ps(w.as_ptr());
+                let wz = _mm512_loadu_ps(w.as_ptr().add(BLOCK));
+                let wn = _mm512_loadu_ps(w.as_ptr().add(2 * BLOCK));
+                for (i, a) in acc.iter_mut().enumerate() {
+                    let hk = _mm512_set1_ps(*rows.get_unchecked(i * hd + k));
+                    a[0] = _mm512_fmadd_ps(wr, hk, a[0]);
+                    a[1] = _mm512_fmadd_ps(wz, hk, a[1]);
+                    a[2] = _mm512_fmadd_ps(wn, hk, a[2]);
                 }
             }
-            for (i, a) in acc.into_iter().enumerate() {
-                gates512(g, gi, prev, next, b0 + i, blk * BLOCK, a);
-            }
+        }
+        for (i, a) in acc.into_iter().enumerate() {
+            gates512(g, gi, prev, next, b0 + i, blk * BLOCK, a);
         }
     }
 
@@ -274,36 +274,32 @@ mod x86 {
     /// independent FMA chains hide the latency while weights stream from L2.
     #[inline]
     #[target_feature(enable = "avx512f")]
-    fn row512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize) {
+    fn row512(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, blk: usize, wb: &[f32]) {
         let hd = g.hidden;
         let p = &prev[b * hd..][..hd];
-        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
-            let mut acc = [[_mm512_setzero_ps(); 3]; 4];
-            let mut w4 = wb.chunks_exact(4 * STRIDE);
-            let mut h4 = p.chunks_exact(4);
-            for (w, hk) in (&mut w4).zip(&mut h4) {
-                for (j, a) in acc.iter_mut().enumerate() {
-                    let hv = _mm512_set1_ps(hk[j]);
-                    for (q, ag) in a.iter_mut().enumerate() {
-                        // SAFETY: (3j + q)·16 + 16 ≤ 4·STRIDE = w.len().
-                        let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add((3 * j + q) * BLOCK)) };
-                        *ag = _mm512_fmadd_ps(wv, hv, *ag);
-                    }
-                }
-            }
-            for (w, hk) in w4.remainder().chunks_exact(STRIDE).zip(h4.remainder()) {
-                let hv = _mm512_set1_ps(*hk);
-                for (q, ag) in acc[0].iter_mut().enumerate() {
-                    // SAFETY: q·16 + 16 ≤ STRIDE = w.len().
-                    let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add(q * BLOCK)) };
+        let mut acc = [[_mm512_setzero_ps(); 3]; 4];
+        let mut w4 = wb.chunks_exact(4 * STRIDE);
+        let mut h4 = p.chunks_exact(4);
+        for (w, hk) in (&mut w4).zip(&mut h4) {
+            for (j, a) in acc.iter_mut().enumerate() {
+                let hv = _mm512_set1_ps(hk[j]);
+                for (q, ag) in a.iter_mut().enumerate() {
+                    // SAFETY: (3j + q)·16 + 16 ≤ 4·STRIDE = w.len().
+                    let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add((3 * j + q) * BLOCK)) };
                     *ag = _mm512_fmadd_ps(wv, hv, *ag);
                 }
             }
-            let sum = |q: usize| {
-                _mm512_add_ps(_mm512_add_ps(acc[0][q], acc[1][q]), _mm512_add_ps(acc[2][q], acc[3][q]))
-            };
-            gates512(g, gi, prev, next, b, blk * BLOCK, [sum(0), sum(1), sum(2)]);
         }
+        for (w, hk) in w4.remainder().chunks_exact(STRIDE).zip(h4.remainder()) {
+            let hv = _mm512_set1_ps(*hk);
+            for (q, ag) in acc[0].iter_mut().enumerate() {
+                // SAFETY: q·16 + 16 ≤ STRIDE = w.len().
+                let wv = unsafe { _mm512_loadu_ps(w.as_ptr().add(q * BLOCK)) };
+                *ag = _mm512_fmadd_ps(wv, hv, *ag);
+            }
+        }
+        let sum = |q: usize| _mm512_add_ps(_mm512_add_ps(acc[0][q], acc[1][q]), _mm512_add_ps(acc[2][q], acc[3][q]));
+        gates512(g, gi, prev, next, b, blk * BLOCK, [sum(0), sum(1), sum(2)]);
     }
 
     /// Applies the gates to units u0.. of sequence b and stores h'.
@@ -331,52 +327,94 @@ mod x86 {
         }
     }
 
-    /// Each block as two 8-unit halves; sequences 4 at a time (12
-    /// accumulators + 3 weights + 1 broadcast = the 16 ymm registers).
+    /// Block-major like the AVX-512 path (a block is read from L3 once a step).
+    /// Sequences 4 at a time, each 8-unit half of the block in turn (12
+    /// accumulators + 3 weights + 1 broadcast = the 16 ymm registers); then
+    /// one at a time over the whole block with k unrolled by 2 (12 chains).
     #[target_feature(enable = "avx2,fma")]
     pub(super) fn recur_avx2(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32]) {
         let batch = prev.len() / g.hidden;
-        let mut b0 = 0;
-        while b0 + 4 <= batch {
-            tile256::<4>(g, gi, prev, next, b0);
-            b0 += 4;
-        }
-        for b in b0..batch {
-            tile256::<1>(g, gi, prev, next, b);
+        for (blk, wb) in g.packed.chunks_exact(g.hidden * STRIDE).enumerate() {
+            let mut b0 = 0;
+            while b0 + 4 <= batch {
+                for half in 0..2 {
+                    tile256::<4>(g, gi, prev, next, b0, blk * BLOCK + half * 8, &wb[half * 8..]);
+                }
+                b0 += 4;
+            }
+            for b in b0..batch {
+                row256(g, gi, prev, next, b, blk, wb);
+            }
         }
     }
 
+    /// R sequences × 8 units from u0 × three gates; `w` starts at the half's
+    /// first lane, so input k's gate q sits at k·STRIDE + q·BLOCK.
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    fn tile256<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize) {
+    fn tile256<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, u0: usize, w: &[f32]) {
         let hd = g.hidden;
+        if u0 >= hd {
+            return;
+        }
         let rows = &prev[b0 * hd..(b0 + R) * hd];
-        for (blk, wb) in g.packed.chunks_exact(hd * STRIDE).enumerate() {
-            for half in 0..2 {
-                let u0 = blk * BLOCK + half * 8;
-                if u0 >= hd {
-                    break;
+        let mut acc = [[_mm256_setzero_ps(); 3]; R];
+        for k in 0..hd {
+            // SAFETY: `w` holds hd·STRIDE − 8·half ≥ (k + 1)·STRIDE − 8 floats, and the
+            // last one read is k·STRIDE + 2·BLOCK + 7 < (k + 1)·STRIDE − 8; `rows` holds R rows of hd.
+            unsafe {
+                let wp = w.as_ptr().add(k * STRIDE);
+                let wr = _mm256_loadu_ps(wp);
+                let wz = _mm256_loadu_ps(wp.add(BLOCK));
+                let wn = _mm256_loadu_ps(wp.add(2 * BLOCK));
+                for (i, a) in acc.iter_mut().enumerate() {
+                    let hk = _mm256_set1_ps(*rows.get_unchecked(i * hd + k));
+                    a[0] = _mm256_fmadd_ps(wr, hk, a[0]);
+                    a[1] = _mm256_fmadd_ps(wz, hk, a[1]);
+                    a[2] = _mm256_fmadd_ps(wn, hk, a[2]);
                 }
-                let mut acc = [[_mm256_setzero_ps(); 3]; R];
-                for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
-                    // SAFETY: `w` holds 48 floats (offsets ≤ 40 + 8); k < hd and
-                    // `rows` holds R rows of hd.
-                    unsafe {
-                        let wp = w.as_ptr().add(half * 8);
-                        let wr = _mm256_loadu_ps(wp);
-                        let wz = _mm256_loadu_ps(wp.add(BLOCK));
-                        let wn = _mm256_loadu_ps(wp.add(2 * BLOCK));
-                        for (i, a) in acc.iter_mut().enumerate() {
-                            let hk = _mm256_set1_ps(*rows.get_unchecked(i * hd + k));
-                            a[0] = _mm256_fmadd_ps(wr, hk, a[0]);
-                            a[1] = _mm256_fmadd_ps(wz, hk, a[1]);
-                            a[2] = _mm256_fmadd_ps(wn, hk, a[2]);
-                        }
-                    }
+            }
+        }
+        for (i, a) in acc.into_iter().enumerate() {
+            gates256(g, gi, prev, next, b0 + i, u0, a);
+        }
+    }
+
+    /// One sequence over the whole block: six accumulators (3 gates × 2
+    /// halves) for even k and six for odd k, so the weights stream at the
+    /// load ports' rate rather than the FMA latency's.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn row256(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, blk: usize, wb: &[f32]) {
+        let hd = g.hidden;
+        let p = &prev[b * hd..][..hd];
+        let mut acc = [[_mm256_setzero_ps(); 6]; 2];
+        let mut w2 = wb.chunks_exact(2 * STRIDE);
+        let mut h2 = p.chunks_exact(2);
+        for (w, hk) in (&mut w2).zip(&mut h2) {
+            for (j, a) in acc.iter_mut().enumerate() {
+                let hv = _mm256_set1_ps(hk[j]);
+                for (q, aq) in a.iter_mut().enumerate() {
+                    // SAFETY: j·STRIDE + q·8 + 8 ≤ 2·STRIDE = w.len().
+                    let wv = unsafe { _mm256_loadu_ps(w.as_ptr().add(j * STRIDE + q * 8)) };
+                    *aq = _mm256_fmadd_ps(wv, hv, *aq);
                 }
-                for (i, a) in acc.into_iter().enumerate() {
-                    gates256(g, gi, prev, next, b0 + i, u0, a);
-                }
+            }
+        }
+        for (w, hk) in w2.remainder().chunks_exact(STRIDE).zip(h2.remainder()) {
+            let hv = _mm256_set1_ps(*hk);
+            for (q, aq) in acc[0].iter_mut().enumerate() {
+                // SAFETY: q·8 + 8 ≤ STRIDE = w.len().
+                let wv = unsafe { _mm256_loadu_ps(w.as_ptr().add(q * 8)) };
+                *aq = _mm256_fmadd_ps(wv, hv, *aq);
+            }
+        }
+        // acc[j][q]: q = 2·gate + half, as the packed row holds them.
+        let sum = |q: usize| _mm256_add_ps(acc[0][q], acc[1][q]);
+        for half in 0..2 {
+            let u0 = blk * BLOCK + half * 8;
+            if u0 < hd {
+                gates256(g, gi, prev, next, b, u0, [sum(half), sum(2 + half), sum(4 + half)]);
             }
         }
     }
