@@ -92,7 +92,7 @@ typedef enum cinecam_status {
 } cinecam_status;
 
 /**
- * Opaque: the aesthetic adjustor network ψ.
+ * Opaque: the aesthetic adjustor network ψ, with its calls' scratch.
  */
 typedef struct cinecam_adjustor cinecam_adjustor;
 
@@ -108,7 +108,7 @@ typedef struct cinecam_director_stream cinecam_director_stream;
 typedef struct cinecam_exact_adjustor cinecam_exact_adjustor;
 
 /**
- * Opaque: the trajectory generator network G.
+ * Opaque: the trajectory generator network G, with its calls' scratch.
  */
 typedef struct cinecam_generator cinecam_generator;
 

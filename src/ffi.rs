@@ -60,6 +60,7 @@ use cinecam_status::*;
 
 pub mod live_loop;
 pub mod models;
+mod scratch;
 pub mod shots;
 pub use live_loop::*;
 pub use models::*;

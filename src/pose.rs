@@ -33,15 +33,21 @@ impl Pose {
 
     /// Reads 126 floats, refusing NaN/Inf with the joint's index and name in the message.
     pub fn from_flat(values: &[f32], place: &str) -> Result<Pose> {
+        Pose::from_flat_at(values, &|| place.to_string())
+    }
+
+    /// As [`Pose::from_flat`], naming the place only when a value is refused (no allocation).
+    pub fn from_flat_at(values: &[f32], place: &dyn Fn() -> String) -> Result<Pose> {
         if values.len() != POSE_FLOATS {
             return Err(Error::length(format!(
-                "{place}: expected {POSE_FLOATS} floats (21 joints x 6), got {}",
+                "{}: expected {POSE_FLOATS} floats (21 joints x 6), got {}",
+                place(),
                 values.len()
             )));
         }
         let mut joints = [Placement::default(); JOINT_COUNT];
         for (j, chunk) in values.chunks_exact(6).enumerate() {
-            joints[j] = Placement::from_slice_checked(chunk, &|| format!("{place}[{j}] ({})", JOINT_NAMES[j]))?;
+            joints[j] = Placement::from_slice_checked(chunk, &|| format!("{}[{j}] ({})", place(), JOINT_NAMES[j]))?;
         }
         Ok(Pose { joints })
     }
@@ -77,15 +83,22 @@ impl Pose {
 
 /// Reads `T × 126` floats into poses, naming the frame of any bad value.
 pub fn motion_from_flat(values: &[f32], place: &str) -> Result<Vec<Pose>> {
+    let mut motion = Vec::new();
+    motion_into(values, place, &mut motion)?;
+    Ok(motion)
+}
+
+/// As [`motion_from_flat`] into `motion` (cleared first), reusing its storage.
+pub fn motion_into(values: &[f32], place: &str, motion: &mut Vec<Pose>) -> Result<()> {
     if values.is_empty() || values.len() % POSE_FLOATS != 0 {
         return Err(Error::length(format!(
             "{place}: expected T x {POSE_FLOATS} floats with T >= 1, got {}",
             values.len()
         )));
     }
-    values
-        .chunks_exact(POSE_FLOATS)
-        .enumerate()
-        .map(|(t, c)| Pose::from_flat(c, &format!("{place}[{t}]")))
-        .collect()
+    motion.clear();
+    for (t, c) in values.chunks_exact(POSE_FLOATS).enumerate() {
+        motion.push(Pose::from_flat_at(c, &|| format!("{place}[{t}]"))?);
+    }
+    Ok(())
 }

@@ -18,7 +18,11 @@ use crate::metrics::adjustment_metrics;
 use crate::nn::defaults::{default_generator, default_psi};
 use crate::nn::{Generator, GeneratorStream, Psi};
 use crate::placement::Placement;
-use crate::pose::{POSE_FLOATS, motion_from_flat};
+use crate::nn::layers::sized;
+use crate::pose::{POSE_FLOATS, Pose, motion_into};
+
+use super::scratch::{AdjustScratch, GenerateScratch, Pool};
+use super::shots::write_cameras;
 
 /// `flags` bit for `cinecam_generate`: adjust the start camera onto a third first (the paper's
 /// flag 2), with the given ψ or, when it is NULL, the exact adjuster.
@@ -26,14 +30,35 @@ pub const CINECAM_GENERATE_ADJUST: u32 = 1;
 /// `method` of a report from `cinecam_adjust`: the network ψ.
 pub const CINECAM_ADJUST_METHOD_NETWORK: u32 = 5;
 
-/// Opaque: the aesthetic adjustor network ψ.
+/// Opaque: the aesthetic adjustor network ψ, with its calls' scratch.
 pub struct cinecam_adjustor {
     pub(super) inner: Psi,
+    scratch: Pool<AdjustScratch>,
 }
 
-/// Opaque: the trajectory generator network G.
+/// Opaque: the trajectory generator network G, with its calls' scratch.
 pub struct cinecam_generator {
     pub(super) inner: Arc<Generator>,
+    scratch: Pool<GenerateScratch>,
+}
+
+impl cinecam_adjustor {
+    fn new(inner: Psi) -> Self {
+        cinecam_adjustor { inner, scratch: Pool::default() }
+    }
+
+    /// ψ on one pair with the handle's scratch.
+    pub(super) fn adjust_pose(&self, pose: &Pose, rough: &Placement, i: &crate::intrinsics::Intrinsics) -> Result<Placement> {
+        let mut out = [Placement::default()];
+        self.scratch.with(|s| self.inner.adjust_batch_into(Isa::active(), std::slice::from_ref(pose), std::slice::from_ref(rough), i, &mut s.network, &mut out))?;
+        Ok(out[0])
+    }
+}
+
+impl cinecam_generator {
+    fn new(inner: Generator) -> Self {
+        cinecam_generator { inner: Arc::new(inner), scratch: Pool::default() }
+    }
 }
 
 /// Opaque: G one frame at a time, for a live game (one stream per thread).
@@ -103,7 +128,7 @@ unsafe fn write_string(json: &str, buffer: *mut c_char, buffer_len: usize, out_l
 /// `out` must point to a writable pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_adjustor_new_default(out: *mut *mut cinecam_adjustor) -> cinecam_status {
-    guard("cinecam_adjustor_new_default", || unsafe { create(out, || Ok(cinecam_adjustor { inner: default_psi()? })) })
+    guard("cinecam_adjustor_new_default", || unsafe { create(out, || Ok(cinecam_adjustor::new(default_psi()?))) })
 }
 
 /// ψ from a weight file in memory (safetensors, docs/MODELS.md).
@@ -115,7 +140,7 @@ pub unsafe extern "C" fn cinecam_adjustor_new_from_bytes(bytes: *const u8, len: 
     guard("cinecam_adjustor_new_from_bytes", || unsafe {
         clear(out);
         let bytes = input(bytes, len, "bytes")?;
-        create(out, || Ok(cinecam_adjustor { inner: Psi::from_bytes(bytes)? }))
+        create(out, || Ok(cinecam_adjustor::new(Psi::from_bytes(bytes)?)))
     })
 }
 
@@ -128,7 +153,7 @@ pub unsafe extern "C" fn cinecam_adjustor_new_from_file(path: *const c_char, out
     guard("cinecam_adjustor_new_from_file", || unsafe {
         clear(out);
         let bytes = read_file(path)?;
-        create(out, || Ok(cinecam_adjustor { inner: Psi::from_bytes(&bytes)? }))
+        create(out, || Ok(cinecam_adjustor::new(Psi::from_bytes(&bytes)?)))
     })
 }
 
@@ -171,10 +196,10 @@ pub unsafe extern "C" fn cinecam_adjust(
     out_report: *mut cinecam_adjust_report,
 ) -> cinecam_status {
     guard("cinecam_adjust", || unsafe {
-        let psi = &reference(adjustor, "adjustor")?.inner;
+        let a = reference(adjustor, "adjustor")?;
         let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
         one.run(|pose, c0, i, report_wanted| {
-            let c1 = psi.adjust_checked(Isa::active(), pose, c0, i)?;
+            let c1 = a.adjust_pose(pose, c0, i)?;
             // The report costs two composition evaluations: only when asked for.
             let report = report_wanted.then(|| {
                 let params = CompositionParams::default();
@@ -211,19 +236,23 @@ pub unsafe extern "C" fn cinecam_adjust_batch(
         expect_len(cameras_len, count.checked_mul(6).ok_or_else(too_many)?, "cameras", "floats (count x 6)")?;
         expect_len(poses_len, count.checked_mul(POSE_FLOATS).ok_or_else(too_many)?, "poses", "floats (count x 126)")?;
         expect_len(out_cameras_len, count * 6, "out_cameras", "floats (count x 6)")?;
-        let cams = input(cameras, cameras_len, "cameras")?;
-        let motion = if count == 0 { Vec::new() } else { motion_from_flat(input(poses, poses_len, "poses")?, "poses")? };
-        let checked: Vec<Placement> = cams
-            .chunks_exact(6)
-            .enumerate()
-            .map(|(k, c)| Placement::from_slice_checked(c, &|| format!("cameras[{k}]")))
-            .collect::<Result<_>>()?;
-        let out = output(out_cameras, out_cameras_len, "out_cameras")?;
-        let isa = Isa::active();
-        for ((pose, c0), dst) in motion.iter().zip(&checked).zip(out.chunks_exact_mut(6)) {
-            dst.copy_from_slice(&a.inner.adjust_checked(isa, pose, c0, &i)?.to_array());
+        if count == 0 {
+            return Ok(());
         }
-        Ok(())
+        let cams = input(cameras, cameras_len, "cameras")?;
+        let poses = input(poses, poses_len, "poses")?;
+        let out = output(out_cameras, out_cameras_len, "out_cameras")?;
+        a.scratch.with(|scratch| {
+            motion_into(poses, "poses", &mut scratch.poses)?;
+            scratch.cameras.clear();
+            for (k, c) in cams.chunks_exact(6).enumerate() {
+                scratch.cameras.push(Placement::from_slice_checked(c, &|| format!("cameras[{k}]"))?);
+            }
+            let adjusted = sized(&mut scratch.adjusted, count);
+            a.inner.adjust_batch_into(Isa::active(), &scratch.poses, &scratch.cameras, &i, &mut scratch.network, adjusted)?;
+            write_cameras(adjusted, out);
+            Ok(())
+        })
     })
 }
 
@@ -235,7 +264,7 @@ pub unsafe extern "C" fn cinecam_adjust_batch(
 /// `out` must point to a writable pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_generator_new_default(out: *mut *mut cinecam_generator) -> cinecam_status {
-    guard("cinecam_generator_new_default", || unsafe { create(out, || Ok(cinecam_generator { inner: Arc::new(default_generator()?) })) })
+    guard("cinecam_generator_new_default", || unsafe { create(out, || Ok(cinecam_generator::new(default_generator()?))) })
 }
 
 /// G from a weight file in memory.
@@ -247,7 +276,7 @@ pub unsafe extern "C" fn cinecam_generator_new_from_bytes(bytes: *const u8, len:
     guard("cinecam_generator_new_from_bytes", || unsafe {
         clear(out);
         let bytes = input(bytes, len, "bytes")?;
-        create(out, || Ok(cinecam_generator { inner: Arc::new(Generator::from_bytes(bytes)?) }))
+        create(out, || Ok(cinecam_generator::new(Generator::from_bytes(bytes)?)))
     })
 }
 
@@ -260,7 +289,7 @@ pub unsafe extern "C" fn cinecam_generator_new_from_file(path: *const c_char, ou
     guard("cinecam_generator_new_from_file", || unsafe {
         clear(out);
         let bytes = read_file(path)?;
-        create(out, || Ok(cinecam_generator { inner: Arc::new(Generator::from_bytes(&bytes)?) }))
+        create(out, || Ok(cinecam_generator::new(Generator::from_bytes(&bytes)?)))
     })
 }
 
@@ -285,12 +314,17 @@ pub unsafe extern "C" fn cinecam_generator_metadata_json(generator: *const cinec
     })
 }
 
-/// The emotion of a request: one value for the shot or one per frame.
-pub(super) unsafe fn read_emotion(emotion: *const f32, emotion_len: usize, frames: usize) -> FfiResult<Emotion> {
-    let e = unsafe { input(emotion, emotion_len, "emotion") }?;
+/// The emotion of a request: one value for the shot or one per frame. A curve is copied into
+/// `storage`'s buffer, which the caller takes back from the `Emotion::PerFrame` after the call.
+pub(super) fn lend_emotion(e: &[f32], frames: usize, storage: &mut Vec<f32>) -> FfiResult<Emotion> {
     match e.len() {
         1 => Ok(Emotion::Constant(e[0])),
-        n if n == frames => Ok(Emotion::PerFrame(e.to_vec())),
+        n if n == frames => {
+            let mut curve = std::mem::take(storage);
+            curve.clear();
+            curve.extend_from_slice(e);
+            Ok(Emotion::PerFrame(curve))
+        }
         n => Err(FfiError(super::CINECAM_STATUS_INVALID_LENGTH, format!("emotion: expected 1 value or one per frame ({frames}), got {n}"))),
     }
 }
@@ -304,7 +338,7 @@ fn start_camera(adjustor: Option<&cinecam_adjustor>, flags: u32, pose: &crate::p
         return Ok(c0);
     }
     Ok(match adjustor {
-        Some(a) => a.inner.adjust_checked(Isa::active(), pose, &c0, i)?,
+        Some(a) => a.adjust_pose(pose, &c0, i)?,
         None => ExactAdjuster::default().adjust(pose, &c0, i)?.placement,
     })
 }
@@ -336,17 +370,25 @@ pub unsafe extern "C" fn cinecam_generate(
         let g = reference(generator, "generator")?;
         let adjustor = if adjustor.is_null() { None } else { Some(&*adjustor) };
         let i = reference(intrinsics, "intrinsics")?.to_core()?;
-        let motion = motion_from_flat(input(motion, motion_len, "motion")?, "motion")?;
-        let emotion = read_emotion(emotion, emotion_len, motion.len())?;
+        let motion = input(motion, motion_len, "motion")?;
         let c0 = read_camera(camera, camera_len)?;
-        expect_len(out_cameras_len, motion.len() * 6, "out_cameras", "floats (T x 6)")?;
-        let start = start_camera(adjustor, flags, &motion[0], c0, &i)?;
-        let cams = g.inner.generate(Isa::active(), &motion, &emotion, &start, seed)?;
-        let out = output(out_cameras, out_cameras_len, "out_cameras")?;
-        for (c, dst) in cams.iter().zip(out.chunks_exact_mut(6)) {
-            dst.copy_from_slice(&c.to_array());
-        }
-        Ok(())
+        let emotion = input(emotion, emotion_len, "emotion")?;
+        g.scratch.with(|scratch| {
+            motion_into(motion, "motion", &mut scratch.poses)?;
+            let frames = scratch.poses.len();
+            let emotion = lend_emotion(emotion, frames, &mut scratch.curve)?;
+            expect_len(out_cameras_len, frames * 6, "out_cameras", "floats (T x 6)")?;
+            let out = output(out_cameras, out_cameras_len, "out_cameras")?;
+            let start = start_camera(adjustor, flags, &scratch.poses[0], c0, &i)?;
+            let cameras = sized(&mut scratch.cameras, frames);
+            let result = g.inner.generate_into(Isa::active(), &scratch.poses, &emotion, &start, seed, &mut scratch.network, cameras);
+            if let Emotion::PerFrame(curve) = emotion {
+                scratch.curve = curve;
+            }
+            result?;
+            write_cameras(cameras, out);
+            Ok(())
+        })
     })
 }
 
@@ -395,27 +437,39 @@ pub unsafe extern "C" fn cinecam_generate_batch(
         let e = input(emotions, emotions_len, "emotions")?;
         let c = input(cameras, cameras_len, "cameras")?;
         let out = output(out_cameras, out_cameras_len, "out_cameras")?;
-        let shoot = |k: usize, dst: &mut [f32]| -> FfiResult<()> {
-            let place = format!("motion[{k}]");
-            let shot = motion_from_flat(&flat[k * per_shot..(k + 1) * per_shot], &place)?;
-            let c0 = Placement::from_slice_checked(&c[k * 6..k * 6 + 6], &|| format!("cameras[{k}]"))?;
-            let start = start_camera(adjustor, flags, &shot[0], c0, &i)?;
-            let cams = g.inner.generate(Isa::active(), &shot, &Emotion::Constant(e[k]), &start, seed.wrapping_add(k as u64)).map_err(|e| FfiError::from(e.context(format!("shot {k}"))))?;
-            for (cam, d) in cams.iter().zip(dst.chunks_exact_mut(6)) {
-                d.copy_from_slice(&cam.to_array());
-            }
-            Ok(())
-        };
-        let run = |first: usize, part: &mut [f32]| -> FfiResult<()> {
-            part.chunks_exact_mut(frames * 6).enumerate().try_for_each(|(j, dst)| shoot(first + j, dst))
+        // Shots first..first + count, all together through the network, into `part`.
+        let run = |first: usize, count: usize, part: &mut [f32]| -> FfiResult<()> {
+            g.scratch.with(|scratch| {
+                motion_into(&flat[first * per_shot..(first + count) * per_shot], "motion", &mut scratch.poses)?;
+                scratch.starts.clear();
+                for k in first..first + count {
+                    let c0 = Placement::from_slice_checked(&c[k * 6..k * 6 + 6], &|| format!("cameras[{k}]"))?;
+                    let shot = &scratch.poses[(k - first) * frames];
+                    scratch.starts.push(start_camera(adjustor, flags, shot, c0, &i).map_err(|FfiError(s, m)| FfiError(s, format!("shot {k}: {m}")))?);
+                }
+                let cameras = sized(&mut scratch.cameras, count * frames);
+                let emotions = &e[first..first + count];
+                let shot_seed = seed.wrapping_add(first as u64);
+                // The network numbers the shots of this part from 0: name the part when it is not the whole batch.
+                let part_name = |e: crate::error::Error| if count == batch { e } else { e.context(format!("shots {first}..{}", first + count)) };
+                g.inner.generate_batch_into(Isa::active(), frames, &scratch.poses, emotions, &scratch.starts, shot_seed, &mut scratch.network, cameras).map_err(part_name)?;
+                write_cameras(cameras, part);
+                Ok(())
+            })
         };
         let workers = (threads.max(1) as usize).min(batch);
         if workers == 1 {
-            return run(0, out);
+            return run(0, batch, out);
         }
+        // Each part numbers its shots from 0: check what names a shot before splitting.
+        g.inner.check_shot_emotions(e)?;
         let chunk = batch.div_ceil(workers);
         std::thread::scope(|s| {
-            let handles: Vec<_> = out.chunks_mut(chunk * frames * 6).enumerate().map(|(w, part)| s.spawn(move || run(w * chunk, part))).collect();
+            let handles: Vec<_> = out
+                .chunks_mut(chunk * frames * 6)
+                .enumerate()
+                .map(|(w, part)| s.spawn(move || run(w * chunk, part.len() / (frames * 6), part)))
+                .collect();
             handles.into_iter().try_for_each(|h| {
                 h.join().unwrap_or_else(|_| Err(FfiError(super::CINECAM_STATUS_INTERNAL_ERROR, "a batch worker panicked".into())))
             })

@@ -2,7 +2,7 @@
 //! on raw arrays, and a scene's screenplay (all its segments) shot by G or by
 //! the director.
 
-use super::models::{cinecam_adjustor, cinecam_generator, read_emotion};
+use super::models::{cinecam_adjustor, cinecam_generator, lend_emotion};
 use super::{
     CINECAM_STATUS_INVALID_ARGUMENT, FfiError, cinecam_intrinsics, cinecam_scene, cinecam_status, expect_len, guard, input, output, read_camera,
     reference,
@@ -24,7 +24,8 @@ fn style(code: u32) -> FfiResult<Style> {
         .ok_or_else(|| FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("style is {code}; expected 0..=5 (steady, handheld, push-in, lateral-track, orbit-drift, crane)")))
 }
 
-fn write_cameras(cams: &[Placement], out: &mut [f32]) {
+/// Cameras as the C ABI's 6 floats each.
+pub(super) fn write_cameras(cams: &[Placement], out: &mut [f32]) {
     for (c, dst) in cams.iter().zip(out.chunks_exact_mut(6)) {
         dst.copy_from_slice(&c.to_array());
     }
@@ -75,7 +76,7 @@ pub unsafe extern "C" fn cinecam_direct(
     guard("cinecam_direct", || unsafe {
         let i = reference(intrinsics, "intrinsics")?.to_core()?;
         let motion = motion_from_flat(input(motion, motion_len, "motion")?, "motion")?;
-        let emotion = read_emotion(emotion, emotion_len, motion.len())?;
+        let emotion = lend_emotion(input(emotion, emotion_len, "emotion")?, motion.len(), &mut Vec::new())?;
         let start = read_camera(camera, camera_len)?;
         expect_len(out_cameras_len, motion.len() * 6, "out_cameras", "floats (T x 6)")?;
         let settings = DirectorSettings { style: style(style_code)?, seed, ..Default::default() };
@@ -148,9 +149,5 @@ impl cinecam_generator {
     }
 }
 
-impl cinecam_adjustor {
-    fn adjust_pose(&self, pose: &Pose, rough: &Placement, i: &crate::intrinsics::Intrinsics) -> crate::error::Result<Placement> {
-        self.inner.adjust_checked(Isa::active(), pose, rough, i)
-    }
-}
+
 

@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa};
 use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN};
 use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
-use crate::nn::layers::{Block, LEAKY_SLOPE, Linear};
+use crate::nn::layers::{Block, LEAKY_SLOPE, Linear, sized};
 use crate::nn::psi::Trace;
 use crate::nn::weights::WeightFile;
 use crate::placement::Placement;
@@ -134,14 +134,74 @@ impl Noise<'_> {
     }
 }
 
-/// Everything one frame needs before the recurrence, for T rows at once.
-struct FrameInputs {
-    rows: usize,
+/// The scratch of G's calls: every intermediate of the layers, sized for the largest call so
+/// far. A handle or a stream keeps one, so a call after the first of its size allocates nothing.
+/// Rows are time-major (row = t·B + b for shot b of a batch of B), as the GRU reads them.
+#[derive(Clone, Debug, Default)]
+pub struct GeneratorWorkspace {
+    /// |velocity| features, the encoder's input.
     d: Vec<f32>,
+    /// The decoder's input: velocity, pose and start-camera features.
     dec: Vec<f32>,
+    /// ln E per row.
     e: Vec<f32>,
     /// The output frame's displacement F_t per row, canonical (x', 0, z').
     follow: Vec<Vec3>,
+    part: Vec<f32>,
+    part_out: Vec<f32>,
+    zk: Vec<f32>,
+    zl: Vec<f32>,
+    zs: Vec<f32>,
+    dd: Vec<f32>,
+    gx: Vec<f32>,
+    state: Vec<f32>,
+    states: Vec<f32>,
+    gru: GruWorkspace,
+    h1: Vec<f32>,
+    y: Vec<f32>,
+}
+
+/// What one shot carries from frame to frame while its features are built.
+struct ShotState<'a> {
+    frame: CanonicalFrame,
+    /// The start camera's normalised features (before noise).
+    camera: [f32; CAMERA_FEATURES],
+    /// The previous frame's M, valid when `t > 0`.
+    previous: [f64; POSE_FEATURES],
+    follow: FollowSpring,
+    noise: Noise<'a>,
+    t: usize,
+}
+
+/// The emotion of each shot of a call.
+#[derive(Clone, Copy, Debug)]
+enum Emotions<'a> {
+    /// A single shot's constant value or curve.
+    Single(&'a Emotion),
+    /// One constant value per shot of a batch.
+    PerShot(&'a [f32]),
+}
+
+/// The shots of one call: `motion` holds shot b's frame t at b·frames + t.
+#[derive(Clone, Copy, Debug)]
+struct Request<'a> {
+    frames: usize,
+    motion: &'a [Pose],
+    emotions: Emotions<'a>,
+    starts: &'a [Placement],
+}
+
+impl Request<'_> {
+    fn emotion(&self, b: usize, t: usize) -> f32 {
+        match self.emotions {
+            Emotions::Single(e) => e.at(t),
+            Emotions::PerShot(e) => e[b],
+        }
+    }
+
+    fn shot(&self, b: usize) -> &[Pose] {
+        &self.motion[b * self.frames..(b + 1) * self.frames]
+    }
 }
 
 /// The metadata's `emotion_range` [lo, hi] (absent: the whole accepted range), refused unless
@@ -205,121 +265,141 @@ impl Generator {
         self.metadata["trained"].as_bool() == Some(true)
     }
 
-    fn check_emotion(&self, e: f32, place: &str) -> Result<f32> {
+    fn check_emotion(&self, e: f32, place: impl FnOnce() -> String) -> Result<f32> {
         let (lo, hi) = self.emotion_range;
         // The range is checked at load to lie within limits' 0.05..=3, so this also refuses
         // NaN, infinities and E <= 0.
         if (lo..=hi).contains(&e) {
             Ok(e.ln())
         } else {
-            Err(Error::invalid(format!("{place} is {e}; this model accepts {lo} <= E <= {hi}")))
+            Err(Error::invalid(format!("{} is {e}; this model accepts {lo} <= E <= {hi}", place())))
         }
     }
 
-    /// The start camera's normalised features plus the next noise values.
-    fn camera_inputs(&self, cf: &[f32; CAMERA_FEATURES], noise: &mut Noise, out: &mut [f32]) {
-        for i in 0..CAMERA_FEATURES {
-            out[i] = (cf[i] - self.norm.c_mean[i]) / self.norm.c_std[i] + noise.next(self.noise_std);
-        }
+    fn shot_state<'a>(&self, first: &Pose, start: &Placement, noise: Noise<'a>) -> ShotState<'a> {
+        let frame = CanonicalFrame::of(first);
+        let cf = camera_features(&frame, start);
+        let camera = std::array::from_fn(|i| (cf[i] - self.norm.c_mean[i]) / self.norm.c_std[i]);
+        ShotState { frame, camera, previous: [0.0; POSE_FEATURES], follow: FollowSpring::default(), noise, t: 0 }
     }
 
-    /// Normalised inputs for `motion`, whose first frame is frame `t0` of the shot; `prev` holds
-    /// the previous frame's M (empty at the start).
-    #[allow(clippy::too_many_arguments)]
-    fn inputs(&self, frame: &CanonicalFrame, motion: &[Pose], emotion: &Emotion, start: &Placement, prev: &mut Vec<f64>, spring: &mut FollowSpring, t0: usize, noise: &mut Noise) -> Result<FrameInputs> {
-        let rows = motion.len();
-        let cf = camera_features(frame, start);
-        let (mut d, mut dec, mut e) = (vec![0.0; rows * POSE_FEATURES], vec![0.0; rows * DECODER_INPUT], vec![0.0; rows]);
-        let mut follow = Vec::with_capacity(rows);
-        let mut m = vec![0.0f64; POSE_FEATURES];
-        for (r, pose) in motion.iter().enumerate() {
-            pose_features(frame, pose, &mut m);
-            let row = &mut dec[r * DECODER_INPUT..(r + 1) * DECODER_INPUT];
-            let (v_part, rest) = row.split_at_mut(POSE_FEATURES);
-            let (m_part, c_part) = rest.split_at_mut(POSE_FEATURES);
-            for i in 0..POSE_FEATURES {
-                let velocity = if prev.is_empty() { 0.0 } else { (m[i] - prev[i]) * self.fps as f64 };
-                v_part[i] = (velocity / self.norm.v_std[i] as f64) as f32;
-                d[r * POSE_FEATURES + i] = v_part[i].abs();
-                m_part[i] = (m[i] as f32 - self.norm.m_mean[i]) / self.norm.m_std[i];
-            }
-            self.camera_inputs(&cf, noise, c_part);
-            e[r] = self.check_emotion(emotion.at(t0 + r), &format!("emotion[{}]", t0 + r))?;
-            follow.push(spring.step(self.output_frame, ground_hips(&m), (!prev.is_empty()).then(|| ground_hips(prev)), self.fps));
-            prev.clone_from(&m);
+    /// The normalised inputs of the shot's next frame into row `row` of `ws`; `ln_e` is ln E.
+    fn frame_inputs(&self, shot: &mut ShotState, pose: &Pose, ln_e: f32, row: usize, ws: &mut GeneratorWorkspace) {
+        let mut m = [0.0f64; POSE_FEATURES];
+        pose_features(&shot.frame, pose, &mut m);
+        let dec = &mut ws.dec[row * DECODER_INPUT..(row + 1) * DECODER_INPUT];
+        let (v_part, rest) = dec.split_at_mut(POSE_FEATURES);
+        let (m_part, c_part) = rest.split_at_mut(POSE_FEATURES);
+        let d = &mut ws.d[row * POSE_FEATURES..(row + 1) * POSE_FEATURES];
+        let has_previous = shot.t > 0;
+        for i in 0..POSE_FEATURES {
+            let velocity = if has_previous { (m[i] - shot.previous[i]) * self.fps as f64 } else { 0.0 };
+            v_part[i] = (velocity / self.norm.v_std[i] as f64) as f32;
+            d[i] = v_part[i].abs();
+            m_part[i] = (m[i] as f32 - self.norm.m_mean[i]) / self.norm.m_std[i];
         }
-        Ok(FrameInputs { rows, d, dec, e, follow })
+        for (c, base) in c_part.iter_mut().zip(shot.camera) {
+            *c = base + shot.noise.next(self.noise_std);
+        }
+        ws.e[row] = ln_e;
+        ws.follow[row] = shot.follow.step(self.output_frame, ground_hips(&m), has_previous.then(|| ground_hips(&shot.previous)), self.fps);
+        shot.previous = m;
+        shot.t += 1;
     }
 
-    /// Everything up to the GRU input, for all rows at once (one GEMM per layer).
-    fn gru_inputs(&self, isa: Isa, x: &FrameInputs, trace: &mut Option<&mut Trace>) -> Vec<f32> {
-        let (rows, l) = (x.rows, self.latent_width);
+    /// Sizes every buffer of `ws` for `rows` rows.
+    fn fit(&self, ws: &mut GeneratorWorkspace, rows: usize, batch: usize) {
+        let (l, h, p) = (self.latent_width, self.gru.hidden_size(), self.parts[0].linear.output);
+        sized(&mut ws.d, rows * POSE_FEATURES);
+        sized(&mut ws.dec, rows * DECODER_INPUT);
+        sized(&mut ws.e, rows);
+        sized(&mut ws.follow, rows);
+        let widest = PARTS.iter().map(|(_, j)| j.len()).max().unwrap_or(0) * JOINT_FEATURES;
+        sized(&mut ws.part, rows * widest);
+        sized(&mut ws.part_out, rows * p);
+        sized(&mut ws.zk, rows * 4 * p);
+        for v in [&mut ws.zl, &mut ws.zs, &mut ws.dd] {
+            sized(v, rows * l);
+        }
+        sized(&mut ws.gx, rows * (l + 1));
+        sized(&mut ws.state, batch * h);
+        sized(&mut ws.states, rows * h);
+        sized(&mut ws.h1, rows * self.head1.output);
+        sized(&mut ws.y, rows * 6);
+    }
+
+    /// Everything from the features to the GRU's input, for `rows` rows at once (one GEMM per layer).
+    fn gru_inputs(&self, isa: Isa, rows: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
+        let l = self.latent_width;
         let p = self.parts[0].linear.output;
-        let mut zk = vec![0.0; rows * 4 * p];
+        let zk = &mut ws.zk[..rows * 4 * p];
         for (k, (block, (name, joints))) in self.parts.iter().zip(PARTS.iter()).enumerate() {
             let width = joints.len() * JOINT_FEATURES;
-            let part: Vec<f32> = x.d.chunks_exact(POSE_FEATURES).flat_map(|row| &row[joints.start * JOINT_FEATURES..joints.start * JOINT_FEATURES + width]).copied().collect();
-            let mut out = vec![0.0; rows * p];
-            block.forward(isa, &part, &mut out);
-            for r in 0..rows {
-                zk[r * 4 * p + k * p..r * 4 * p + (k + 1) * p].copy_from_slice(&out[r * p..(r + 1) * p]);
+            let first = joints.start * JOINT_FEATURES;
+            let part = &mut ws.part[..rows * width];
+            for (dst, src) in part.chunks_exact_mut(width).zip(ws.d.chunks_exact(POSE_FEATURES)) {
+                dst.copy_from_slice(&src[first..first + width]);
+            }
+            let out = &mut ws.part_out[..rows * p];
+            block.forward(isa, part, out);
+            for (dst, src) in zk.chunks_exact_mut(4 * p).zip(out.chunks_exact(p)) {
+                dst[k * p..(k + 1) * p].copy_from_slice(src);
             }
             if let Some(t) = trace.as_deref_mut() {
-                t.insert(format!("g.enc.{name}"), out);
+                t.insert(format!("g.enc.{name}"), out.to_vec());
             }
         }
-        let (mut zl, mut zs, mut dd) = (vec![0.0; rows * l], vec![0.0; rows * l], vec![0.0; rows * l]);
-        self.latent.forward(isa, &zk, &mut zl);
-        self.saliency.forward(isa, &zk, &mut zs);
+        let (zl, zs, dd) = (&mut ws.zl[..rows * l], &mut ws.zs[..rows * l], &mut ws.dd[..rows * l]);
+        self.latent.forward(isa, zk, zl);
+        self.saliency.forward(isa, zk, zs);
         for row in zs.chunks_exact_mut(l) {
             kernels::softmax(isa, row);
         }
-        self.input.forward(isa, &x.dec, &mut dd);
-        let mut gx = vec![0.0; rows * (l + 1)];
-        for r in 0..rows {
-            let out = &mut gx[r * (l + 1)..(r + 1) * (l + 1)];
+        self.input.forward(isa, &ws.dec[..rows * DECODER_INPUT], dd);
+        let gx = &mut ws.gx[..rows * (l + 1)];
+        for (r, out) in gx.chunks_exact_mut(l + 1).enumerate() {
             for i in 0..l {
                 out[i] = dd[r * l + i] * zs[r * l + i] + zl[r * l + i];
             }
-            out[l] = x.e[r];
+            out[l] = ws.e[r];
         }
         if let Some(t) = trace.as_deref_mut() {
-            t.insert("in.g.d".into(), x.d.clone());
-            t.insert("in.g.dec".into(), x.dec.clone());
-            t.insert("in.g.e".into(), x.e.clone());
-            t.insert("g.enc.latent".into(), zl);
-            t.insert("g.enc.saliency".into(), zs);
-            t.insert("g.dec.input".into(), dd);
-            t.insert("g.dec.x".into(), gx.clone());
+            t.insert("in.g.d".into(), ws.d[..rows * POSE_FEATURES].to_vec());
+            t.insert("in.g.dec".into(), ws.dec[..rows * DECODER_INPUT].to_vec());
+            t.insert("in.g.e".into(), ws.e[..rows].to_vec());
+            t.insert("g.enc.latent".into(), zl.to_vec());
+            t.insert("g.enc.saliency".into(), zs.to_vec());
+            t.insert("g.dec.input".into(), dd.to_vec());
+            t.insert("g.dec.x".into(), gx.to_vec());
         }
-        gx
     }
 
-    /// The output head and the skip connection, for rows of GRU states.
-    fn cameras(&self, isa: Isa, frame: &CanonicalFrame, start: &Placement, follow: &[Vec3], states: &[f32], trace: &mut Option<&mut Trace>) -> Vec<Placement> {
-        let rows = states.len() / self.gru.hidden_size();
-        let k = self.head1.output;
-        let (mut h1, mut y) = (vec![0.0; rows * k], vec![0.0; rows * 6]);
-        self.head1.forward(isa, states, &mut h1);
-        kernels::leaky_relu(isa, &mut h1, LEAKY_SLOPE);
-        self.head2.forward(isa, &h1, &mut y);
-        let base = frame.placement(start);
-        let out = y
-            .chunks_exact(6)
-            .zip(follow)
-            .map(|(row, f)| {
-                let mut origin = base;
-                origin[0] += f.x;
-                origin[2] += f.z;
-                let c: [f32; 6] = std::array::from_fn(|i| origin[i] + row[i] * self.norm.out_std[i]);
-                frame.placement_to_world(&c)
-            })
-            .collect();
+    /// The output head on `rows` rows of GRU states (in `ws.states`), into `ws.y`.
+    fn heads(&self, isa: Isa, rows: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
+        let h1 = &mut ws.h1[..rows * self.head1.output];
+        self.head1.forward(isa, &ws.states[..rows * self.gru.hidden_size()], h1);
+        kernels::leaky_relu(isa, h1, LEAKY_SLOPE);
+        self.head2.forward(isa, h1, &mut ws.y[..rows * 6]);
         if let Some(t) = trace.as_deref_mut() {
-            t.insert("g.dec.head1".into(), h1);
-            t.insert("g.dec.head2".into(), y);
+            t.insert("g.dec.head1".into(), h1.to_vec());
+            t.insert("g.dec.head2".into(), ws.y[..rows * 6].to_vec());
         }
-        out
+    }
+
+    /// The skip connection: the camera of row `row` of `ws.y`, refused when not finite (finite
+    /// weights can still overflow; docs/ERRORS.md, "non-finite network output").
+    fn camera(&self, frame: &CanonicalFrame, start: &Placement, row: usize, ws: &GeneratorWorkspace, place: impl FnOnce() -> String) -> Result<Placement> {
+        let mut origin = frame.placement(start);
+        origin[0] += ws.follow[row].x;
+        origin[2] += ws.follow[row].z;
+        let y = &ws.y[row * 6..row * 6 + 6];
+        let c: [f32; 6] = std::array::from_fn(|i| origin[i] + y[i] * self.norm.out_std[i]);
+        let camera = frame.placement_to_world(&c);
+        if camera.to_array().iter().all(|v| v.is_finite()) {
+            Ok(camera)
+        } else {
+            Err(Error::new(crate::error::ErrorKind::NonFinite, format!("G produced a non-finite camera at {}: its weights overflow on this input", place())))
+        }
     }
 
     fn noise(&self, seed: u64) -> Noise<'static> {
@@ -328,13 +408,34 @@ impl Generator {
 
     /// A camera per frame of `motion`, starting from the (adjusted) camera `start`.
     pub fn generate(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64) -> Result<Vec<Placement>> {
-        self.run(isa, motion, emotion, start, seed, None)
+        let mut out = vec![Placement::default(); motion.len()];
+        self.generate_into(isa, motion, emotion, start, seed, &mut GeneratorWorkspace::default(), &mut out)?;
+        Ok(out)
+    }
+
+    /// As [`Generator::generate`] into `out` (one camera per frame), with the caller's scratch:
+    /// allocation-free once `ws` has served a shot this long.
+    #[allow(clippy::too_many_arguments)]
+    pub fn generate_into(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64, ws: &mut GeneratorWorkspace, out: &mut [Placement]) -> Result<()> {
+        let request = Request { frames: motion.len(), motion, emotions: Emotions::Single(emotion), starts: std::slice::from_ref(start) };
+        self.run(isa, &request, |_| self.noise(seed), ws, None, out)
+    }
+
+    /// `starts.len()` shots of `frames` frames together: each layer runs once for all of them
+    /// (one GEMM per layer, the GRU over the whole batch). `motion` and `out` are shot-major
+    /// (shot b's frame t at b·frames + t); shot b has emotion `emotions[b]` and seed `seed + b`.
+    /// Each shot equals [`Generator::generate`] of it alone up to the batched kernels' rounding.
+    #[allow(clippy::too_many_arguments)]
+    pub fn generate_batch_into(&self, isa: Isa, frames: usize, motion: &[Pose], emotions: &[f32], starts: &[Placement], seed: u64, ws: &mut GeneratorWorkspace, out: &mut [Placement]) -> Result<()> {
+        if emotions.len() != starts.len() {
+            return Err(Error::length(format!("emotions: expected one per shot ({}), got {}", starts.len(), emotions.len())));
+        }
+        let request = Request { frames, motion, emotions: Emotions::PerShot(emotions), starts };
+        self.run(isa, &request, |b| self.noise(seed.wrapping_add(b as u64)), ws, None, out)
     }
 
     pub fn generate_traced(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64) -> Result<(Vec<Placement>, Trace)> {
-        let mut trace = Trace::new();
-        let out = self.run(isa, motion, emotion, start, seed, Some(&mut trace))?;
-        Ok((out, trace))
+        self.traced(isa, motion, emotion, start, self.noise(seed))
     }
 
     /// As [`Generator::generate_traced`] with the noise given (T × 9 values, already scaled):
@@ -343,37 +444,80 @@ impl Generator {
         if noise.len() != motion.len() * CAMERA_FEATURES {
             return Err(Error::length(format!("noise: expected T x {CAMERA_FEATURES} = {} values, got {}", motion.len() * CAMERA_FEATURES, noise.len())));
         }
+        self.traced(isa, motion, emotion, start, Noise::Given(noise.iter()))
+    }
+
+    fn traced(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, noise: Noise) -> Result<(Vec<Placement>, Trace)> {
         let mut trace = Trace::new();
-        let out = self.run_with(isa, motion, emotion, start, Noise::Given(noise.iter()), Some(&mut trace))?;
+        let mut out = vec![Placement::default(); motion.len()];
+        let request = Request { frames: motion.len(), motion, emotions: Emotions::Single(emotion), starts: std::slice::from_ref(start) };
+        let mut noise = Some(noise);
+        self.run(isa, &request, |_| noise.take().unwrap_or(Noise::None), &mut GeneratorWorkspace::default(), Some(&mut trace), &mut out)?;
         Ok((out, trace))
     }
 
-    fn run(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, seed: u64, trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
-        self.run_with(isa, motion, emotion, start, self.noise(seed), trace)
+    /// Checks a call's shapes and emotions before anything runs.
+    fn check(&self, r: &Request, out: &[Placement]) -> Result<()> {
+        let (shots, frames) = (r.starts.len(), r.frames);
+        let single = matches!(r.emotions, Emotions::Single(_));
+        if frames == 0 {
+            return Err(Error::length(format!("{}: expected at least one frame, got 0", if single { "motion" } else { "frames" })));
+        }
+        if frames > crate::limits::MAX_FRAMES {
+            return Err(Error::length(format!("motion: {frames} frames is more than the maximum of {}", crate::limits::MAX_FRAMES)));
+        }
+        if r.motion.len() != shots * frames {
+            return Err(Error::length(format!("motion: expected {shots} shots x {frames} frames = {} poses, got {}", shots * frames, r.motion.len())));
+        }
+        if out.len() != shots * frames {
+            return Err(Error::length(format!("out: expected {} cameras (shots x frames), got {}", shots * frames, out.len())));
+        }
+        match r.emotions {
+            Emotions::Single(Emotion::PerFrame(v)) if v.len() != frames => {
+                Err(Error::length(format!("emotion curve: expected one value per frame ({frames}), got {}", v.len())))
+            }
+            Emotions::Single(Emotion::PerFrame(v)) => v.iter().enumerate().try_for_each(|(t, e)| self.check_emotion(*e, || format!("emotion[{t}]")).map(drop)),
+            Emotions::Single(Emotion::Constant(e)) => self.check_emotion(*e, || "emotion[0]".into()).map(drop),
+            Emotions::PerShot(v) => self.check_shot_emotions(v),
+        }
     }
 
-    fn run_with(&self, isa: Isa, motion: &[Pose], emotion: &Emotion, start: &Placement, mut noise: Noise, mut trace: Option<&mut Trace>) -> Result<Vec<Placement>> {
-        let first = motion.first().ok_or_else(|| Error::length("motion: expected at least one frame, got 0"))?;
-        if motion.len() > crate::limits::MAX_FRAMES {
-            return Err(Error::length(format!("motion: {} frames is more than the maximum of {}", motion.len(), crate::limits::MAX_FRAMES)));
+    /// Refuses a batch's emotions (one per shot) outside the model's range, naming the shot:
+    /// what a caller splitting a batch over threads checks first.
+    pub fn check_shot_emotions(&self, emotions: &[f32]) -> Result<()> {
+        emotions.iter().enumerate().try_for_each(|(b, e)| self.check_emotion(*e, || format!("emotions[{b}] (shot {b})")).map(drop))
+    }
+
+    fn run<'n>(&self, isa: Isa, r: &Request, mut noise: impl FnMut(usize) -> Noise<'n>, ws: &mut GeneratorWorkspace, mut trace: Option<&mut Trace>, out: &mut [Placement]) -> Result<()> {
+        self.check(r, out)?;
+        let (batch, frames, h) = (r.starts.len(), r.frames, self.gru.hidden_size());
+        if batch == 0 {
+            return Ok(());
         }
-        if let Emotion::PerFrame(v) = emotion {
-            if v.len() != motion.len() {
-                return Err(Error::length(format!("emotion curve: expected one value per frame ({}), got {}", motion.len(), v.len())));
+        let rows = batch * frames;
+        self.fit(ws, rows, batch);
+        for (b, start) in r.starts.iter().enumerate() {
+            let motion = r.shot(b);
+            let mut state = self.shot_state(&motion[0], start, noise(b));
+            for (t, pose) in motion.iter().enumerate() {
+                self.frame_inputs(&mut state, pose, r.emotion(b, t).ln(), t * batch + b, ws);
             }
         }
-        let frame = CanonicalFrame::of(first);
-        let x = self.inputs(&frame, motion, emotion, start, &mut Vec::new(), &mut FollowSpring::default(), 0, &mut noise)?;
-        let gx = self.gru_inputs(isa, &x, &mut trace);
-        let h = self.gru.hidden_size();
-        let mut state = vec![0.0; h];
-        let mut states = vec![0.0; x.rows * h];
-        let mut ws = GruWorkspace::new(&self.gru, x.rows, 1);
-        self.gru.forward(isa, &gx, 1, &mut state, &mut states, &mut ws);
+        self.gru_inputs(isa, rows, ws, &mut trace);
+        let state = &mut ws.state[..batch * h];
+        state.fill(0.0);
+        self.gru.forward(isa, &ws.gx[..rows * (self.latent_width + 1)], batch, state, &mut ws.states[..rows * h], &mut ws.gru);
         if let Some(t) = trace.as_deref_mut() {
-            t.insert("g.dec.gru".into(), states.clone());
+            t.insert("g.dec.gru".into(), ws.states[..rows * h].to_vec());
         }
-        finite_cameras(self.cameras(isa, &frame, start, &x.follow, &states, &mut trace), 0)
+        self.heads(isa, rows, ws, &mut trace);
+        for (b, (start, dst)) in r.starts.iter().zip(out.chunks_exact_mut(frames)).enumerate() {
+            let frame = CanonicalFrame::of(&r.shot(b)[0]);
+            for (t, camera) in dst.iter_mut().enumerate() {
+                *camera = self.camera(&frame, start, t * batch + b, ws, || if batch == 1 { format!("frame {t}") } else { format!("shot {b}, frame {t}") })?;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -384,71 +528,42 @@ pub struct GeneratorStream {
     isa: Isa,
     start: Placement,
     seed: u64,
-    emotion: f32,
-    frame: Option<CanonicalFrame>,
-    previous: Vec<f64>,
-    follow: FollowSpring,
+    ln_emotion: f32,
+    shot: Option<ShotState<'static>>,
     state: Vec<f32>,
-    noise: Noise<'static>,
-    ws: GruWorkspace,
-    t: usize,
+    ws: GeneratorWorkspace,
 }
 
 impl GeneratorStream {
     pub fn new(generator: Arc<Generator>, isa: Isa, start: Placement, emotion: f32, seed: u64) -> Result<Self> {
-        generator.check_emotion(emotion, "emotion")?;
-        let noise = generator.noise(seed);
-        let ws = GruWorkspace::new(&generator.gru, 1, 1);
+        let ln_emotion = generator.check_emotion(emotion, || "emotion".into())?;
+        let mut ws = GeneratorWorkspace::default();
+        generator.fit(&mut ws, 1, 1);
+        ws.gru = GruWorkspace::new(&generator.gru, 1, 1);
         let state = vec![0.0; generator.gru.hidden_size()];
-        Ok(GeneratorStream {
-            generator,
-            isa,
-            start,
-            seed,
-            emotion,
-            frame: None,
-            previous: Vec::new(),
-            follow: FollowSpring::default(),
-            state,
-            noise,
-            ws,
-            t: 0,
-        })
+        Ok(GeneratorStream { generator, isa, start, seed, ln_emotion, shot: None, state, ws })
     }
 
-    /// The camera for the next pose.
+    /// The camera for the next pose; allocation-free.
     pub fn push(&mut self, pose: &Pose) -> Result<Placement> {
         let g = &*self.generator;
-        let frame = *self.frame.get_or_insert_with(|| CanonicalFrame::of(pose));
-        let x = g.inputs(&frame, std::slice::from_ref(pose), &Emotion::Constant(self.emotion), &self.start, &mut self.previous, &mut self.follow, self.t, &mut self.noise)?;
-        let gx = g.gru_inputs(self.isa, &x, &mut None);
-        g.gru.step(self.isa, &gx, &mut self.state, &mut self.ws);
-        self.t += 1;
-        Ok(finite_cameras(g.cameras(self.isa, &frame, &self.start, &x.follow, &self.state, &mut None), self.t - 1)?[0])
+        let shot = self.shot.get_or_insert_with(|| g.shot_state(pose, &self.start, g.noise(self.seed)));
+        let t = shot.t;
+        g.frame_inputs(shot, pose, self.ln_emotion, 0, &mut self.ws);
+        g.gru_inputs(self.isa, 1, &mut self.ws, &mut None);
+        g.gru.step(self.isa, &self.ws.gx[..g.latent_width + 1], &mut self.state, &mut self.ws.gru);
+        self.ws.states[..self.state.len()].copy_from_slice(&self.state);
+        g.heads(self.isa, 1, &mut self.ws, &mut None);
+        g.camera(&shot.frame, &self.start, 0, &self.ws, || format!("frame {t}"))
     }
 
-    /// Back to the first frame: the next push starts a new shot.
+    /// Back to the first frame: the next push starts a new shot (and its follow spring and noise).
     pub fn reset(&mut self) {
-        self.frame = None;
-        self.previous.clear(); // so the next push restarts the follow spring too
+        self.shot = None;
         self.state.fill(0.0);
-        self.noise = self.generator.noise(self.seed);
-        self.t = 0;
     }
 
     pub fn frames_pushed(&self) -> usize {
-        self.t
-    }
-}
-
-/// Finite weights can still overflow (values near f32::MAX): refuse a non-finite camera
-/// instead of returning it (docs/ERRORS.md, "non-finite network output").
-fn finite_cameras(cams: Vec<Placement>, first: usize) -> Result<Vec<Placement>> {
-    match cams.iter().position(|c| !c.to_array().iter().all(|v| v.is_finite())) {
-        None => Ok(cams),
-        Some(t) => Err(Error::new(
-            crate::error::ErrorKind::NonFinite,
-            format!("G produced a non-finite camera at frame {}: its weights overflow on this input", first + t),
-        )),
+        self.shot.as_ref().map_or(0, |s| s.t)
     }
 }

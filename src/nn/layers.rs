@@ -89,25 +89,53 @@ impl AttentionBlock {
         })
     }
 
-    /// Pooled output (width) for `tokens` (n × input).
-    pub fn forward(&self, isa: Isa, tokens: &[f32], pooled: &mut [f32]) {
-        let n = tokens.len() / self.gamma.input;
+    /// The pooled output of each sample: `tokens` holds samples of `n` tokens (rows × input),
+    /// and sample s's `width` values go to `out[s·stride..]`. All samples' dense layers run as
+    /// one GEMM each; attention, which mixes tokens, runs sample by sample.
+    pub fn forward(&self, isa: Isa, tokens: &[f32], n: usize, out: &mut [f32], stride: usize, ws: &mut AttentionScratch) {
+        let rows = tokens.len() / self.gamma.input;
         let d = self.width;
-        let mut zg = vec![0.0; n * d];
-        self.gamma.forward(isa, tokens, &mut zg);
-        let (mut q, mut k, mut v) = (vec![0.0; n * d], vec![0.0; n * d], vec![0.0; n * d]);
-        self.q.forward(isa, &zg, &mut q);
-        self.k.forward(isa, &zg, &mut k);
-        self.v.forward(isa, &zg, &mut v);
-        let mut zw = vec![0.0; n * d];
-        let mut scores = vec![0.0; n];
-        kernels::attention(isa, &q, &k, &v, d, &mut scores, &mut zw);
-        kernels::axpy(isa, self.alpha, &zw, &mut zg);
-        self.norm.forward(isa, &mut zg);
-        kernels::leaky_relu(isa, &mut zg, LEAKY_SLOPE);
-        pooled.fill(0.0);
-        for row in zg.chunks_exact(d) {
-            kernels::axpy(isa, 1.0 / n as f32, row, pooled);
+        let zg = sized(&mut ws.zg, rows * d);
+        self.gamma.forward(isa, tokens, zg);
+        let (q, k, v) = (sized(&mut ws.q, rows * d), sized(&mut ws.k, rows * d), sized(&mut ws.v, rows * d));
+        self.q.forward(isa, zg, q);
+        self.k.forward(isa, zg, k);
+        self.v.forward(isa, zg, v);
+        let zw = sized(&mut ws.zw, n * d);
+        let scores = sized(&mut ws.scores, n);
+        let sample = n * d;
+        for (s, zg_s) in zg.chunks_exact_mut(sample).enumerate() {
+            let span = s * sample..(s + 1) * sample;
+            kernels::attention(isa, &q[span.clone()], &k[span.clone()], &v[span], d, scores, zw);
+            kernels::axpy(isa, self.alpha, zw, zg_s);
+        }
+        self.norm.forward(isa, zg);
+        kernels::leaky_relu(isa, zg, LEAKY_SLOPE);
+        for (zg_s, pooled) in zg.chunks_exact(sample).zip(out.chunks_mut(stride)) {
+            let pooled = &mut pooled[..d];
+            pooled.fill(0.0);
+            for row in zg_s.chunks_exact(d) {
+                kernels::axpy(isa, 1.0 / n as f32, row, pooled);
+            }
         }
     }
+}
+
+/// The intermediates of [`AttentionBlock::forward`], kept between calls.
+#[derive(Clone, Debug, Default)]
+pub struct AttentionScratch {
+    zg: Vec<f32>,
+    q: Vec<f32>,
+    k: Vec<f32>,
+    v: Vec<f32>,
+    zw: Vec<f32>,
+    scores: Vec<f32>,
+}
+
+/// The first `len` elements of `v`, grown (once) when it is shorter: the workspaces' buffers.
+pub fn sized<T: Clone + Default>(v: &mut Vec<T>, len: usize) -> &mut [T] {
+    if v.len() < len {
+        v.resize(len, T::default());
+    }
+    &mut v[..len]
 }
