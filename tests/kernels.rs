@@ -1,7 +1,7 @@
 //! Every kernel on every path this CPU has, against the scalar reference and
 //! against exact (f64) or textbook implementations. Behaviour only, no timing.
 
-use cinecam::kernels::{self, Gru, GruWorkspace, Isa, Path};
+use cinecam::kernels::{Precision, self, Gru, GruWorkspace, Isa, Path};
 
 /// xorshift64*: deterministic inputs without a dependency.
 struct Rng(u64);
@@ -35,9 +35,9 @@ fn dispatch_matches_cpu_features() {
     assert_eq!(Isa::best(), *all.last().unwrap());
     #[cfg(target_arch = "x86_64")]
     {
-        assert_eq!(Isa::new(Path::Avx512).is_some(), is_x86_feature_detected!("avx512f"));
-        let avx2 = is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma");
+        let avx2 = is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") && is_x86_feature_detected!("f16c");
         assert_eq!(Isa::new(Path::Avx2).is_some(), avx2);
+        assert_eq!(Isa::new(Path::Avx512).is_some(), is_x86_feature_detected!("avx512f") && avx2);
     }
     #[cfg(not(target_arch = "x86_64"))]
     assert_eq!(all, vec![Isa::SCALAR, Isa::PORTABLE]);
@@ -100,13 +100,14 @@ fn dot_tolerance(n: usize, abs_sum: f32) -> f32 {
 #[test]
 fn linear_every_path_matches_scalar() {
     let mut rng = Rng(7);
-    for &(rows, i, o) in &[(1, 1, 1), (1, 17, 5), (2, 16, 16), (3, 33, 7), (7, 31, 19), (8, 33, 19), (9, 1, 3), (64, 100, 13), (150, 256, 96)] {
+    for &(rows, i, o) in &[(1, 1, 1), (1, 17, 5), (2, 16, 16), (3, 33, 7), (4, 8, 32), (5, 65, 33), (7, 31, 19), (8, 33, 19), (9, 1, 3), (21, 32, 32), (64, 100, 13), (150, 256, 96), (13, 58, 64)] {
         let x = rng.vec(rows * i, 1.0);
         let w = rng.vec(o * i, 0.5);
         let b = rng.vec(o, 0.5);
+        let dense = kernels::Dense::new(&w, i);
         for bias in [None, Some(&b[..])] {
             let mut want = vec![0.0; rows * o];
-            kernels::linear(Isa::SCALAR, &x, &w, bias, i, &mut want);
+            kernels::linear(Isa::SCALAR, &x, &dense, bias, &mut want);
             // The reference itself against f64.
             for r in 0..rows {
                 for j in 0..o {
@@ -118,7 +119,7 @@ fn linear_every_path_matches_scalar() {
             }
             for isa in paths() {
                 let mut got = vec![f32::NAN; rows * o];
-                kernels::linear(isa, &x, &w, bias, i, &mut got);
+                kernels::linear(isa, &x, &dense, bias, &mut got);
                 for r in 0..rows {
                     for j in 0..o {
                         let abs: f32 = (0..i).map(|k| (w[j * i + k] * x[r * i + k]).abs()).sum();
@@ -355,6 +356,36 @@ fn gru_step_matches_forward() {
                 let d = max_abs_diff(&streamed, &out[s * b * h..][..b * h]);
                 assert!(d <= 1e-6, "{isa:?} I={i} H={h} B={b} step {s}: {d:e}");
             }
+        }
+    }
+}
+
+/// The documented bound (docs/KERNELS.md, "f16 weights") on |h_f16 − h_f32| over a whole
+/// sequence, for torch's default init: each weight moves by ≤ 2⁻¹¹ of itself, so a gate's
+/// pre-activation by ≤ 2⁻¹¹·Σ|w·h| ≈ 2⁻¹¹·√H·|w|·|h|, and the state's contraction keeps
+/// the steps' errors from adding up.
+const GRU_F16_MAX_ABS_ERROR: f64 = 2e-4;
+
+#[test]
+fn gru_f16_weights_every_path_matches_scalar_and_stays_within_the_bound_of_f32() {
+    let mut rng = Rng(16);
+    for &(i, h, t, b) in GRU_CASES.iter().chain(&[(256, 256, 150, 1), (64, 64, 150, 5)]) {
+        let (gru, _) = random_gru(&mut rng, i, h);
+        let half = gru.clone().with_precision(Precision::F16);
+        assert_eq!((gru.precision(), half.precision()), (Precision::F32, Precision::F16));
+        let x = rng.vec(t * b * i, 1.5);
+        let h0 = rng.vec(b * h, 0.8);
+        let run = |g: &Gru, isa: Isa| {
+            let (mut state, mut out) = (h0.clone(), vec![f32::NAN; t * b * h]);
+            g.forward(isa, &x, b, &mut state, &mut out, &mut GruWorkspace::new(g, t, b));
+            out
+        };
+        let (exact, reference) = (run(&gru, Isa::SCALAR), run(&half, Isa::SCALAR));
+        let worst = exact.iter().zip(&reference).map(|(a, e)| (*a as f64 - *e as f64).abs()).fold(0.0, f64::max);
+        assert!(worst <= GRU_F16_MAX_ABS_ERROR, "I={i} H={h} T={t} B={b}: f16 is {worst:e} from f32");
+        for isa in paths() {
+            let d = max_abs_diff(&run(&half, isa), &reference);
+            assert!(d <= 2e-6, "{isa:?} I={i} H={h} T={t} B={b}: f16 {d:e} from the scalar f16 reference");
         }
     }
 }

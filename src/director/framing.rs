@@ -104,16 +104,20 @@ impl LineTracker {
         let candidates = &lines[..n];
         // Near a sector boundary the side can flicker; prefer a line valid on both sides of it
         // (a front shot's left third is also the right shot's line), so flicker costs nothing.
-        let safe: Vec<ThirdsLine> = candidates
-            .iter()
-            .copied()
-            .filter(|l| [ra - BOUNDARY_MARGIN_DEG, ra + BOUNDARY_MARGIN_DEG].iter().all(|r| {
+        // At most the two candidates, kept in place (the director's step allocates nothing).
+        let (mut kept, mut safe_count) = (lines, 0);
+        for l in candidates {
+            if [ra - BOUNDARY_MARGIN_DEG, ra + BOUNDARY_MARGIN_DEG].iter().all(|r| {
                 let (near, m) = lines_at(*r);
                 near[..m].contains(l)
-            }))
-            .collect();
+            }) {
+                kept[safe_count] = *l;
+                safe_count += 1;
+            }
+        }
+        let safe = &kept[..safe_count];
         let settled = if safe.is_empty() { candidates.contains(&self.line) } else { safe.contains(&self.line) };
-        let candidates: &[ThirdsLine] = if safe.is_empty() { candidates } else { &safe };
+        let candidates: &[ThirdsLine] = if safe.is_empty() { candidates } else { safe };
         if settled {
             self.pending = None;
         } else {

@@ -4,7 +4,7 @@
 //! computes for one head without mask or dropout. Built from the dispatched
 //! GEMV, softmax and axpy, so it runs on whichever path `isa` names.
 
-use super::{Isa, axpy, linear, softmax};
+use super::{Isa, axpy, matvec, softmax};
 
 /// Writes `out` (n×dv) for n = q.len() / d tokens; `scores` is caller
 /// scratch of at least n floats.
@@ -24,7 +24,7 @@ pub fn attention(isa: Isa, q: &[f32], k: &[f32], v: &[f32], d: usize, scores: &m
     let scores = &mut scores[..n];
     let scale = 1.0 / (d as f32).sqrt();
     for (qi, oi) in q.chunks_exact(d).zip(out.chunks_exact_mut(dv)) {
-        linear(isa, qi, k, None, d, scores);
+        matvec(isa, qi, k, scores);
         scores.iter_mut().for_each(|s| *s *= scale);
         softmax(isa, scores);
         oi.fill(0.0);

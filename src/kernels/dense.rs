@@ -1,24 +1,50 @@
 //! Dense layers with `torch.nn.Linear` layout: y = x·Wᵀ + b, W is out×in
-//! row-major, x and y hold whole rows. Few rows go through the hand-written
-//! GEMV of the chosen path; many rows through `matrixmultiply::sgemm`, whose
-//! packed micro-kernels (with their own AVX-512/AVX2/NEON detection) win
-//! once there is reuse across rows.
+//! row-major, x and y hold whole rows. A [`Dense`] keeps W both ways: few rows
+//! go through the hand-written GEMV of the chosen path over torch's rows, many
+//! rows through the packed-panel GEMM of `gemm.rs`. Neither allocates.
 
+use super::gemm::{PackedWeights, gemm};
 use super::{Isa, LANES, Path};
 
-/// From this many rows on, a non-scalar [`linear`] calls sgemm.
-pub const GEMM_MIN_ROWS: usize = 8;
+/// From this many rows on, a non-scalar [`linear`] runs the GEMM.
+pub const GEMM_MIN_ROWS: usize = 4;
 
-/// y[r] = W·x[r] + b for every row r of `x` (`in_dim` features each).
-///
-/// Allocation: none for fewer than [`GEMM_MIN_ROWS`] rows; above, sgemm
-/// allocates its packing buffers once per call (per layer, never per element).
+/// A dense layer's weights, in torch's rows (for the GEMV) and in panels (for the GEMM).
+#[derive(Clone, Debug)]
+pub struct Dense {
+    rows: Vec<f32>,
+    packed: PackedWeights,
+}
+
+impl Dense {
+    /// W as torch stores it: out×in row-major.
+    ///
+    /// # Panics
+    /// If `in_dim` is 0 or `w` is not whole rows of `in_dim`.
+    pub fn new(w: &[f32], in_dim: usize) -> Dense {
+        Dense { rows: w.to_vec(), packed: PackedWeights::new(w, in_dim) }
+    }
+
+    pub fn in_dim(&self) -> usize {
+        self.packed.in_dim()
+    }
+
+    pub fn out_dim(&self) -> usize {
+        self.packed.out_dim()
+    }
+
+    /// W in torch's layout.
+    pub fn weights(&self) -> &[f32] {
+        &self.rows
+    }
+}
+
+/// y[r] = W·x[r] + b for every row r of `x`; never allocates.
 ///
 /// # Panics
-/// If `in_dim` is 0 or the slice lengths disagree with the shapes.
-pub fn linear(isa: Isa, x: &[f32], w: &[f32], bias: Option<&[f32]>, in_dim: usize, y: &mut [f32]) {
-    assert!(in_dim > 0 && w.len().is_multiple_of(in_dim), "linear: W is not out×in");
-    let out_dim = w.len() / in_dim;
+/// If the slice lengths disagree with the shapes.
+pub fn linear(isa: Isa, x: &[f32], w: &Dense, bias: Option<&[f32]>, y: &mut [f32]) {
+    let (in_dim, out_dim) = (w.in_dim(), w.out_dim());
     assert_eq!(x.len() % in_dim, 0, "linear: x is not whole rows");
     let rows = x.len() / in_dim;
     assert_eq!(y.len(), rows * out_dim, "linear: y is not rows×out");
@@ -26,48 +52,35 @@ pub fn linear(isa: Isa, x: &[f32], w: &[f32], bias: Option<&[f32]>, in_dim: usiz
         assert_eq!(b.len(), out_dim, "linear: bias length");
     }
     if isa.path() != Path::Scalar && rows >= GEMM_MIN_ROWS {
-        gemm(x, w, bias, in_dim, y);
+        gemm(isa, x, &w.packed, bias, y);
         return;
     }
     for (xr, yr) in x.chunks_exact(in_dim).zip(y.chunks_exact_mut(out_dim.max(1))) {
-        match isa.path() {
-            Path::Scalar => gemv_scalar(xr, w, yr),
-            Path::Portable => gemv_portable(xr, w, yr),
-            // SAFETY: the token proves the CPU has AVX2+FMA.
-            #[cfg(target_arch = "x86_64")]
-            Path::Avx2 => unsafe { x86::gemv_avx2(xr, w, yr) },
-            // SAFETY: the token proves the CPU has AVX-512F.
-            #[cfg(target_arch = "x86_64")]
-            Path::Avx512 => unsafe { x86::gemv_avx512(xr, w, yr) },
-            #[cfg(not(target_arch = "x86_64"))]
-            _ => gemv_portable(xr, w, yr),
-        }
+        matvec(isa, xr, &w.rows, yr);
         if let Some(b) = bias {
             yr.iter_mut().zip(b).for_each(|(v, b)| *v += b);
         }
     }
 }
 
-/// C = X·Wᵀ (+ b) through sgemm, Wᵀ read in place through its strides.
-fn gemm(x: &[f32], w: &[f32], bias: Option<&[f32]>, in_dim: usize, y: &mut [f32]) {
-    let out_dim = w.len() / in_dim;
-    let rows = x.len() / in_dim;
-    let beta = match bias {
-        Some(b) => {
-            y.chunks_exact_mut(out_dim).for_each(|r| r.copy_from_slice(b));
-            1.0
-        }
-        None => 0.0,
-    };
-    // SAFETY: the strides describe exactly x (rows×in), Wᵀ (in×out, element
-    // [k][j] at j·in + k) and y (rows×out), whose lengths `linear` checked.
-    unsafe {
-        matrixmultiply::sgemm(
-            rows, in_dim, out_dim, 1.0,
-            x.as_ptr(), in_dim as isize, 1,
-            w.as_ptr(), 1, in_dim as isize,
-            beta, y.as_mut_ptr(), out_dim as isize, 1,
-        );
+/// y = W·x for one row `x` and W (y.len() × x.len(), row-major) as given: the GEMV of
+/// [`linear`], for operands made at run time (attention's keys).
+///
+/// # Panics
+/// If `x` is empty or `w` is not y.len() rows of x.len().
+pub fn matvec(isa: Isa, x: &[f32], w: &[f32], y: &mut [f32]) {
+    assert!(!x.is_empty() && w.len() == x.len() * y.len(), "matvec: W is not y.len() × x.len()");
+    match isa.path() {
+        Path::Scalar => gemv_scalar(x, w, y),
+        Path::Portable => gemv_portable(x, w, y),
+        // SAFETY: the token proves the CPU has AVX2+FMA.
+        #[cfg(target_arch = "x86_64")]
+        Path::Avx2 => unsafe { x86::gemv_avx2(x, w, y) },
+        // SAFETY: the token proves the CPU has AVX-512F.
+        #[cfg(target_arch = "x86_64")]
+        Path::Avx512 => unsafe { x86::gemv_avx512(x, w, y) },
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => gemv_portable(x, w, y),
     }
 }
 

@@ -13,16 +13,30 @@
 //! storing h'. The scalar path is the unfused textbook reference.
 
 use super::activation::{sigmoid_approx, tanh_approx};
-use super::dense::linear;
+use super::dense::{Dense, linear};
+use super::half::{f16_from_f32, round_to_f16};
 use super::pack::{BLOCK, STRIDE, pack_hh};
 use super::{Isa, Path};
+
+/// How a layer stores its recurrent weights W_hh, which a step reads whole: at B = 1 the
+/// step is bound by reading them, so halving their bytes (and fitting them in L2) is the
+/// speed-up. Arithmetic is f32 either way.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Precision {
+    /// The weights as trained.
+    #[default]
+    F32,
+    /// W_hh rounded to IEEE binary16 (relative error ≤ 2⁻¹¹ a weight), converted with F16C
+    /// on x86-64. The error bound against F32 is in docs/KERNELS.md.
+    F16,
+}
 
 /// Weights of one GRU layer, in torch layout and packed.
 #[derive(Clone, Debug)]
 pub struct Gru {
     input: usize,
     hidden: usize,
-    w_ih: Vec<f32>,
+    w_ih: Dense,
     b_ih: Vec<f32>,
     w_hh: Vec<f32>,
     b_hh: Vec<f32>,
@@ -31,6 +45,8 @@ pub struct Gru {
     /// b_hn padded with zeros to whole blocks.
     b_hn: Vec<f32>,
     packed: Vec<f32>,
+    /// `packed` as binary16 bits when the precision is F16 (what the SIMD paths read).
+    packed_f16: Option<Vec<u16>>,
 }
 
 /// Caller-owned scratch for [`Gru::forward`] and [`Gru::step`], so the hot
@@ -86,14 +102,38 @@ impl Gru {
         Gru {
             input,
             hidden,
-            w_ih: weight_ih.to_vec(),
+            w_ih: Dense::new(weight_ih, input),
             b_ih: bias_ih.to_vec(),
             w_hh: weight_hh.to_vec(),
             b_hh: bias_hh.to_vec(),
             b_gi,
             b_hn,
             packed: pack_hh(weight_hh, hidden),
+            packed_f16: None,
         }
+    }
+
+    /// This layer with its recurrent weights stored at `precision`. At F16, W_hh itself is
+    /// rounded to the values its f16 copy holds, so the scalar and portable paths (which read
+    /// f32) compute exactly what the F16C paths do: the scalar path stays the reference.
+    pub fn with_precision(mut self, precision: Precision) -> Self {
+        if precision == self.precision() {
+            return self;
+        }
+        match precision {
+            Precision::F32 => return self, // a rounded layer cannot get its weights back
+            Precision::F16 => {
+                self.w_hh.iter_mut().for_each(|w| *w = round_to_f16(*w));
+                self.packed = pack_hh(&self.w_hh, self.hidden);
+                self.packed_f16 = Some(self.packed.iter().map(|w| f16_from_f32(*w)).collect());
+            }
+        }
+        self
+    }
+
+    /// How W_hh is stored.
+    pub fn precision(&self) -> Precision {
+        if self.packed_f16.is_some() { Precision::F16 } else { Precision::F32 }
     }
 
     /// I.
@@ -119,7 +159,7 @@ impl Gru {
         assert_eq!(out.len(), steps * batch * hd, "Gru::forward: out is not T×B×H");
         ws.fit(self, steps, batch);
         let gi = &mut ws.gi[..3 * hd * steps * batch];
-        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), i, gi);
+        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), gi);
         let bh = batch * hd;
         for t in 0..steps {
             let (done, rest) = out.split_at_mut(t * bh);
@@ -143,7 +183,7 @@ impl Gru {
         assert_eq!(x.len(), batch * self.input, "Gru::step: x is not B×I");
         ws.fit(self, 1, batch);
         let gi = &mut ws.gi[..3 * hd * batch];
-        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), self.input, gi);
+        linear(isa, x, &self.w_ih, Some(self.gi_bias(isa)), gi);
         let next = &mut ws.next[..hd * batch];
         self.recur(isa, gi, h, next, &mut ws.gh);
         h.copy_from_slice(next);
@@ -158,9 +198,13 @@ impl Gru {
         match isa.path() {
             Path::Scalar => self.recur_scalar(gi, prev, next, gh),
             Path::Portable => self.recur_portable(gi, prev, next),
-            // SAFETY: the token proves the CPU has AVX2+FMA.
+            // SAFETY: the token proves the CPU has AVX2, FMA and F16C (an AVX-512 one has them
+            // too); f16 weights go through the AVX2 kernels on both paths (one tested kernel).
             #[cfg(target_arch = "x86_64")]
-            Path::Avx2 => unsafe { x86::recur_avx2(self, gi, prev, next) },
+            Path::Avx2 | Path::Avx512 if self.packed_f16.is_some() => unsafe { x86::recur_avx2(self, self.packed_f16.as_deref().unwrap_or_default(), gi, prev, next) },
+            // SAFETY: the token proves the CPU has AVX2, FMA and F16C.
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx2 => unsafe { x86::recur_avx2(self, &self.packed, gi, prev, next) },
             // SAFETY: the token proves the CPU has AVX-512F.
             #[cfg(target_arch = "x86_64")]
             Path::Avx512 => unsafe { x86::recur_avx512(self, gi, prev, next) },
@@ -331,14 +375,14 @@ mod x86 {
     /// Sequences 4 at a time, each 8-unit half of the block in turn (12
     /// accumulators + 3 weights + 1 broadcast = the 16 ymm registers); then
     /// one at a time over the whole block with k unrolled by 2 (12 chains).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) fn recur_avx2(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32]) {
+    #[target_feature(enable = "avx2,fma,f16c")]
+    pub(super) fn recur_avx2<W: Packed>(g: &Gru, packed: &[W], gi: &[f32], prev: &[f32], next: &mut [f32]) {
         let batch = prev.len() / g.hidden;
-        for (blk, wb) in g.packed.chunks_exact(g.hidden * STRIDE).enumerate() {
+        for (blk, wb) in packed.chunks_exact(g.hidden * STRIDE).enumerate() {
             let mut b0 = 0;
             while b0 + 4 <= batch {
                 for half in 0..2 {
-                    tile256::<4>(g, gi, prev, next, b0, blk * BLOCK + half * 8, &wb[half * 8..]);
+                    tile256::<W, 4>(g, gi, prev, next, b0, blk * BLOCK + half * 8, &wb[half * 8..]);
                 }
                 b0 += 4;
             }
@@ -351,8 +395,8 @@ mod x86 {
     /// R sequences × 8 units from u0 × three gates; `w` starts at the half's
     /// first lane, so input k's gate q sits at k·STRIDE + q·BLOCK.
     #[inline]
-    #[target_feature(enable = "avx2,fma")]
-    fn tile256<const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, u0: usize, w: &[f32]) {
+    #[target_feature(enable = "avx2,fma,f16c")]
+    fn tile256<W: Packed, const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, u0: usize, w: &[W]) {
         let hd = g.hidden;
         if u0 >= hd {
             return;
@@ -364,9 +408,9 @@ mod x86 {
             // last one read is k·STRIDE + 2·BLOCK + 7 < (k + 1)·STRIDE − 8; `rows` holds R rows of hd.
             unsafe {
                 let wp = w.as_ptr().add(k * STRIDE);
-                let wr = _mm256_loadu_ps(wp);
-                let wz = _mm256_loadu_ps(wp.add(BLOCK));
-                let wn = _mm256_loadu_ps(wp.add(2 * BLOCK));
+                let wr = W::load8(wp);
+                let wz = W::load8(wp.add(BLOCK));
+                let wn = W::load8(wp.add(2 * BLOCK));
                 for (i, a) in acc.iter_mut().enumerate() {
                     let hk = _mm256_set1_ps(*rows.get_unchecked(i * hd + k));
                     a[0] = _mm256_fmadd_ps(wr, hk, a[0]);
@@ -384,8 +428,8 @@ mod x86 {
     /// halves) for even k and six for odd k, so the weights stream at the
     /// load ports' rate rather than the FMA latency's.
     #[inline]
-    #[target_feature(enable = "avx2,fma")]
-    fn row256(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, blk: usize, wb: &[f32]) {
+    #[target_feature(enable = "avx2,fma,f16c")]
+    fn row256<W: Packed>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, blk: usize, wb: &[W]) {
         let hd = g.hidden;
         let p = &prev[b * hd..][..hd];
         let mut acc = [[_mm256_setzero_ps(); 6]; 2];
@@ -396,7 +440,7 @@ mod x86 {
                 let hv = _mm256_set1_ps(hk[j]);
                 for (q, aq) in a.iter_mut().enumerate() {
                     // SAFETY: j·STRIDE + q·8 + 8 ≤ 2·STRIDE = w.len().
-                    let wv = unsafe { _mm256_loadu_ps(w.as_ptr().add(j * STRIDE + q * 8)) };
+                    let wv = unsafe { W::load8(w.as_ptr().add(j * STRIDE + q * 8)) };
                     *aq = _mm256_fmadd_ps(wv, hv, *aq);
                 }
             }
@@ -405,7 +449,7 @@ mod x86 {
             let hv = _mm256_set1_ps(*hk);
             for (q, aq) in acc[0].iter_mut().enumerate() {
                 // SAFETY: q·8 + 8 ≤ STRIDE = w.len().
-                let wv = unsafe { _mm256_loadu_ps(w.as_ptr().add(q * 8)) };
+                let wv = unsafe { W::load8(w.as_ptr().add(q * 8)) };
                 *aq = _mm256_fmadd_ps(wv, hv, *aq);
             }
         }
@@ -419,9 +463,34 @@ mod x86 {
         }
     }
 
+    /// A packed weight type whose 8 lanes the AVX2 kernels load as f32.
+    pub(super) trait Packed: Copy {
+        /// # Safety
+        /// `p` must be valid for 8 reads; the CPU must have AVX2 and F16C.
+        unsafe fn load8(p: *const Self) -> __m256;
+    }
+
+    impl Packed for f32 {
+        #[inline]
+        #[target_feature(enable = "avx2,fma,f16c")]
+        unsafe fn load8(p: *const f32) -> __m256 {
+            // SAFETY: the caller's contract.
+            unsafe { _mm256_loadu_ps(p) }
+        }
+    }
+
+    impl Packed for u16 {
+        #[inline]
+        #[target_feature(enable = "avx2,fma,f16c")]
+        unsafe fn load8(p: *const u16) -> __m256 {
+            // SAFETY: the caller's contract (8 halves are 16 bytes).
+            unsafe { _mm256_cvtph_ps(_mm_loadu_si128(p.cast())) }
+        }
+    }
+
     /// Applies the gates to units u0..u0+8 (fewer at the end) of sequence b.
     #[inline]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2,fma,f16c")]
     fn gates256(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, u0: usize, acc: [__m256; 3]) {
         let hd = g.hidden;
         let valid = 8.min(hd - u0);

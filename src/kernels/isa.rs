@@ -18,7 +18,7 @@ pub enum Path {
     /// Lane-structured safe Rust that LLVM autovectorises for the build target
     /// (SSE2 on x86-64, NEON on aarch64).
     Portable,
-    /// x86-64 AVX2 + FMA intrinsics (8 lanes).
+    /// x86-64 AVX2 + FMA (+ F16C for f16 weights) intrinsics (8 lanes).
     Avx2,
     /// x86-64 AVX-512F intrinsics (16 lanes).
     Avx512,
@@ -49,9 +49,11 @@ impl Path {
         match self {
             Path::Scalar | Path::Portable => true,
             #[cfg(target_arch = "x86_64")]
-            Path::Avx2 => is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"),
+            Path::Avx2 => is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") && is_x86_feature_detected!("f16c"),
+            // The AVX-512 path also runs some AVX2 kernels (f16 weights, the GEMM); every
+            // AVX-512 CPU has those features, and checking them keeps the token honest.
             #[cfg(target_arch = "x86_64")]
-            Path::Avx512 => is_x86_feature_detected!("avx512f"),
+            Path::Avx512 => is_x86_feature_detected!("avx512f") && Path::Avx2.supported(),
             #[cfg(not(target_arch = "x86_64"))]
             Path::Avx2 | Path::Avx512 => false,
         }

@@ -47,7 +47,9 @@ macro_rules! multiversion {
 pub mod activation;
 pub mod attention;
 pub mod dense;
+pub mod gemm;
 pub mod gru;
+pub mod half;
 mod isa;
 pub mod norm;
 mod pack;
@@ -55,8 +57,9 @@ pub mod softmax;
 
 pub use activation::{SIGMOID_MAX_ABS_ERROR, TANH_MAX_ABS_ERROR, leaky_relu, sigmoid, tanh};
 pub use attention::attention;
-pub use dense::{axpy, linear};
-pub use gru::{Gru, GruWorkspace};
+pub use dense::{Dense, axpy, linear, matvec};
+pub use gemm::{PackedWeights, gemm};
+pub use gru::{Gru, GruWorkspace, Precision};
 pub use isa::{ISA_ENV, Isa, Path};
 pub use norm::layer_norm;
 pub use softmax::softmax;

@@ -83,7 +83,10 @@ impl CameraModel for GeneratorModel {
     }
 
     fn start(&mut self, camera: &Placement) -> Result<()> {
-        self.stream = Some(crate::nn::GeneratorStream::new(self.generator.clone(), self.isa, *camera, self.emotion, self.seed)?);
+        match &mut self.stream {
+            Some(stream) => stream.restart(*camera),
+            None => self.stream = Some(crate::nn::GeneratorStream::new(self.generator.clone(), self.isa, *camera, self.emotion, self.seed)?),
+        }
         Ok(())
     }
 

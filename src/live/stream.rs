@@ -140,7 +140,11 @@ impl<M: CameraModel> LiveStream<M> {
         self.model.start(&self.start_from)?;
         let key = Key::new(&self.model.step(pose)?, None);
         let last = spline::at_key(&key);
-        self.running = Some(Running { time: 0.0, pose: *pose, steps: 1, keys: vec![key], last });
+        // The keys' storage is kept from shot to shot: a running stream never allocates.
+        let mut keys = self.running.take().map(|r| r.keys).unwrap_or_else(|| Vec::with_capacity(KEPT));
+        keys.clear();
+        keys.push(key);
+        self.running = Some(Running { time: 0.0, pose: *pose, steps: 1, keys, last });
         Ok(last)
     }
 

@@ -563,6 +563,12 @@ impl GeneratorStream {
         self.state.fill(0.0);
     }
 
+    /// As [`GeneratorStream::reset`], the new shot starting from `start`; keeps the scratch.
+    pub fn restart(&mut self, start: Placement) {
+        self.start = start;
+        self.reset();
+    }
+
     pub fn frames_pushed(&self) -> usize {
         self.shot.as_ref().map_or(0, |s| s.t)
     }

@@ -13,20 +13,20 @@ pub const LN_EPS: f32 = 1e-5;
 pub struct Linear {
     pub input: usize,
     pub output: usize,
-    weight: Vec<f32>,
+    weight: kernels::Dense,
     bias: Option<Vec<f32>>,
 }
 
 impl Linear {
     pub fn load(w: &mut WeightFile, name: &str, input: usize, output: usize, bias: bool) -> Result<Linear> {
-        let weight = w.take(&format!("{name}.weight"), &[output, input])?;
+        let weight = kernels::Dense::new(&w.take(&format!("{name}.weight"), &[output, input])?, input);
         let bias = if bias { Some(w.take(&format!("{name}.bias"), &[output])?) } else { None };
         Ok(Linear { input, output, weight, bias })
     }
 
     /// `y` (rows × output) from `x` (rows × input).
     pub fn forward(&self, isa: Isa, x: &[f32], y: &mut [f32]) {
-        kernels::linear(isa, x, &self.weight, self.bias.as_deref(), self.input, y);
+        kernels::linear(isa, x, &self.weight, self.bias.as_deref(), y);
     }
 }
 

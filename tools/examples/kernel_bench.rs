@@ -50,7 +50,7 @@ fn main() {
     let mut seed = 1u64;
     let s = 1.0 / (h as f32).sqrt();
     let gru = Gru::new(i, h, &rng_vec(&mut seed, 3 * h * i, s), &rng_vec(&mut seed, 3 * h * h, s), &rng_vec(&mut seed, 3 * h, s), &rng_vec(&mut seed, 3 * h, s));
-    let w_ih = rng_vec(&mut seed, 3 * h * i, s);
+    let w_ih = kernels::Dense::new(&rng_vec(&mut seed, 3 * h * i, s), i);
     println!("| case | path | median | fastest | GFLOP/s (median) | vs limit (median) |");
     println!("|---|---|---|---|---|---|");
     for b in [1usize, 64] {
@@ -68,7 +68,7 @@ fn main() {
                 gru.forward(isa, black_box(&x), b, &mut state, &mut out, &mut ws);
             });
             let mut gi = vec![0.0; t * b * 3 * h];
-            let (gemm, _) = time(reps, Duration::from_millis(if reps == 1 { 0 } else { 300 }), || kernels::linear(isa, black_box(&x), &w_ih, None, i, &mut gi));
+            let (gemm, _) = time(reps, Duration::from_millis(if reps == 1 { 0 } else { 300 }), || kernels::linear(isa, black_box(&x), &w_ih, None, &mut gi));
             let recur = sec - gemm;
             let vs = if b == 1 {
                 let roof = weight_bytes / l2 + gemm_flops / peak;
@@ -85,11 +85,12 @@ fn main() {
         let x = rng_vec(&mut seed, rows * n_in, 1.0);
         let w = rng_vec(&mut seed, n_out * n_in, 0.1);
         let bias = rng_vec(&mut seed, n_out, 0.1);
+        let w = kernels::Dense::new(&w, n_in);
         let mut y = vec![0.0; rows * n_out];
         let flops = 2.0 * (rows * n_in * n_out) as f64;
         for isa in Isa::available() {
             let quick = isa == Isa::SCALAR && rows > 1000;
-            let (sec, fastest) = time(if quick { 1 } else { 20 }, Duration::from_millis(if quick { 0 } else { 200 }), || kernels::linear(isa, black_box(&x), &w, Some(&bias), n_in, &mut y));
+            let (sec, fastest) = time(if quick { 1 } else { 20 }, Duration::from_millis(if quick { 0 } else { 200 }), || kernels::linear(isa, black_box(&x), &w, Some(&bias), &mut y));
             println!("| dense {rows}×{n_in}→{n_out} | {} | {:.0} ns | {:.0} ns | {:.1} | {:.0} % of FMA peak |", isa.path(), sec * 1e9, fastest * 1e9, flops / sec / 1e9, flops / sec / peak * 100.0);
         }
     }

@@ -10,7 +10,11 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use cinecam::director::Emotion;
-use cinecam::kernels::{Gru, GruWorkspace, Isa};
+use cinecam::kernels::{Gru, GruWorkspace, Isa, Precision};
+use cinecam::nn::generator::GeneratorWorkspace;
+use cinecam::nn::psi::PsiWorkspace;
+use cinecam::placement::Placement;
+use cinecam::pose::Pose;
 use cinecam_tools::roofline;
 use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
 use cinecam::nn::{Generator, GeneratorStream, Psi};
@@ -56,13 +60,18 @@ fn main() {
     let mut put = |k: &str, v: f64| {
         ours.insert(k.to_string(), v.into());
     };
+    // As a host calls them: through a workspace that lives as long as the handle.
+    let mut gws = GeneratorWorkspace::default();
+    let mut cams = vec![Placement::default(); 64 * 150];
     put("g.b1", median(10, t, || {
-        black_box(g.generate(isa, &clips[0], &e, &starts[0], 0).unwrap());
+        g.generate_into(isa, &clips[0], &e, &starts[0], 0, &mut gws, &mut cams[..150]).unwrap();
+        black_box(&cams);
     }));
+    let flat: Vec<Pose> = clips.iter().flatten().copied().collect();
+    let emotions = vec![1.0f32; 64];
     put("g.b64", median(3, t, || {
-        for (c, s) in clips.iter().zip(&starts) {
-            black_box(g.generate(isa, c, &e, s, 0).unwrap());
-        }
+        g.generate_batch_into(isa, 150, &flat, &emotions, &starts, 0, &mut gws, &mut cams).unwrap();
+        black_box(&cams);
     }));
     let mut stream = GeneratorStream::new(Arc::clone(&g), isa, starts[0], 1.0, 0).unwrap();
     let mut frame = 0;
@@ -70,26 +79,30 @@ fn main() {
         black_box(stream.push(&clips[0][frame % 150]).unwrap());
         frame += 1;
     }));
-    let pose = &clips[0][0];
+    let mut pws = PsiWorkspace::default();
+    let mut adjusted = vec![Placement::default(); 1024];
     put("psi.b1", median(2000, t, || {
-        black_box(psi.adjust(isa, pose, &starts[0], &intrinsics));
+        psi.adjust_batch_into(isa, &flat[..1], &starts[..1], &intrinsics, &mut pws, &mut adjusted[..1]).unwrap();
+        black_box(&adjusted);
     }));
+    let poses: Vec<Pose> = (0..1024).map(|k| clips[k % 64][k % 150]).collect();
+    let rough: Vec<Placement> = (0..1024).map(|k| starts[k % 64]).collect();
     put("psi.b1024", median(3, t, || {
-        for k in 0..1024 {
-            black_box(psi.adjust(isa, &clips[k % 64][k % 150], &starts[k % 64], &intrinsics));
-        }
+        psi.adjust_batch_into(isa, &poses, &rough, &intrinsics, &mut pws, &mut adjusted).unwrap();
+        black_box(&adjusted);
     }));
     let mut rng = Rng::new(3);
     let mut r = |n: usize| (0..n).map(|_| rng.range(-0.06, 0.06)).collect::<Vec<f32>>();
     let (n, steps) = (256usize, 150usize);
     let gru = Gru::new(n, n, &r(3 * n * n), &r(3 * n * n), &r(3 * n), &r(3 * n));
-    for b in [1usize, 64] {
+    let half = gru.clone().with_precision(Precision::F16);
+    for (b, layer, key) in [(1usize, &gru, "gru.b1"), (64, &gru, "gru.b64"), (1, &half, "gru.b1.f16")] {
         let x = r(steps * b * n);
         let (mut h, mut out) = (vec![0.0; b * n], vec![0.0; steps * b * n]);
-        let mut ws = GruWorkspace::new(&gru, steps, b);
-        put(&format!("gru.b{b}"), median(5, t, || {
+        let mut ws = GruWorkspace::new(layer, steps, b);
+        put(key, median(5, t, || {
             h.fill(0.0);
-            gru.forward(isa, black_box(&x), b, &mut h, &mut out, &mut ws);
+            layer.forward(isa, black_box(&x), b, &mut h, &mut out, &mut ws);
         }));
     }
 
@@ -101,8 +114,10 @@ fn main() {
     println!("| case | cinecam | PyTorch eager | ONNX Runtime | vs PyTorch | vs ORT | vs limit |\n|---|---|---|---|---|---|---|");
     let row = |case: &str, key: &str, limit: String| {
         let c = ours[key].as_f64().unwrap();
-        let p = peers[format!("torch.{key}")].as_f64().unwrap_or(f64::NAN);
-        let o = peers[format!("ort.{key}")].as_f64().unwrap_or(f64::NAN);
+        // Peers run f32 only: a reduced-precision row compares with their f32 time.
+        let peer_key = key.trim_end_matches(".f16");
+        let p = peers[format!("torch.{peer_key}")].as_f64().unwrap_or(f64::NAN);
+        let o = peers[format!("ort.{peer_key}")].as_f64().unwrap_or(f64::NAN);
         let fmt = |s: f64| if s < 1e-3 { format!("{:.1} µs", s * 1e6) } else { format!("{:.3} ms", s * 1e3) };
         println!("| {case} | {} | {} | {} | {:.2}× | {:.2}× | {limit} |", fmt(c), fmt(p), fmt(o), p / c, o / c);
     };
@@ -113,6 +128,7 @@ fn main() {
     row("ψ, single adjust", "psi.b1", String::from("-"));
     row("ψ, batch of 1024", "psi.b1024", String::from("-"));
     row("GRU I = H = 256, T = 150, B = 1", "gru.b1", format!("{:.2}× roofline ({:.3} ms)", c("gru.b1") / gru_b1_roof, gru_b1_roof * 1e3));
+    row("GRU I = H = 256, T = 150, B = 1, f16 W_hh (peers f32)", "gru.b1.f16", format!("{:.2}× f32 roofline", c("gru.b1.f16") / gru_b1_roof));
     row("GRU I = H = 256, T = 150, B = 64", "gru.b64", format!("{:.0} % of FMA peak", gru_b64_flops / c("gru.b64") / peak * 100.0));
     println!("\ncinecam's G and ψ times include computing the features from raw poses; the peers start from precomputed, normalised features.");
 }

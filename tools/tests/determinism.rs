@@ -192,11 +192,12 @@ fn kernels_agree_across_isa_paths_within_1e5() {
     let (rows_few, rows_many, i, o) = (3, 13, 67, 37);
     let w = random(&mut rng, o * i, 1.0 / (i as f32).sqrt());
     let b = random(&mut rng, o, 0.1);
+    let dense = kernels::Dense::new(&w, i);
     for rows in [rows_few, rows_many] {
         let x = random(&mut rng, rows * i, 1.0);
         sweep("linear", |isa| {
             let mut y = vec![0.0; rows * o];
-            kernels::linear(isa, &x, &w, Some(&b), i, &mut y);
+            kernels::linear(isa, &x, &dense, Some(&b), &mut y);
             y
         });
     }
