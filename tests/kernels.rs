@@ -361,18 +361,18 @@ fn gru_step_matches_forward() {
 }
 
 /// The documented bound (docs/KERNELS.md, "f16 weights") on |h_f16 − h_f32| over a whole
-/// sequence, for torch's default init: each weight moves by ≤ 2⁻¹¹ of itself, so a gate's
-/// pre-activation by ≤ 2⁻¹¹·Σ|w·h| ≈ 2⁻¹¹·√H·|w|·|h|, and the state's contraction keeps
+/// sequence, for torch's default init: each weight moves by ≤ 2⁻⁸ of itself, so a gate's
+/// pre-activation by ≤ 2⁻⁸·Σ|w·h|, and the state's contraction keeps
 /// the steps' errors from adding up.
-const GRU_F16_MAX_ABS_ERROR: f64 = 2e-4;
+const GRU_BF16_MAX_ABS_ERROR: f64 = 2e-3;
 
 #[test]
-fn gru_f16_weights_every_path_matches_scalar_and_stays_within_the_bound_of_f32() {
+fn gru_bf16_weights_every_path_matches_scalar_and_stays_within_the_bound_of_f32() {
     let mut rng = Rng(16);
     for &(i, h, t, b) in GRU_CASES.iter().chain(&[(256, 256, 150, 1), (64, 64, 150, 5)]) {
         let (gru, _) = random_gru(&mut rng, i, h);
-        let half = gru.clone().with_precision(Precision::F16);
-        assert_eq!((gru.precision(), half.precision()), (Precision::F32, Precision::F16));
+        let half = gru.clone().with_precision(Precision::Bf16);
+        assert_eq!((gru.precision(), half.precision()), (Precision::F32, Precision::Bf16));
         let x = rng.vec(t * b * i, 1.5);
         let h0 = rng.vec(b * h, 0.8);
         let run = |g: &Gru, isa: Isa| {
@@ -382,10 +382,10 @@ fn gru_f16_weights_every_path_matches_scalar_and_stays_within_the_bound_of_f32()
         };
         let (exact, reference) = (run(&gru, Isa::SCALAR), run(&half, Isa::SCALAR));
         let worst = exact.iter().zip(&reference).map(|(a, e)| (*a as f64 - *e as f64).abs()).fold(0.0, f64::max);
-        assert!(worst <= GRU_F16_MAX_ABS_ERROR, "I={i} H={h} T={t} B={b}: f16 is {worst:e} from f32");
+        assert!(worst <= GRU_BF16_MAX_ABS_ERROR, "I={i} H={h} T={t} B={b}: bf16 is {worst:e} from f32");
         for isa in paths() {
             let d = max_abs_diff(&run(&half, isa), &reference);
-            assert!(d <= 2e-6, "{isa:?} I={i} H={h} T={t} B={b}: f16 {d:e} from the scalar f16 reference");
+            assert!(d <= 2e-6, "{isa:?} I={i} H={h} T={t} B={b}: bf16 {d:e} from the scalar bf16 reference");
         }
     }
 }

@@ -14,9 +14,17 @@
 
 use super::activation::{sigmoid_approx, tanh_approx};
 use super::dense::{Dense, linear};
-use super::half::{f16_from_f32, round_to_f16};
-use super::pack::{BLOCK, STRIDE, pack_hh};
+use super::activation::{sigmoid, tanh};
+use super::bf16::{Bf16, round_to_bf16};
+use super::dense::axpy;
+use super::gemm::{PackedWeights, gemm};
+use super::pack::{BLOCK, STRIDE, pack_bf16, pack_hh};
 use super::{Isa, Path};
+
+/// From this many sequences on, a step runs as one GEMM (H·W_hhᵀ at the micro-kernel's
+/// rate, W_hh read once for all rows) followed by the gates, instead of the fused kernel,
+/// whose register tile (4 sequences × 8 units × 3 gates) reuses each weight only 4 times.
+pub const GEMM_RECURRENCE_MIN_BATCH: usize = 6;
 
 /// How a layer stores its recurrent weights W_hh, which a step reads whole: at B = 1 the
 /// step is bound by reading them, so halving their bytes (and fitting them in L2) is the
@@ -26,9 +34,9 @@ pub enum Precision {
     /// The weights as trained.
     #[default]
     F32,
-    /// W_hh rounded to IEEE binary16 (relative error ≤ 2⁻¹¹ a weight), converted with F16C
-    /// on x86-64. The error bound against F32 is in docs/KERNELS.md.
-    F16,
+    /// W_hh rounded to bfloat16 (relative error ≤ 2⁻⁸ a weight), widened in registers on
+    /// x86-64. The error bound against F32 is in docs/KERNELS.md.
+    Bf16,
 }
 
 /// Weights of one GRU layer, in torch layout and packed.
@@ -45,14 +53,18 @@ pub struct Gru {
     /// b_hn padded with zeros to whole blocks.
     b_hn: Vec<f32>,
     packed: Vec<f32>,
-    /// `packed` as binary16 bits when the precision is F16 (what the SIMD paths read).
-    packed_f16: Option<Vec<u16>>,
+    /// `packed` as bf16 when the precision is Bf16 (what the x86-64 fused kernels read).
+    packed_bf16: Option<Vec<Bf16>>,
+    /// W_hh in GEMM panels, for batches of [`GEMM_RECURRENCE_MIN_BATCH`] and more.
+    hh: PackedWeights,
+    /// [0, 0, b_hn]: the GEMM recurrence's bias (b_hr and b_hz are folded into `b_gi`).
+    b_hh_n: Vec<f32>,
 }
 
 /// Caller-owned scratch for [`Gru::forward`] and [`Gru::step`], so the hot
 /// path never allocates. Sized by [`GruWorkspace::new`] for `steps`·`batch`
 /// rows: 3H·steps·batch floats of input projections, H·batch for the next
-/// state of a step, 3H for the scalar path's recurrent projection. A call
+/// state of a step, 3H·batch for the recurrent projection (scalar path, GEMM recurrence). A call
 /// that needs more grows it once (an allocation), then it fits again.
 #[derive(Clone, Debug, Default)]
 pub struct GruWorkspace {
@@ -73,7 +85,35 @@ impl GruWorkspace {
         let h = gru.hidden;
         grow(&mut self.gi, 3 * h * steps * batch);
         grow(&mut self.next, h * batch);
-        grow(&mut self.gh, 3 * h);
+        grow(&mut self.gh, 3 * h * batch);
+    }
+}
+
+#[inline(always)]
+fn candidate_input_lanes(x_n: &[f32], r: &[f32], h_n: &mut [f32]) {
+    for ((a, x), r) in h_n.iter_mut().zip(x_n).zip(r) {
+        *a = x + r * *a;
+    }
+}
+
+multiversion! {
+    /// h_n ← x_n + r ⊙ h_n: the candidate's pre-activation from its input and recurrent parts.
+    fn candidate_input(x_n: &[f32], r: &[f32], h_n: &mut [f32]) {
+        scalar: candidate_input_lanes, simd: candidate_input_lanes,
+    }
+}
+
+#[inline(always)]
+fn blend_state_lanes(c: &[f32], z: &[f32], prev: &[f32], next: &mut [f32]) {
+    for (((n, c), z), p) in next.iter_mut().zip(c).zip(z).zip(prev) {
+        *n = c + z * (p - c);
+    }
+}
+
+multiversion! {
+    /// h' = (1 − z) ⊙ c + z ⊙ h, written c + z ⊙ (h − c) as the fused kernels do.
+    fn blend_state(c: &[f32], z: &[f32], prev: &[f32], next: &mut [f32]) {
+        scalar: blend_state_lanes, simd: blend_state_lanes,
     }
 }
 
@@ -98,6 +138,8 @@ impl Gru {
         let mut b_gi = bias_ih.to_vec();
         b_gi[..2 * hidden].iter_mut().zip(bias_hh).for_each(|(a, b)| *a += b);
         let mut b_hn = bias_hh[2 * hidden..].to_vec();
+        let mut b_hh_n = vec![0.0; 2 * hidden];
+        b_hh_n.extend_from_slice(&b_hn);
         b_hn.resize(hidden.div_ceil(BLOCK) * BLOCK, 0.0);
         Gru {
             input,
@@ -109,23 +151,26 @@ impl Gru {
             b_gi,
             b_hn,
             packed: pack_hh(weight_hh, hidden),
-            packed_f16: None,
+            packed_bf16: None,
+            hh: PackedWeights::new(weight_hh, hidden),
+            b_hh_n,
         }
     }
 
-    /// This layer with its recurrent weights stored at `precision`. At F16, W_hh itself is
-    /// rounded to the values its f16 copy holds, so the scalar and portable paths (which read
-    /// f32) compute exactly what the F16C paths do: the scalar path stays the reference.
+    /// This layer with its recurrent weights stored at `precision`. At Bf16, W_hh itself is
+    /// rounded to the values its bf16 copy holds, so the paths that read f32 (scalar, portable,
+    /// the batched GEMM) compute what the bf16 kernels do: the scalar path stays the reference.
     pub fn with_precision(mut self, precision: Precision) -> Self {
         if precision == self.precision() {
             return self;
         }
         match precision {
             Precision::F32 => return self, // a rounded layer cannot get its weights back
-            Precision::F16 => {
-                self.w_hh.iter_mut().for_each(|w| *w = round_to_f16(*w));
+            Precision::Bf16 => {
+                self.w_hh.iter_mut().for_each(|w| *w = round_to_bf16(*w));
                 self.packed = pack_hh(&self.w_hh, self.hidden);
-                self.packed_f16 = Some(self.packed.iter().map(|w| f16_from_f32(*w)).collect());
+                self.packed_bf16 = Some(pack_bf16(&self.packed));
+                self.hh = PackedWeights::new(&self.w_hh, self.hidden);
             }
         }
         self
@@ -133,7 +178,7 @@ impl Gru {
 
     /// How W_hh is stored.
     pub fn precision(&self) -> Precision {
-        if self.packed_f16.is_some() { Precision::F16 } else { Precision::F32 }
+        if self.packed_bf16.is_some() { Precision::Bf16 } else { Precision::F32 }
     }
 
     /// I.
@@ -195,13 +240,15 @@ impl Gru {
 
     /// h_next = GRU cell(gi, prev) for every sequence of the batch.
     fn recur(&self, isa: Isa, gi: &[f32], prev: &[f32], next: &mut [f32], gh: &mut [f32]) {
+        let batch = prev.len() / self.hidden;
         match isa.path() {
             Path::Scalar => self.recur_scalar(gi, prev, next, gh),
+            _ if batch >= GEMM_RECURRENCE_MIN_BATCH => self.recur_gemm(isa, gi, prev, next, gh),
             Path::Portable => self.recur_portable(gi, prev, next),
             // SAFETY: the token proves the CPU has AVX2, FMA and F16C (an AVX-512 one has them
-            // too); f16 weights go through the AVX2 kernels on both paths (one tested kernel).
+            // too); bf16 weights go through the AVX2 kernels on both paths (one tested kernel).
             #[cfg(target_arch = "x86_64")]
-            Path::Avx2 | Path::Avx512 if self.packed_f16.is_some() => unsafe { x86::recur_avx2(self, self.packed_f16.as_deref().unwrap_or_default(), gi, prev, next) },
+            Path::Avx2 | Path::Avx512 if self.packed_bf16.is_some() => unsafe { x86::recur_avx2(self, self.packed_bf16.as_deref().unwrap_or_default(), gi, prev, next) },
             // SAFETY: the token proves the CPU has AVX2, FMA and F16C.
             #[cfg(target_arch = "x86_64")]
             Path::Avx2 => unsafe { x86::recur_avx2(self, &self.packed, gi, prev, next) },
@@ -210,6 +257,23 @@ impl Gru {
             Path::Avx512 => unsafe { x86::recur_avx512(self, gi, prev, next) },
             #[cfg(not(target_arch = "x86_64"))]
             _ => self.recur_portable(gi, prev, next),
+        }
+    }
+
+    /// A step as GEMM + gates: gh = prev·W_hhᵀ + [0, 0, b_hn] for all sequences at once, then
+    /// r, z, n and h' row by row on the dispatched element-wise kernels.
+    fn recur_gemm(&self, isa: Isa, gi: &[f32], prev: &[f32], next: &mut [f32], gh: &mut [f32]) {
+        let hd = self.hidden;
+        let gh = &mut gh[..prev.len() * 3];
+        gemm(isa, prev, &self.hh, Some(&self.b_hh_n), gh);
+        for (((g, a), p), n) in gi.chunks_exact(3 * hd).zip(gh.chunks_exact_mut(3 * hd)).zip(prev.chunks_exact(hd)).zip(next.chunks_exact_mut(hd)) {
+            let (rz, a_n) = a.split_at_mut(2 * hd);
+            axpy(isa, 1.0, &g[..2 * hd], rz);
+            sigmoid(isa, rz);
+            let (r, z) = rz.split_at(hd);
+            candidate_input(isa, &g[2 * hd..], r, a_n);
+            tanh(isa, a_n);
+            blend_state(isa, a_n, z, p, n);
         }
     }
 
@@ -381,9 +445,8 @@ mod x86 {
         for (blk, wb) in packed.chunks_exact(g.hidden * STRIDE).enumerate() {
             let mut b0 = 0;
             while b0 + 4 <= batch {
-                for half in 0..2 {
-                    tile256::<W, 4>(g, gi, prev, next, b0, blk * BLOCK + half * 8, &wb[half * 8..]);
-                }
+                tile256::<W, 4, 0>(g, gi, prev, next, b0, blk, wb);
+                tile256::<W, 4, 1>(g, gi, prev, next, b0, blk, wb);
                 b0 += 4;
             }
             for b in b0..batch {
@@ -392,25 +455,23 @@ mod x86 {
         }
     }
 
-    /// R sequences × 8 units from u0 × three gates; `w` starts at the half's
-    /// first lane, so input k's gate q sits at k·STRIDE + q·BLOCK.
+    /// R sequences × the 8 units of half HALF of block `blk` × three gates.
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
-    fn tile256<W: Packed, const R: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, u0: usize, w: &[W]) {
+    fn tile256<W: Packed, const R: usize, const HALF: usize>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b0: usize, blk: usize, wb: &[W]) {
         let hd = g.hidden;
+        let u0 = blk * BLOCK + HALF * 8;
         if u0 >= hd {
             return;
         }
         let rows = &prev[b0 * hd..(b0 + R) * hd];
         let mut acc = [[_mm256_setzero_ps(); 3]; R];
-        for k in 0..hd {
-            // SAFETY: `w` holds hd·STRIDE − 8·half ≥ (k + 1)·STRIDE − 8 floats, and the
-            // last one read is k·STRIDE + 2·BLOCK + 7 < (k + 1)·STRIDE − 8; `rows` holds R rows of hd.
+        for (k, w) in wb.chunks_exact(STRIDE).enumerate() {
+            // SAFETY: `w` holds STRIDE = 3 gates × 16 weights; k < hd and `rows` holds R rows of hd.
             unsafe {
-                let wp = w.as_ptr().add(k * STRIDE);
-                let wr = W::load8(wp);
-                let wz = W::load8(wp.add(BLOCK));
-                let wn = W::load8(wp.add(2 * BLOCK));
+                let wr = W::load8::<HALF>(w.as_ptr());
+                let wz = W::load8::<HALF>(w.as_ptr().add(BLOCK));
+                let wn = W::load8::<HALF>(w.as_ptr().add(2 * BLOCK));
                 for (i, a) in acc.iter_mut().enumerate() {
                     let hk = _mm256_set1_ps(*rows.get_unchecked(i * hd + k));
                     a[0] = _mm256_fmadd_ps(wr, hk, a[0]);
@@ -432,28 +493,26 @@ mod x86 {
     fn row256<W: Packed>(g: &Gru, gi: &[f32], prev: &[f32], next: &mut [f32], b: usize, blk: usize, wb: &[W]) {
         let hd = g.hidden;
         let p = &prev[b * hd..][..hd];
+        // acc[j][2·gate + half] for input k of parity j.
         let mut acc = [[_mm256_setzero_ps(); 6]; 2];
+        let fma = |a: &mut [__m256; 6], w: &[W], hv: __m256| {
+            for gate in 0..3 {
+                // SAFETY: gate·16 + 16 ≤ STRIDE ≤ w.len(); the CPU has the kernel's features.
+                let (lo, hi) = unsafe { (W::load8::<0>(w.as_ptr().add(gate * BLOCK)), W::load8::<1>(w.as_ptr().add(gate * BLOCK))) };
+                a[2 * gate] = _mm256_fmadd_ps(lo, hv, a[2 * gate]);
+                a[2 * gate + 1] = _mm256_fmadd_ps(hi, hv, a[2 * gate + 1]);
+            }
+        };
         let mut w2 = wb.chunks_exact(2 * STRIDE);
         let mut h2 = p.chunks_exact(2);
         for (w, hk) in (&mut w2).zip(&mut h2) {
-            for (j, a) in acc.iter_mut().enumerate() {
-                let hv = _mm256_set1_ps(hk[j]);
-                for (q, aq) in a.iter_mut().enumerate() {
-                    // SAFETY: j·STRIDE + q·8 + 8 ≤ 2·STRIDE = w.len().
-                    let wv = unsafe { W::load8(w.as_ptr().add(j * STRIDE + q * 8)) };
-                    *aq = _mm256_fmadd_ps(wv, hv, *aq);
-                }
-            }
+            let (even, odd) = acc.split_at_mut(1);
+            fma(&mut even[0], w, _mm256_set1_ps(hk[0]));
+            fma(&mut odd[0], &w[STRIDE..], _mm256_set1_ps(hk[1]));
         }
         for (w, hk) in w2.remainder().chunks_exact(STRIDE).zip(h2.remainder()) {
-            let hv = _mm256_set1_ps(*hk);
-            for (q, aq) in acc[0].iter_mut().enumerate() {
-                // SAFETY: q·8 + 8 ≤ STRIDE = w.len().
-                let wv = unsafe { W::load8(w.as_ptr().add(q * 8)) };
-                *aq = _mm256_fmadd_ps(wv, hv, *aq);
-            }
+            fma(&mut acc[0], w, _mm256_set1_ps(*hk));
         }
-        // acc[j][q]: q = 2·gate + half, as the packed row holds them.
         let sum = |q: usize| _mm256_add_ps(acc[0][q], acc[1][q]);
         for half in 0..2 {
             let u0 = blk * BLOCK + half * 8;
@@ -463,28 +522,34 @@ mod x86 {
         }
     }
 
-    /// A packed weight type whose 8 lanes the AVX2 kernels load as f32.
+    /// A packed weight type the AVX2 kernels widen to f32, 8 lanes at a time.
     pub(super) trait Packed: Copy {
+        /// Units HALF·8..HALF·8 + 8 of the 16 weights of one gate starting at `gate`.
+        ///
         /// # Safety
-        /// `p` must be valid for 8 reads; the CPU must have AVX2 and F16C.
-        unsafe fn load8(p: *const Self) -> __m256;
+        /// `gate` must be valid for 16 reads; the CPU must have AVX2 and F16C.
+        unsafe fn load8<const HALF: usize>(gate: *const Self) -> __m256;
     }
 
     impl Packed for f32 {
         #[inline]
         #[target_feature(enable = "avx2,fma,f16c")]
-        unsafe fn load8(p: *const f32) -> __m256 {
+        unsafe fn load8<const HALF: usize>(gate: *const f32) -> __m256 {
             // SAFETY: the caller's contract.
-            unsafe { _mm256_loadu_ps(p) }
+            unsafe { _mm256_loadu_ps(gate.add(HALF * 8)) }
         }
     }
 
-    impl Packed for u16 {
+    impl Packed for Bf16 {
+        /// One 32-byte load of the 16 bf16 (stored in `bf16_slot` order) and one in-lane
+        /// unpack with zeros: bf16 bits become the high half of each f32.
         #[inline]
         #[target_feature(enable = "avx2,fma,f16c")]
-        unsafe fn load8(p: *const u16) -> __m256 {
-            // SAFETY: the caller's contract (8 halves are 16 bytes).
-            unsafe { _mm256_cvtph_ps(_mm_loadu_si128(p.cast())) }
+        unsafe fn load8<const HALF: usize>(gate: *const Bf16) -> __m256 {
+            // SAFETY: the caller's contract (16 bf16 are 32 bytes).
+            let v = unsafe { _mm256_loadu_si256(gate.cast()) };
+            let zero = _mm256_setzero_si256();
+            _mm256_castsi256_ps(if HALF == 0 { _mm256_unpacklo_epi16(zero, v) } else { _mm256_unpackhi_epi16(zero, v) })
         }
     }
 

@@ -49,7 +49,7 @@ pub mod attention;
 pub mod dense;
 pub mod gemm;
 pub mod gru;
-pub mod half;
+pub mod bf16;
 mod isa;
 pub mod norm;
 mod pack;

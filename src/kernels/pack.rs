@@ -9,6 +9,8 @@
 //!
 //! `⌈H/BLOCK⌉·H·3·BLOCK` floats; lanes past H in the last block are zero.
 
+use super::bf16::Bf16;
+
 /// Hidden units per packed block (one AVX-512 register, two AVX2 ones).
 pub(crate) const BLOCK: usize = 16;
 /// Floats per input k of a block: three gates × BLOCK lanes.
@@ -30,6 +32,28 @@ pub(crate) fn pack_hh(weight_hh: &[f32], hidden: usize) -> Vec<f32> {
         }
     }
     packed
+}
+
+/// Position of hidden unit `lane` (0..16) inside a gate's 16 bf16 weights: the middle two
+/// quads swapped, so AVX2's in-lane `unpacklo_epi16` of the 16 yields units 0..8 in order
+/// and `unpackhi_epi16` units 8..16 (each 128-bit half contributes four of each).
+pub(crate) fn bf16_slot(lane: usize) -> usize {
+    match lane / 4 {
+        1 => lane + 4,
+        2 => lane - 4,
+        _ => lane,
+    }
+}
+
+/// The packed f32 layout above as bf16, each gate's 16 lanes in [`bf16_slot`] order.
+pub(crate) fn pack_bf16(packed: &[f32]) -> Vec<Bf16> {
+    let mut out = vec![Bf16::default(); packed.len()];
+    for (src, dst) in packed.chunks_exact(BLOCK).zip(out.chunks_exact_mut(BLOCK)) {
+        for (lane, v) in src.iter().enumerate() {
+            dst[bf16_slot(lane)] = Bf16::from_f32(*v);
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -56,6 +80,22 @@ mod tests {
                 }
             }
             assert_eq!(seen, w.len());
+        }
+    }
+
+    #[test]
+    fn bf16_slots_are_a_permutation_that_unpacks_in_order() {
+        let mut seen = [false; BLOCK];
+        for lane in 0..BLOCK {
+            seen[bf16_slot(lane)] = true;
+        }
+        assert!(seen.iter().all(|s| *s));
+        // unpacklo of 16-bit elements takes slots 0..4 and 8..12, unpackhi 4..8 and 12..16.
+        let lo: Vec<usize> = (0..4).chain(8..12).collect();
+        let hi: Vec<usize> = (4..8).chain(12..16).collect();
+        for u in 0..8 {
+            assert_eq!(bf16_slot(u), lo[u]);
+            assert_eq!(bf16_slot(8 + u), hi[u]);
         }
     }
 }

@@ -95,8 +95,8 @@ fn main() {
     let mut r = |n: usize| (0..n).map(|_| rng.range(-0.06, 0.06)).collect::<Vec<f32>>();
     let (n, steps) = (256usize, 150usize);
     let gru = Gru::new(n, n, &r(3 * n * n), &r(3 * n * n), &r(3 * n), &r(3 * n));
-    let half = gru.clone().with_precision(Precision::F16);
-    for (b, layer, key) in [(1usize, &gru, "gru.b1"), (64, &gru, "gru.b64"), (1, &half, "gru.b1.f16")] {
+    let half = gru.clone().with_precision(Precision::Bf16);
+    for (b, layer, key) in [(1usize, &gru, "gru.b1"), (64, &gru, "gru.b64"), (1, &half, "gru.b1.bf16")] {
         let x = r(steps * b * n);
         let (mut h, mut out) = (vec![0.0; b * n], vec![0.0; steps * b * n]);
         let mut ws = GruWorkspace::new(layer, steps, b);
@@ -115,7 +115,7 @@ fn main() {
     let row = |case: &str, key: &str, limit: String| {
         let c = ours[key].as_f64().unwrap();
         // Peers run f32 only: a reduced-precision row compares with their f32 time.
-        let peer_key = key.trim_end_matches(".f16");
+        let peer_key = key.trim_end_matches(".bf16");
         let p = peers[format!("torch.{peer_key}")].as_f64().unwrap_or(f64::NAN);
         let o = peers[format!("ort.{peer_key}")].as_f64().unwrap_or(f64::NAN);
         let fmt = |s: f64| if s < 1e-3 { format!("{:.1} µs", s * 1e6) } else { format!("{:.3} ms", s * 1e3) };
@@ -128,7 +128,7 @@ fn main() {
     row("ψ, single adjust", "psi.b1", String::from("-"));
     row("ψ, batch of 1024", "psi.b1024", String::from("-"));
     row("GRU I = H = 256, T = 150, B = 1", "gru.b1", format!("{:.2}× roofline ({:.3} ms)", c("gru.b1") / gru_b1_roof, gru_b1_roof * 1e3));
-    row("GRU I = H = 256, T = 150, B = 1, f16 W_hh (peers f32)", "gru.b1.f16", format!("{:.2}× f32 roofline", c("gru.b1.f16") / gru_b1_roof));
+    row("GRU I = H = 256, T = 150, B = 1, bf16 W_hh (peers f32)", "gru.b1.bf16", format!("{:.2}× f32 roofline", c("gru.b1.bf16") / gru_b1_roof));
     row("GRU I = H = 256, T = 150, B = 64", "gru.b64", format!("{:.0} % of FMA peak", gru_b64_flops / c("gru.b64") / peak * 100.0));
     println!("\ncinecam's G and ψ times include computing the features from raw poses; the peers start from precomputed, normalised features.");
 }
