@@ -210,6 +210,23 @@ fn softmax_every_path_is_stable_and_exact() {
     }
 }
 
+#[test]
+fn softmax_rows_every_path_equals_softmax_of_each_row() {
+    let mut rng = Rng(17);
+    for (rows, n) in [(1, 1), (21, 21), (6, 6), (3, 17), (5, 40)] {
+        let x = rng.vec(rows * n, 30.0);
+        for isa in paths() {
+            let mut got = x.clone();
+            kernels::softmax::softmax_rows(isa, &mut got, n);
+            for (g, row) in got.chunks_exact(n).zip(x.chunks_exact(n)) {
+                let mut want = row.to_vec();
+                kernels::softmax(Isa::SCALAR, &mut want);
+                assert!(max_abs_diff(g, &want) <= 1e-6, "{isa:?} rows={rows} n={n}");
+            }
+        }
+    }
+}
+
 /// Every 509th f32 bit pattern of both signs (≈ 8.4 M values spanning the
 /// whole range), a 1e-4 grid over [-20, 20], and the special values.
 fn sweep_inputs() -> Vec<f32> {
@@ -258,9 +275,8 @@ fn attention_every_path_matches_exact() {
     for &(n, d, dv) in &[(1, 1, 1), (6, 8, 8), (21, 13, 5), (7, 32, 17)] {
         let (q, k, v) = (rng.vec(n * d, 1.0), rng.vec(n * d, 1.0), rng.vec(n * dv, 1.0));
         for isa in paths() {
-            let mut scores = vec![0.0; n];
             let mut out = vec![f32::NAN; n * dv];
-            kernels::attention(isa, &q, &k, &v, d, &mut scores, &mut out);
+            kernels::attention(isa, &q, &k, &v, d, &mut kernels::AttentionWorkspace::default(), &mut out);
             for i in 0..n {
                 let s: Vec<f64> = (0..n)
                     .map(|j| (0..d).map(|c| q[i * d + c] as f64 * k[j * d + c] as f64).sum::<f64>() / (d as f64).sqrt())

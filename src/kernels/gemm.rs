@@ -35,7 +35,7 @@ const L1_PANEL_BYTES: usize = 16 * 1024;
 const ROW_BLOCK_BYTES: usize = 64 * 1024;
 
 /// W (out×in, torch layout) repacked once, at load, into column panels for the micro-kernels.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct PackedWeights {
     in_dim: usize,
     out_dim: usize,
@@ -63,6 +63,39 @@ impl PackedWeights {
             }
         }
         PackedWeights { in_dim, out_dim, panels }
+    }
+
+    /// Repacks W (out×in rows, as [`PackedWeights::new`]) in place, reusing the storage:
+    /// for operands made at run time (attention's keys), allocation-free once large enough.
+    pub fn set(&mut self, w: &[f32], in_dim: usize) {
+        assert!(in_dim > 0 && w.len().is_multiple_of(in_dim), "PackedWeights: W is not out×in");
+        self.reshape(in_dim, w.len() / in_dim);
+        for (o, row) in w.chunks_exact(in_dim).enumerate() {
+            let (p, j) = (o / NR, o % NR);
+            for (k, &v) in row.iter().enumerate() {
+                self.panels[p * in_dim + k].0[j] = v;
+            }
+        }
+    }
+
+    /// Repacks W = Mᵀ in place, M given in×out row-major (attention's values): each line of
+    /// a panel is a contiguous piece of a row of M, so no transpose is needed.
+    pub fn set_transposed(&mut self, m: &[f32], out_dim: usize) {
+        assert!(out_dim > 0 && m.len().is_multiple_of(out_dim), "PackedWeights: M is not in×out");
+        self.reshape(m.len() / out_dim, out_dim);
+        let in_dim = self.in_dim;
+        for (k, row) in m.chunks_exact(out_dim).enumerate() {
+            for (p, cols) in row.chunks(NR).enumerate() {
+                self.panels[p * in_dim + k].0[..cols.len()].copy_from_slice(cols);
+            }
+        }
+    }
+
+    /// Sizes the panels for in×out, every weight zero (the padding stays zero).
+    fn reshape(&mut self, in_dim: usize, out_dim: usize) {
+        (self.in_dim, self.out_dim) = (in_dim, out_dim);
+        self.panels.clear();
+        self.panels.resize(out_dim.div_ceil(NR) * in_dim, Line([0.0; NR]));
     }
 
     /// Input features per row (columns of W).

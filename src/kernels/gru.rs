@@ -560,7 +560,12 @@ mod x86 {
         let hd = g.hidden;
         let valid = 8.min(hd - u0);
         let gr = &gi[b * 3 * hd..][..3 * hd];
+        // Whole halves load in place; only the last, partial one goes through a buffer.
         let load = |s: &[f32]| {
+            if valid == 8 {
+                // SAFETY: the slice holds at least 8 floats (units u0..u0 + 8 < hd).
+                return unsafe { _mm256_loadu_ps(s.as_ptr()) };
+            }
             let mut buf = [0.0f32; 8];
             buf[..valid].copy_from_slice(&s[..valid]);
             // SAFETY: `buf` holds 8 floats.
@@ -574,9 +579,16 @@ mod x86 {
         let r = sigmoid8(_mm256_add_ps(xr, acc[0]));
         let z = sigmoid8(_mm256_add_ps(xz, acc[1]));
         let c = tanh8(_mm256_fmadd_ps(r, _mm256_add_ps(acc[2], bn), xn));
-        let mut buf = [0.0f32; 8];
-        // SAFETY: `buf` holds 8 floats.
-        unsafe { _mm256_storeu_ps(buf.as_mut_ptr(), _mm256_fmadd_ps(z, _mm256_sub_ps(h, c), c)) };
-        next[b * hd + u0..][..valid].copy_from_slice(&buf[..valid]);
+        let out = _mm256_fmadd_ps(z, _mm256_sub_ps(h, c), c);
+        let dst = &mut next[b * hd + u0..][..valid];
+        if valid == 8 {
+            // SAFETY: `dst` holds 8 floats.
+            unsafe { _mm256_storeu_ps(dst.as_mut_ptr(), out) };
+        } else {
+            let mut buf = [0.0f32; 8];
+            // SAFETY: `buf` holds 8 floats.
+            unsafe { _mm256_storeu_ps(buf.as_mut_ptr(), out) };
+            dst.copy_from_slice(&buf[..valid]);
+        }
     }
 }

@@ -54,9 +54,10 @@ mod isa;
 pub mod norm;
 mod pack;
 pub mod softmax;
+pub mod trig;
 
 pub use activation::{SIGMOID_MAX_ABS_ERROR, TANH_MAX_ABS_ERROR, leaky_relu, sigmoid, tanh};
-pub use attention::attention;
+pub use attention::{AttentionWorkspace, attention};
 pub use dense::{Dense, axpy, linear, matvec};
 pub use gemm::{PackedWeights, gemm};
 pub use gru::{Gru, GruWorkspace, Precision};

@@ -49,3 +49,38 @@ multiversion! {
         scalar: softmax_scalar, simd: softmax_lanes,
     }
 }
+
+/// Each row's max subtracted, then one exp pass over the whole matrix (long, so it
+/// vectorises without a scalar tail per row), then each row scaled by its sum.
+#[inline(always)]
+fn softmax_rows_lanes(x: &mut [f32], n: usize) {
+    for row in x.chunks_exact_mut(n) {
+        let max = row.iter().fold(f32::NEG_INFINITY, |m, v| m.max(*v));
+        row.iter_mut().for_each(|v| *v -= max);
+    }
+    let mut chunks = x.chunks_exact_mut(LANES);
+    for c in &mut chunks {
+        for v in c.iter_mut() {
+            *v = exp_approx(*v);
+        }
+    }
+    for v in chunks.into_remainder() {
+        *v = exp_approx(*v);
+    }
+    for row in x.chunks_exact_mut(n) {
+        let inv = 1.0 / sum_lanes(row, |v| v);
+        row.iter_mut().for_each(|v| *v *= inv);
+    }
+}
+
+fn softmax_rows_scalar(x: &mut [f32], n: usize) {
+    x.chunks_exact_mut(n).for_each(softmax_scalar);
+}
+
+multiversion! {
+    /// In place over each row of `n` values (`x.len()` a multiple of n > 0): many short rows,
+    /// such as attention's scores, in one call.
+    pub fn softmax_rows(x: &mut [f32], n: usize) {
+        scalar: softmax_rows_scalar, simd: softmax_rows_lanes,
+    }
+}

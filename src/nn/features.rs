@@ -9,7 +9,7 @@ use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::projection::Camera;
-use crate::nn::trig;
+use crate::kernels::{Isa, trig};
 use crate::skeleton::{JOINT_COUNT, Joint};
 
 /// Features per joint in G's inputs: position (3) and rot6 (6).
@@ -82,7 +82,7 @@ fn placements_features(frame: &CanonicalFrame, placements: &[Placement], out: &m
         angles[3 * k + 2] = (p.roll as f64).to_radians();
     }
     let (mut sin, mut cos) = ([0.0f64; 3 * N], [0.0f64; 3 * N]);
-    trig::sin_cos(&angles[..3 * n], &mut sin[..3 * n], &mut cos[..3 * n]);
+    trig::sin_cos(Isa::active(), &angles[..3 * n], &mut sin[..3 * n], &mut cos[..3 * n]);
     let (sh, ch) = (-(frame.heading_deg as f64).to_radians()).sin_cos();
     for (k, (p, o)) in placements.iter().zip(out.chunks_exact_mut(JOINT_FEATURES)).enumerate() {
         let d = [(p.position.x - frame.origin.x) as f64, (p.position.y - frame.origin.y) as f64, (p.position.z - frame.origin.z) as f64];

@@ -102,11 +102,10 @@ impl AttentionBlock {
         self.k.forward(isa, zg, k);
         self.v.forward(isa, zg, v);
         let zw = sized(&mut ws.zw, n * d);
-        let scores = sized(&mut ws.scores, n);
         let sample = n * d;
         for (s, zg_s) in zg.chunks_exact_mut(sample).enumerate() {
             let span = s * sample..(s + 1) * sample;
-            kernels::attention(isa, &q[span.clone()], &k[span.clone()], &v[span], d, scores, zw);
+            kernels::attention(isa, &q[span.clone()], &k[span.clone()], &v[span], d, &mut ws.attention, zw);
             kernels::axpy(isa, self.alpha, zw, zg_s);
         }
         self.norm.forward(isa, zg);
@@ -129,7 +128,7 @@ pub struct AttentionScratch {
     k: Vec<f32>,
     v: Vec<f32>,
     zw: Vec<f32>,
-    scores: Vec<f32>,
+    attention: kernels::AttentionWorkspace,
 }
 
 /// The first `len` elements of `v`, grown (once) when it is shorter: the workspaces' buffers.

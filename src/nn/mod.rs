@@ -7,7 +7,6 @@ pub mod features;
 pub mod generator;
 pub mod layers;
 pub mod psi;
-pub mod trig;
 pub mod weights;
 
 pub use generator::{Generator, GeneratorStream, OutputFrame};

@@ -28,11 +28,13 @@ fn poly(r: f64) -> (f64, f64) {
     (s, c)
 }
 
-/// `sin[i], cos[i]` of `x[i]` (radians).
-pub fn sin_cos(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
-    assert!(sin.len() == x.len() && cos.len() == x.len(), "sin_cos: lengths differ");
+/// The loop every path runs. `round_ties_even` (not `round`, which has no SSE/AVX
+/// instruction and became a libm call per angle) and no FMA contraction: every path gives
+/// the same bits, so G's features do not depend on the CPU.
+#[inline(always)]
+fn sin_cos_lanes(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
     for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        let k = (x * TWO_OVER_PI).round();
+        let k = (x * TWO_OVER_PI).round_ties_even();
         let r = (x - k * PIO2_HI) - k * PIO2_LO;
         let (ps, pc) = poly(r);
         let q = (k as i64) & 3;
@@ -44,6 +46,22 @@ pub fn sin_cos(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
     }
 }
 
+multiversion! {
+    /// `sin[i], cos[i]` of `x[i]` (radians).
+    ///
+    /// # Panics
+    /// If the lengths differ.
+    pub fn sin_cos(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+        scalar: checked_sin_cos, simd: checked_sin_cos,
+    }
+}
+
+#[inline(always)]
+fn checked_sin_cos(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+    assert!(sin.len() == x.len() && cos.len() == x.len(), "sin_cos: lengths differ");
+    sin_cos_lanes(x, sin, cos);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -52,7 +70,12 @@ mod tests {
     fn matches_libm_to_1e_14_over_the_range_angles_come_in() {
         let x: Vec<f64> = (0..200_001).map(|i| (i as f64 - 100_000.0) * 0.013_7).collect();
         let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-        sin_cos(&x, &mut s, &mut c);
+        sin_cos(crate::kernels::Isa::SCALAR, &x, &mut s, &mut c);
+        for isa in crate::kernels::Isa::available() {
+            let (mut si, mut ci) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            sin_cos(isa, &x, &mut si, &mut ci);
+            assert!(si == s && ci == c, "{isa:?} differs from the scalar path");
+        }
         for i in 0..x.len() {
             let (es, ec) = x[i].sin_cos();
             assert!((s[i] - es).abs() < 1e-14 && (c[i] - ec).abs() < 1e-14, "x = {}: {} {} vs {es} {ec}", x[i], s[i], c[i]);

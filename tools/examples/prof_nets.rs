@@ -1,0 +1,30 @@
+use std::hint::black_box;
+use cinecam::director::Emotion;
+use cinecam::kernels::Isa;
+use cinecam::nn::generator::GeneratorWorkspace;
+use cinecam::nn::psi::PsiWorkspace;
+use cinecam::placement::Placement;
+use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
+use cinecam::full_shot::full_shot_camera;
+fn main() {
+    let which = std::env::args().nth(1).unwrap_or_default();
+    let g = cinecam::nn::Generator::from_bytes(&std::fs::read("models/g.safetensors").unwrap()).unwrap();
+    let psi = cinecam::nn::Psi::from_bytes(&std::fs::read("models/psi.safetensors").unwrap()).unwrap();
+    let i = cinecam::Intrinsics::default();
+    let clip = generate_clip(&ClipParams::new(ActionFamily::ALL[0], 1)).unwrap().frames;
+    let cam = full_shot_camera(&clip[0], &i, 30.0);
+    let isa = Isa::active();
+    let mut ws = GeneratorWorkspace::default();
+    let mut out = vec![Placement::default(); 150];
+    let mut pws = PsiWorkspace::default();
+    let t = std::time::Instant::now();
+    for k in 0..4000 {
+        if which == "psi" {
+            for j in 0..150 { psi.adjust_batch_into(isa, &clip[j..j+1], std::slice::from_ref(&cam), &i, &mut pws, &mut out[..1]).unwrap(); }
+        } else {
+            g.generate_into(isa, &clip, &Emotion::Constant(1.0), &cam, k, &mut ws, &mut out).unwrap();
+        }
+        black_box(&out);
+    }
+    eprintln!("{:.1} µs per call", t.elapsed().as_secs_f64() / 4000.0 * 1e6);
+}
