@@ -9,7 +9,8 @@
 
 use super::gemm::{PackedWeights, gemm};
 use super::softmax::softmax_rows;
-use super::{Isa, Path, axpy, matvec, softmax};
+use super::dense::gemv_scalar;
+use super::{Isa, Path, axpy, softmax};
 
 /// Scratch of [`attention`]: the packed keys and values and the n×n scores.
 #[derive(Clone, Debug, Default)]
@@ -42,7 +43,7 @@ pub fn attention(isa: Isa, q: &[f32], k: &[f32], v: &[f32], d: usize, ws: &mut A
     if isa.path() == Path::Scalar {
         for (qi, oi) in q.chunks_exact(d).zip(out.chunks_exact_mut(dv)) {
             let s = &mut scores[..n];
-            matvec(isa, qi, k, s);
+            gemv_scalar(qi, k, s);
             s.iter_mut().for_each(|s| *s *= scale);
             softmax(isa, s);
             oi.fill(0.0);

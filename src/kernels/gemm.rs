@@ -232,9 +232,77 @@ mod x86 {
     use super::{Line, MR_AVX2, NR, PackedWeights, for_each_tile, padded_bias};
     use std::arch::x86_64::*;
 
+    /// Below this many rows each row runs alone through [`row`]: a tile of few rows has too
+    /// few independent FMA chains (2 per row) to hide the FMA latency.
+    const ROW_KERNEL_MAX_ROWS: usize = 3;
+
+    /// One row (a streaming step's layer): three panels at once and k unrolled by 2, so twelve
+    /// accumulator chains are in flight (2 FMA ports × 5 cycles of latency needs ten).
+    #[target_feature(enable = "avx2,fma")]
+    fn row(x: &[f32], w: &PackedWeights, bias: Option<&[f32]>, y: &mut [f32]) {
+        let panels = w.out_dim.div_ceil(NR);
+        let mut p0 = 0;
+        while p0 < panels {
+            match panels - p0 {
+                1 => row_panels::<1>(x, w, bias, y, p0),
+                2 => row_panels::<2>(x, w, bias, y, p0),
+                _ => row_panels::<3>(x, w, bias, y, p0),
+            }
+            p0 += 3;
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn row_panels<const P: usize>(x: &[f32], w: &PackedWeights, bias: Option<&[f32]>, y: &mut [f32], p0: usize) {
+        let (n, out) = (w.in_dim, w.out_dim);
+        let lines = &w.panels[p0 * n..(p0 + P) * n];
+        let wp = lines.as_ptr().cast::<f32>();
+        let mut acc = [[[_mm256_setzero_ps(); 2]; P]; 2];
+        let fma = |acc: &mut [[__m256; 2]; P], k: usize| {
+            let xv = _mm256_set1_ps(x[k]);
+            for (p, a) in acc.iter_mut().enumerate() {
+                // SAFETY: line p·n + k < P·n = lines.len(), and a line is 16 floats without padding.
+                unsafe {
+                    a[0] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wp.add((p * n + k) * NR)), a[0]);
+                    a[1] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wp.add((p * n + k) * NR + 8)), a[1]);
+                }
+            }
+        };
+        let (even, odd) = acc.split_at_mut(1);
+        for k in (0..n - n % 2).step_by(2) {
+            fma(&mut even[0], k);
+            fma(&mut odd[0], k + 1);
+        }
+        if n % 2 == 1 {
+            fma(&mut even[0], n - 1);
+        }
+        for p in 0..P {
+            let c0 = (p0 + p) * NR;
+            let cols = NR.min(out - c0);
+            let mut buf = [0.0f32; NR];
+            // SAFETY: `buf` is 16 floats.
+            unsafe {
+                _mm256_storeu_ps(buf.as_mut_ptr(), _mm256_add_ps(acc[0][p][0], acc[1][p][0]));
+                _mm256_storeu_ps(buf.as_mut_ptr().add(8), _mm256_add_ps(acc[0][p][1], acc[1][p][1]));
+            }
+            let dst = &mut y[c0..c0 + cols];
+            match bias {
+                Some(b) => dst.iter_mut().zip(&buf).zip(&b[c0..c0 + cols]).for_each(|((d, v), b)| *d = v + b),
+                None => dst.copy_from_slice(&buf[..cols]),
+            }
+        }
+    }
+
     #[target_feature(enable = "avx2,fma")]
     pub(super) fn gemm_avx2(x: &[f32], w: &PackedWeights, bias: Option<&[f32]>, y: &mut [f32]) {
         let (n, out) = (w.in_dim, w.out_dim);
+        if x.len() < ROW_KERNEL_MAX_ROWS * n {
+            for (xr, yr) in x.chunks_exact(n).zip(y.chunks_exact_mut(out)) {
+                row(xr, w, bias, yr);
+            }
+            return;
+        }
         for_each_tile(x, w, bias, y, MR_AVX2, |rows, xt, panel, b, yt, c0| match rows {
             6 => tile::<6>(xt, n, panel, b, yt, out, c0),
             5 => tile::<5>(xt, n, panel, b, yt, out, c0),

@@ -58,7 +58,7 @@ pub mod trig;
 
 pub use activation::{SIGMOID_MAX_ABS_ERROR, TANH_MAX_ABS_ERROR, leaky_relu, sigmoid, tanh};
 pub use attention::{AttentionWorkspace, attention};
-pub use dense::{Dense, axpy, linear, matvec};
+pub use dense::{Dense, axpy, linear};
 pub use gemm::{PackedWeights, gemm};
 pub use gru::{Gru, GruWorkspace, Precision};
 pub use isa::{ISA_ENV, Isa, Path};

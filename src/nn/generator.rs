@@ -23,6 +23,8 @@ use crate::rng::Rng;
 /// Joint index ranges of the encoder's body parts (9 features per joint).
 const PARTS: [(&str, std::ops::Range<usize>); 4] = [("head", 3..5), ("arms", 5..13), ("torso", 0..3), ("legs", 13..21)];
 const DECODER_INPUT: usize = 2 * POSE_FEATURES + CAMERA_FEATURES;
+/// Rows the encoder and the head run at a time: their activations (≈ 2 KiB a row) stay in L2.
+const ENCODER_CHUNK_ROWS: usize = 192;
 
 #[derive(Clone, Debug)]
 struct Normalisation {
@@ -307,37 +309,51 @@ impl Generator {
         shot.t += 1;
     }
 
-    /// Sizes every buffer of `ws` for `rows` rows.
-    fn fit(&self, ws: &mut GeneratorWorkspace, rows: usize, batch: usize) {
+    /// Sizes every buffer of `ws` for `rows` rows, the per-layer scratch for `chunk` of them.
+    fn fit(&self, ws: &mut GeneratorWorkspace, rows: usize, batch: usize, chunk: usize) {
         let (l, h, p) = (self.latent_width, self.gru.hidden_size(), self.parts[0].linear.output);
         sized(&mut ws.d, rows * POSE_FEATURES);
         sized(&mut ws.dec, rows * DECODER_INPUT);
         sized(&mut ws.e, rows);
         sized(&mut ws.follow, rows);
         let widest = PARTS.iter().map(|(_, j)| j.len()).max().unwrap_or(0) * JOINT_FEATURES;
-        sized(&mut ws.part, rows * widest);
-        sized(&mut ws.part_out, rows * p);
-        sized(&mut ws.zk, rows * 4 * p);
+        sized(&mut ws.part, chunk * widest);
+        sized(&mut ws.part_out, chunk * p);
+        sized(&mut ws.zk, chunk * 4 * p);
         for v in [&mut ws.zl, &mut ws.zs, &mut ws.dd] {
-            sized(v, rows * l);
+            sized(v, chunk * l);
         }
         sized(&mut ws.gx, rows * (l + 1));
         sized(&mut ws.state, batch * h);
         sized(&mut ws.states, rows * h);
-        sized(&mut ws.h1, rows * self.head1.output);
+        sized(&mut ws.h1, chunk * self.head1.output);
         sized(&mut ws.y, rows * 6);
     }
 
-    /// Everything from the features to the GRU's input, for `rows` rows at once (one GEMM per layer).
-    fn gru_inputs(&self, isa: Isa, rows: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
-        let l = self.latent_width;
-        let p = self.parts[0].linear.output;
+    /// Everything from the features to the GRU's input, `chunk` rows at a time (one GEMM per
+    /// layer and chunk): a batch's activations stay in L2 rather than streaming through memory.
+    fn gru_inputs(&self, isa: Isa, rows: usize, chunk: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
+        for r0 in (0..rows).step_by(chunk) {
+            self.encode(isa, r0..rows.min(r0 + chunk), ws, trace);
+        }
+        if let Some(t) = trace.as_deref_mut() {
+            t.insert("in.g.d".into(), ws.d[..rows * POSE_FEATURES].to_vec());
+            t.insert("in.g.dec".into(), ws.dec[..rows * DECODER_INPUT].to_vec());
+            t.insert("in.g.e".into(), ws.e[..rows].to_vec());
+            t.insert("g.dec.x".into(), ws.gx[..rows * (self.latent_width + 1)].to_vec());
+        }
+    }
+
+    /// The encoder and the decoder's input layer on rows `span` (a trace sees one span: all rows).
+    fn encode(&self, isa: Isa, span: std::ops::Range<usize>, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
+        let (l, p, rows) = (self.latent_width, self.parts[0].linear.output, span.len());
         let zk = &mut ws.zk[..rows * 4 * p];
+        let d = &ws.d[span.start * POSE_FEATURES..span.end * POSE_FEATURES];
         for (k, (block, (name, joints))) in self.parts.iter().zip(PARTS.iter()).enumerate() {
             let width = joints.len() * JOINT_FEATURES;
             let first = joints.start * JOINT_FEATURES;
             let part = &mut ws.part[..rows * width];
-            for (dst, src) in part.chunks_exact_mut(width).zip(ws.d.chunks_exact(POSE_FEATURES)) {
+            for (dst, src) in part.chunks_exact_mut(width).zip(d.chunks_exact(POSE_FEATURES)) {
                 dst.copy_from_slice(&src[first..first + width]);
             }
             let out = &mut ws.part_out[..rows * p];
@@ -352,36 +368,36 @@ impl Generator {
         let (zl, zs, dd) = (&mut ws.zl[..rows * l], &mut ws.zs[..rows * l], &mut ws.dd[..rows * l]);
         self.latent.forward(isa, zk, zl);
         self.saliency.forward(isa, zk, zs);
-        for row in zs.chunks_exact_mut(l) {
-            kernels::softmax(isa, row);
-        }
-        self.input.forward(isa, &ws.dec[..rows * DECODER_INPUT], dd);
-        let gx = &mut ws.gx[..rows * (l + 1)];
+        kernels::softmax::softmax_rows(isa, zs, l);
+        self.input.forward(isa, &ws.dec[span.start * DECODER_INPUT..span.end * DECODER_INPUT], dd);
+        let gx = &mut ws.gx[span.start * (l + 1)..span.end * (l + 1)];
         for (r, out) in gx.chunks_exact_mut(l + 1).enumerate() {
             for i in 0..l {
                 out[i] = dd[r * l + i] * zs[r * l + i] + zl[r * l + i];
             }
-            out[l] = ws.e[r];
+            out[l] = ws.e[span.start + r];
         }
         if let Some(t) = trace.as_deref_mut() {
-            t.insert("in.g.d".into(), ws.d[..rows * POSE_FEATURES].to_vec());
-            t.insert("in.g.dec".into(), ws.dec[..rows * DECODER_INPUT].to_vec());
-            t.insert("in.g.e".into(), ws.e[..rows].to_vec());
             t.insert("g.enc.latent".into(), zl.to_vec());
             t.insert("g.enc.saliency".into(), zs.to_vec());
             t.insert("g.dec.input".into(), dd.to_vec());
-            t.insert("g.dec.x".into(), gx.to_vec());
         }
     }
 
-    /// The output head on `rows` rows of GRU states (in `ws.states`), into `ws.y`.
-    fn heads(&self, isa: Isa, rows: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
-        let h1 = &mut ws.h1[..rows * self.head1.output];
-        self.head1.forward(isa, &ws.states[..rows * self.gru.hidden_size()], h1);
-        kernels::leaky_relu(isa, h1, LEAKY_SLOPE);
-        self.head2.forward(isa, h1, &mut ws.y[..rows * 6]);
+    /// The output head on `rows` rows of GRU states (in `ws.states`) into `ws.y`, `chunk` rows at a time.
+    fn heads(&self, isa: Isa, rows: usize, chunk: usize, ws: &mut GeneratorWorkspace, trace: &mut Option<&mut Trace>) {
+        let (h, k) = (self.gru.hidden_size(), self.head1.output);
+        for r0 in (0..rows).step_by(chunk) {
+            let span = r0..rows.min(r0 + chunk);
+            let h1 = &mut ws.h1[..span.len() * k];
+            self.head1.forward(isa, &ws.states[span.start * h..span.end * h], h1);
+            kernels::leaky_relu(isa, h1, LEAKY_SLOPE);
+            self.head2.forward(isa, h1, &mut ws.y[span.start * 6..span.end * 6]);
+            if let Some(t) = trace.as_deref_mut() {
+                t.insert("g.dec.head1".into(), h1.to_vec());
+            }
+        }
         if let Some(t) = trace.as_deref_mut() {
-            t.insert("g.dec.head1".into(), h1.to_vec());
             t.insert("g.dec.head2".into(), ws.y[..rows * 6].to_vec());
         }
     }
@@ -495,7 +511,9 @@ impl Generator {
             return Ok(());
         }
         let rows = batch * frames;
-        self.fit(ws, rows, batch);
+        // A trace records whole layers, so it runs them on all rows at once.
+        let chunk = if trace.is_some() { rows } else { rows.min(ENCODER_CHUNK_ROWS) };
+        self.fit(ws, rows, batch, chunk);
         for (b, start) in r.starts.iter().enumerate() {
             let motion = r.shot(b);
             let mut state = self.shot_state(&motion[0], start, noise(b));
@@ -503,14 +521,14 @@ impl Generator {
                 self.frame_inputs(&mut state, pose, r.emotion(b, t).ln(), t * batch + b, ws);
             }
         }
-        self.gru_inputs(isa, rows, ws, &mut trace);
+        self.gru_inputs(isa, rows, chunk, ws, &mut trace);
         let state = &mut ws.state[..batch * h];
         state.fill(0.0);
         self.gru.forward(isa, &ws.gx[..rows * (self.latent_width + 1)], batch, state, &mut ws.states[..rows * h], &mut ws.gru);
         if let Some(t) = trace.as_deref_mut() {
             t.insert("g.dec.gru".into(), ws.states[..rows * h].to_vec());
         }
-        self.heads(isa, rows, ws, &mut trace);
+        self.heads(isa, rows, chunk, ws, &mut trace);
         for (b, (start, dst)) in r.starts.iter().zip(out.chunks_exact_mut(frames)).enumerate() {
             let frame = CanonicalFrame::of(&r.shot(b)[0]);
             for (t, camera) in dst.iter_mut().enumerate() {
@@ -538,7 +556,7 @@ impl GeneratorStream {
     pub fn new(generator: Arc<Generator>, isa: Isa, start: Placement, emotion: f32, seed: u64) -> Result<Self> {
         let ln_emotion = generator.check_emotion(emotion, || "emotion".into())?;
         let mut ws = GeneratorWorkspace::default();
-        generator.fit(&mut ws, 1, 1);
+        generator.fit(&mut ws, 1, 1, 1);
         ws.gru = GruWorkspace::new(&generator.gru, 1, 1);
         let state = vec![0.0; generator.gru.hidden_size()];
         Ok(GeneratorStream { generator, isa, start, seed, ln_emotion, shot: None, state, ws })
@@ -550,10 +568,10 @@ impl GeneratorStream {
         let shot = self.shot.get_or_insert_with(|| g.shot_state(pose, &self.start, g.noise(self.seed)));
         let t = shot.t;
         g.frame_inputs(shot, pose, self.ln_emotion, 0, &mut self.ws);
-        g.gru_inputs(self.isa, 1, &mut self.ws, &mut None);
+        g.gru_inputs(self.isa, 1, 1, &mut self.ws, &mut None);
         g.gru.step(self.isa, &self.ws.gx[..g.latent_width + 1], &mut self.state, &mut self.ws.gru);
         self.ws.states[..self.state.len()].copy_from_slice(&self.state);
-        g.heads(self.isa, 1, &mut self.ws, &mut None);
+        g.heads(self.isa, 1, 1, &mut self.ws, &mut None);
         g.camera(&shot.frame, &self.start, 0, &self.ws, || format!("frame {t}"))
     }
 

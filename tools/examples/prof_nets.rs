@@ -19,7 +19,13 @@ fn main() {
     let mut pws = PsiWorkspace::default();
     let t = std::time::Instant::now();
     for k in 0..4000 {
-        if which == "psi" {
+        if which == "batch" {
+            let flat: Vec<_> = (0..64).flat_map(|_| clip.iter().copied()).collect();
+            let starts = vec![cam; 64];
+            let mut outb = vec![Placement::default(); 64 * 150];
+            g.generate_batch_into(isa, 150, &flat, &[1.0; 64], &starts, k, &mut ws, &mut outb).unwrap();
+            if k == 20 { break; }
+        } else if which == "psi" {
             for j in 0..150 { psi.adjust_batch_into(isa, &clip[j..j+1], std::slice::from_ref(&cam), &i, &mut pws, &mut out[..1]).unwrap(); }
         } else {
             g.generate_into(isa, &clip, &Emotion::Constant(1.0), &cam, k, &mut ws, &mut out).unwrap();
