@@ -43,6 +43,17 @@
 #define CINECAM_GENERATE_ADJUST 1
 
 /**
+ * `precision` of `cinecam_generator_with_precision`: the recurrent weights as trained (f32).
+ */
+#define CINECAM_PRECISION_F32 0
+
+/**
+ * `precision` of `cinecam_generator_with_precision`: the GRU's recurrent weights rounded to
+ * bfloat16 (arithmetic stays f32; docs/KERNELS.md gives the error bound against f32).
+ */
+#define CINECAM_PRECISION_BF16 1
+
+/**
  * `method` of a report from `cinecam_adjust`: the network ψ.
  */
 #define CINECAM_ADJUST_METHOD_NETWORK 5
@@ -731,6 +742,19 @@ enum cinecam_status cinecam_generator_new_from_file(const char *path,
  * `generator` must come from a `cinecam_generator_new_*` function and not be used afterwards.
  */
 void cinecam_generator_free(struct cinecam_generator *generator);
+
+/**
+ * A new G with the weights of `generator` and its recurrent weights stored at `precision`
+ * (`CINECAM_PRECISION_F32` or `CINECAM_PRECISION_BF16`); `generator` itself is unchanged, so
+ * every handle has one precision for its whole life. Free the new one with `cinecam_generator_free`.
+ * Going back from bf16 to f32 is refused: the rounded weights cannot be restored.
+ *
+ * # Safety
+ * `generator` must be live; `out` must point to a writable pointer.
+ */
+enum cinecam_status cinecam_generator_with_precision(const struct cinecam_generator *generator,
+                                                     uint32_t precision,
+                                                     struct cinecam_generator **out);
 
 /**
  * G's metadata as JSON, with the size-query convention.

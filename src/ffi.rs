@@ -142,6 +142,13 @@ fn guard(function: &str, body: impl FnOnce() -> std::result::Result<(), FfiError
     }
 }
 
+/// Cameras as the C ABI's 6 floats each.
+fn write_cameras(cams: &[Placement], out: &mut [f32]) {
+    for (c, dst) in cams.iter().zip(out.chunks_exact_mut(6)) {
+        dst.copy_from_slice(&c.to_array());
+    }
+}
+
 fn null(name: &str) -> FfiError {
     FfiError(CINECAM_STATUS_NULL_POINTER, format!("{name} is NULL"))
 }

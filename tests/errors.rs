@@ -594,6 +594,7 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             ("cinecam_generator_new_default", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_default(&mut h); assert!(h.is_null()); s })),
             ("cinecam_generator_new_from_bytes", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_from_bytes(g_bytes.as_ptr(), g_bytes.len(), &mut h); assert!(h.is_null()); s })),
             ("cinecam_generator_new_from_file", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_new_from_file(path.as_ptr(), &mut h); assert!(h.is_null()); s })),
+            ("cinecam_generator_with_precision", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_generator_with_precision(m.g, CINECAM_PRECISION_BF16, &mut h); assert!(h.is_null()); s })),
             ("cinecam_generator_metadata_json", Box::new(|| { let mut n = 0; cinecam_generator_metadata_json(m.g, std::ptr::null_mut(), 0, &mut n) })),
             ("cinecam_generate", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; generate(m.g, &f, &mo, &e, 0, &mut o) })),
             ("cinecam_generate_batch", Box::new(|| {
@@ -1847,4 +1848,29 @@ fn a_successful_call_on_a_warm_stream_allocates_nothing() {
     let (status, peak) = alloc_count::peak(|| unsafe { cinecam_director_stream_latency(s, &mut l) });
     assert_eq!((status, peak), (CINECAM_STATUS_OK, 0));
     unsafe { cinecam_director_stream_free(s) };
+}
+
+#[test]
+fn a_bf16_generator_stays_close_to_f32_and_bad_precisions_are_refused() {
+    let f = fixture();
+    let (mut g, mut half) = (std::ptr::null_mut(), std::ptr::dangling_mut());
+    unsafe {
+        assert_eq!(cinecam_generator_new_default(&mut g), CINECAM_STATUS_OK);
+        assert_eq!(cinecam_generator_with_precision(g, CINECAM_PRECISION_BF16, &mut half), CINECAM_STATUS_OK, "{}", message());
+        let s = cinecam::Scene::from_json(include_str!("../examples/standing_talk.json")).unwrap();
+        let mo: Vec<f32> = s.frames.iter().take(150).flat_map(|p| p.to_flat()).collect();
+        let (mut a, mut b) = (vec![0.0f32; mo.len() / 126 * 6], vec![0.0f32; mo.len() / 126 * 6]);
+        assert_eq!(generate(g, &f, &mo, &[1.5], 0, &mut a), CINECAM_STATUS_OK);
+        assert_eq!(generate(half, &f, &mo, &[1.5], 0, &mut b), CINECAM_STATUS_OK);
+        let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+        // docs/KERNELS.md, "bf16 recurrent weights": the shipped G over a 5 s shot.
+        assert!(worst > 0.0 && worst <= 5e-3, "bf16 moved a camera value by {worst}");
+        let mut again = std::ptr::dangling_mut();
+        expect(cinecam_generator_with_precision(half, CINECAM_PRECISION_F32, &mut again), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_with_precision", "bf16 already");
+        assert!(again.is_null());
+        expect(cinecam_generator_with_precision(g, 7, &mut again), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_generator_with_precision", "precision is 7; expected 0");
+        expect(cinecam_generator_with_precision(std::ptr::null(), 1, &mut again), CINECAM_STATUS_NULL_POINTER, "cinecam_generator_with_precision", "generator is NULL");
+        cinecam_generator_free(half);
+        cinecam_generator_free(g);
+    }
 }

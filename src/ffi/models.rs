@@ -7,13 +7,13 @@ use std::sync::Arc;
 
 use super::{
     AdjustCall, CINECAM_STATUS_BUFFER_TOO_SMALL, CINECAM_STATUS_INVALID_ARGUMENT, CINECAM_STATUS_NULL_POINTER, FfiError, cinecam_adjust_report,
-    cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write,
+    cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write, write_cameras,
 };
 use crate::adjust::ExactAdjuster;
 use crate::composition::{self, CompositionParams};
 use crate::director::Emotion;
 use crate::error::Result;
-use crate::kernels::Isa;
+use crate::kernels::{Isa, Precision};
 use crate::metrics::adjustment_metrics;
 use crate::nn::defaults::{default_generator, default_psi};
 use crate::nn::{Generator, GeneratorStream, Psi};
@@ -22,11 +22,15 @@ use crate::nn::layers::sized;
 use crate::pose::{POSE_FLOATS, Pose, motion_into};
 
 use super::scratch::{AdjustScratch, GenerateScratch, Pool};
-use super::shots::write_cameras;
 
 /// `flags` bit for `cinecam_generate`: adjust the start camera onto a third first (the paper's
 /// flag 2), with the given ψ or, when it is NULL, the exact adjuster.
 pub const CINECAM_GENERATE_ADJUST: u32 = 1;
+/// `precision` of `cinecam_generator_with_precision`: the recurrent weights as trained (f32).
+pub const CINECAM_PRECISION_F32: u32 = 0;
+/// `precision` of `cinecam_generator_with_precision`: the GRU's recurrent weights rounded to
+/// bfloat16 (arithmetic stays f32; docs/KERNELS.md gives the error bound against f32).
+pub const CINECAM_PRECISION_BF16: u32 = 1;
 /// `method` of a report from `cinecam_adjust`: the network ψ.
 pub const CINECAM_ADJUST_METHOD_NETWORK: u32 = 5;
 
@@ -300,6 +304,30 @@ pub unsafe extern "C" fn cinecam_generator_new_from_file(path: *const c_char, ou
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn cinecam_generator_free(generator: *mut cinecam_generator) {
     unsafe { destroy(generator) }
+}
+
+/// A new G with the weights of `generator` and its recurrent weights stored at `precision`
+/// (`CINECAM_PRECISION_F32` or `CINECAM_PRECISION_BF16`); `generator` itself is unchanged, so
+/// every handle has one precision for its whole life. Free the new one with `cinecam_generator_free`.
+/// Going back from bf16 to f32 is refused: the rounded weights cannot be restored.
+///
+/// # Safety
+/// `generator` must be live; `out` must point to a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_generator_with_precision(generator: *const cinecam_generator, precision: u32, out: *mut *mut cinecam_generator) -> cinecam_status {
+    guard("cinecam_generator_with_precision", || unsafe {
+        clear(out);
+        let g = reference(generator, "generator")?;
+        let precision = match precision {
+            CINECAM_PRECISION_F32 => Precision::F32,
+            CINECAM_PRECISION_BF16 => Precision::Bf16,
+            other => return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("precision is {other}; expected 0 (CINECAM_PRECISION_F32) or 1 (CINECAM_PRECISION_BF16)"))),
+        };
+        if precision == Precision::F32 && g.inner.precision() != Precision::F32 {
+            return Err(FfiError(CINECAM_STATUS_INVALID_ARGUMENT, "precision: this generator's recurrent weights are bf16 already; load the weights again for f32".into()));
+        }
+        create(out, || Ok(cinecam_generator::new((*g.inner).clone().with_precision(precision))))
+    })
 }
 
 /// G's metadata as JSON, with the size-query convention.

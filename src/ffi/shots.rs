@@ -5,7 +5,7 @@
 use super::models::{cinecam_adjustor, cinecam_generator, lend_emotion};
 use super::{
     CINECAM_STATUS_INVALID_ARGUMENT, FfiError, cinecam_intrinsics, cinecam_scene, cinecam_status, expect_len, guard, input, output, read_camera,
-    reference,
+    reference, write_cameras,
 };
 use crate::adjust::ExactAdjuster;
 use crate::bvh::{ImportOptions, import_bvh};
@@ -24,12 +24,6 @@ fn style(code: u32) -> FfiResult<Style> {
         .ok_or_else(|| FfiError(CINECAM_STATUS_INVALID_ARGUMENT, format!("style is {code}; expected 0..=5 (steady, handheld, push-in, lateral-track, orbit-drift, crane)")))
 }
 
-/// Cameras as the C ABI's 6 floats each.
-pub(super) fn write_cameras(cams: &[Placement], out: &mut [f32]) {
-    for (c, dst) in cams.iter().zip(out.chunks_exact_mut(6)) {
-        dst.copy_from_slice(&c.to_array());
-    }
-}
 
 /// A scene from BVH bytes (any rig the built-in maps know: Unity, Mixamo, CMU, Daz, Bandai,
 /// LAFAN1), retargeted to the 21 joints, resampled to `fps` (0 for 30), the floor at y = 0,

@@ -236,19 +236,22 @@ mod x86 {
     /// few independent FMA chains (2 per row) to hide the FMA latency.
     const ROW_KERNEL_MAX_ROWS: usize = 3;
 
-    /// One row (a streaming step's layer): three panels at once and k unrolled by 2, so twelve
-    /// accumulator chains are in flight (2 FMA ports × 5 cycles of latency needs ten).
+    /// One row (a streaming step's layer): up to six panels at once, so up to twelve
+    /// accumulator chains are in flight (2 FMA ports × 5 cycles of latency needs ten). Each
+    /// output is summed exactly as [`tile`] sums it (from the bias, k in order), so a row
+    /// gives the same bits alone as inside a batch.
     #[target_feature(enable = "avx2,fma")]
     fn row(x: &[f32], w: &PackedWeights, bias: Option<&[f32]>, y: &mut [f32]) {
         let panels = w.out_dim.div_ceil(NR);
-        let mut p0 = 0;
-        while p0 < panels {
+        for p0 in (0..panels).step_by(6) {
             match panels - p0 {
                 1 => row_panels::<1>(x, w, bias, y, p0),
                 2 => row_panels::<2>(x, w, bias, y, p0),
-                _ => row_panels::<3>(x, w, bias, y, p0),
+                3 => row_panels::<3>(x, w, bias, y, p0),
+                4 => row_panels::<4>(x, w, bias, y, p0),
+                5 => row_panels::<5>(x, w, bias, y, p0),
+                _ => row_panels::<6>(x, w, bias, y, p0),
             }
-            p0 += 3;
         }
     }
 
@@ -258,9 +261,17 @@ mod x86 {
         let (n, out) = (w.in_dim, w.out_dim);
         let lines = &w.panels[p0 * n..(p0 + P) * n];
         let wp = lines.as_ptr().cast::<f32>();
-        let mut acc = [[[_mm256_setzero_ps(); 2]; P]; 2];
-        let fma = |acc: &mut [[__m256; 2]; P], k: usize| {
-            let xv = _mm256_set1_ps(x[k]);
+        let mut acc = [[_mm256_setzero_ps(); 2]; P];
+        if let Some(b) = bias {
+            for (p, a) in acc.iter_mut().enumerate() {
+                let c0 = (p0 + p) * NR;
+                let pb = padded_bias(&b[c0..out.min(c0 + NR)]);
+                // SAFETY: `pb` is 16 floats.
+                *a = unsafe { [_mm256_loadu_ps(pb.as_ptr()), _mm256_loadu_ps(pb.as_ptr().add(8))] };
+            }
+        }
+        for (k, &xk) in x.iter().enumerate().take(n) {
+            let xv = _mm256_set1_ps(xk);
             for (p, a) in acc.iter_mut().enumerate() {
                 // SAFETY: line p·n + k < P·n = lines.len(), and a line is 16 floats without padding.
                 unsafe {
@@ -268,29 +279,17 @@ mod x86 {
                     a[1] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wp.add((p * n + k) * NR + 8)), a[1]);
                 }
             }
-        };
-        let (even, odd) = acc.split_at_mut(1);
-        for k in (0..n - n % 2).step_by(2) {
-            fma(&mut even[0], k);
-            fma(&mut odd[0], k + 1);
         }
-        if n % 2 == 1 {
-            fma(&mut even[0], n - 1);
-        }
-        for p in 0..P {
+        for (p, a) in acc.iter().enumerate() {
             let c0 = (p0 + p) * NR;
             let cols = NR.min(out - c0);
             let mut buf = [0.0f32; NR];
             // SAFETY: `buf` is 16 floats.
             unsafe {
-                _mm256_storeu_ps(buf.as_mut_ptr(), _mm256_add_ps(acc[0][p][0], acc[1][p][0]));
-                _mm256_storeu_ps(buf.as_mut_ptr().add(8), _mm256_add_ps(acc[0][p][1], acc[1][p][1]));
+                _mm256_storeu_ps(buf.as_mut_ptr(), a[0]);
+                _mm256_storeu_ps(buf.as_mut_ptr().add(8), a[1]);
             }
-            let dst = &mut y[c0..c0 + cols];
-            match bias {
-                Some(b) => dst.iter_mut().zip(&buf).zip(&b[c0..c0 + cols]).for_each(|((d, v), b)| *d = v + b),
-                None => dst.copy_from_slice(&buf[..cols]),
-            }
+            y[c0..c0 + cols].copy_from_slice(&buf[..cols]);
         }
     }
 

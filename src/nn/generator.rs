@@ -10,7 +10,7 @@ use glam::Vec3;
 use crate::director::Emotion;
 use crate::director::spring::{Spring3, omega_for_damping};
 use crate::error::{Error, Result};
-use crate::kernels::{self, Gru, GruWorkspace, Isa};
+use crate::kernels::{self, Gru, GruWorkspace, Isa, Precision};
 use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN};
 use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
 use crate::nn::layers::{Block, LEAKY_SLOPE, Linear, sized};
@@ -265,6 +265,18 @@ impl Generator {
 
     pub fn trained(&self) -> bool {
         self.metadata["trained"].as_bool() == Some(true)
+    }
+
+    /// This network with its GRU's recurrent weights stored at `precision` (opt-in: bf16
+    /// halves the bytes a streaming step reads; the error bound is in docs/KERNELS.md).
+    pub fn with_precision(mut self, precision: Precision) -> Generator {
+        self.gru = self.gru.with_precision(precision);
+        self
+    }
+
+    /// How the GRU's recurrent weights are stored.
+    pub fn precision(&self) -> Precision {
+        self.gru.precision()
     }
 
     fn check_emotion(&self, e: f32, place: impl FnOnce() -> String) -> Result<f32> {

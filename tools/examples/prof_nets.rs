@@ -8,7 +8,7 @@ use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
 use cinecam::full_shot::full_shot_camera;
 fn main() {
     let which = std::env::args().nth(1).unwrap_or_default();
-    let g = cinecam::nn::Generator::from_bytes(&std::fs::read("models/g.safetensors").unwrap()).unwrap();
+    let g = cinecam::nn::Generator::from_bytes(&std::fs::read(std::env::var("G").unwrap_or("models/g.safetensors".into())).unwrap()).unwrap();
     let psi = cinecam::nn::Psi::from_bytes(&std::fs::read("models/psi.safetensors").unwrap()).unwrap();
     let i = cinecam::Intrinsics::default();
     let clip = generate_clip(&ClipParams::new(ActionFamily::ALL[0], 1)).unwrap().frames;

@@ -174,6 +174,9 @@ namespace Cinecam
         }
     }
 
+    /// <summary>How G stores its GRU's recurrent weights (Generator.WithPrecision).</summary>
+    public enum Precision { F32 = (int)NativeMethods.CINECAM_PRECISION_F32, Bf16 = (int)NativeMethods.CINECAM_PRECISION_BF16 }
+
     public enum AdjustMethod { Unchanged = 0, PanTilt = 1, PanTiltRoll = 2, MoveAndPanTilt = 3, Partial = 4, Network = (int)NativeMethods.CINECAM_ADJUST_METHOD_NETWORK }
 
     /// <summary>What one adjustment achieved (the paper's Table I metrics).</summary>
@@ -477,7 +480,7 @@ namespace Cinecam
             this.newFromBytes = newFromBytes;
         }
 
-        TNetwork Adopt(cinecam_status status, TRaw raw)
+        internal TNetwork Adopt(cinecam_status status, TRaw raw)
         {
             using (raw)
             {
@@ -602,6 +605,15 @@ namespace Cinecam
         public string MetadataJson
         {
             get { return CinecamLibrary.Utf8((b, n, needed) => NativeMethods.cinecam_generator_metadata_json(this, b, n, needed)); }
+        }
+
+        /// <summary>A new Generator with these weights and the recurrent ones stored at <paramref name="precision"/>
+        /// (Bf16: faster steps, error bound in docs/KERNELS.md); this one is unchanged.</summary>
+        public Generator WithPrecision(Precision precision)
+        {
+            cinecam_generator raw;
+            var status = NativeMethods.cinecam_generator_with_precision(this, (uint)precision, out raw);
+            return Loader.Adopt(status, raw);
         }
 
         static uint Flags(bool adjust) { return adjust ? NativeMethods.CINECAM_GENERATE_ADJUST : 0u; }

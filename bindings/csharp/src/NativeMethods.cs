@@ -232,6 +232,8 @@ namespace Cinecam.Native
         public const uint CINECAM_PLACEMENT_FLOATS = 6;
         public const uint CINECAM_BAKED_KEY_FLOATS = 13;
         // --- networks (ψ, G, streams): constants ---
+        public const uint CINECAM_PRECISION_F32 = 0;
+        public const uint CINECAM_PRECISION_BF16 = 1;
         public const uint CINECAM_GENERATE_ADJUST = 1;
         public const uint CINECAM_ADJUST_METHOD_NETWORK = 5;
 
@@ -332,6 +334,9 @@ namespace Cinecam.Native
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern void cinecam_generator_free(IntPtr generator);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_generator_with_precision(cinecam_generator generator, uint precision, out cinecam_generator @out);
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_generator_metadata_json(cinecam_generator generator, byte* buffer, UIntPtr buffer_len, UIntPtr* out_len);

@@ -107,6 +107,22 @@ namespace Cinecam.Tests
         }
 
         [Test]
+        static void Bf16GeneratorIsANewHandleCloseToF32()
+        {
+            using (var scene = Load("standing_talk"))
+            using (var g = G())
+            using (var half = g.WithPrecision(Precision.Bf16))
+            {
+                var frames = scene.GetFrames();
+                var a = g.Generate(scene.Intrinsics, frames, 1.5f, scene.Camera, 3);
+                var b = half.Generate(scene.Intrinsics, frames, 1.5f, scene.Camera, 3);
+                Assert.True(MaxDiff(a, b) <= 5e-3f, "bf16 within 5e-3 of f32, got " + MaxDiff(a, b));
+                var e = Assert.Throws<CinecamException>(() => half.WithPrecision(Precision.F32), "f32 from bf16");
+                Assert.True(e.Message.Contains("bf16 already"), e.Message);
+            }
+        }
+
+        [Test]
         static void BatchEqualsShotByShotWithSeedPlusK()
         {
             using (var g = G())

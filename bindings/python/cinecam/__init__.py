@@ -397,9 +397,16 @@ class Scene(_Handle):
 # to one thread. The trained defaults may be missing from a build: ``default()`` then raises
 # ``CinecamError(NOT_AVAILABLE)``; load a weight file (docs/MODELS.md) instead.
 
-__all__ += ["Adjustor", "Generator", "Stream", "GENERATE_ADJUST"]
+__all__ += ["Adjustor", "Generator", "Stream", "GENERATE_ADJUST", "Precision"]
 
 GENERATE_ADJUST = _n.CINECAM_GENERATE_ADJUST
+
+
+class Precision(enum.IntEnum):
+    """How G stores its GRU's recurrent weights (:meth:`Generator.with_precision`)."""
+
+    F32 = _n.CINECAM_PRECISION_F32
+    BF16 = _n.CINECAM_PRECISION_BF16
 _MOTION = ((-1, JOINT_COUNT, 6), (-1, POSE_FLOATS))
 
 
@@ -560,6 +567,13 @@ class Generator(_Network):
                                     batch, frames, _ptr(m), m.size, _ptr(e), e.size, _ptr(c), c.size, int(seed),
                                     GENERATE_ADJUST if adjust else 0, int(threads), _ptr(out), out.size)
         return out
+
+    def with_precision(self, precision: Precision) -> "Generator":
+        """A new Generator with these weights and the recurrent ones stored at ``precision``
+        (``Precision.BF16``: about 1.3-1.4x faster steps, error bound in docs/KERNELS.md); this one is unchanged."""
+        ptr = POINTER(_n.cinecam_generator)()
+        _lib.cinecam_generator_with_precision(self._live(), int(Precision(precision)), byref(ptr))
+        return Generator._adopt(ptr)
 
     def stream(self, camera: ArrayLike, emotion: float, seed: int = 0) -> "Stream":
         """A frame-by-frame :class:`Stream` from ``camera`` (6,), already adjusted."""

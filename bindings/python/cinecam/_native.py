@@ -152,6 +152,8 @@ FUNCTIONS: Dict[str, Tuple[Any, List[Any]]] = {
 
 
 # --- networks (ψ, G, streams) ------------------------------------------------------------------
+CINECAM_PRECISION_F32 = 0
+CINECAM_PRECISION_BF16 = 1
 CINECAM_GENERATE_ADJUST = 1
 CINECAM_ADJUST_METHOD_NETWORK = 5
 
@@ -189,6 +191,7 @@ FUNCTIONS.update({
     "cinecam_generator_new_from_bytes": (_STATUS, [POINTER(c_uint8), c_size_t, POINTER(POINTER(cinecam_generator))]),
     "cinecam_generator_new_from_file": (_STATUS, [c_char_p, POINTER(POINTER(cinecam_generator))]),
     "cinecam_generator_free": (None, [POINTER(cinecam_generator)]),
+    "cinecam_generator_with_precision": (_STATUS, [POINTER(cinecam_generator), c_uint32, POINTER(POINTER(cinecam_generator))]),
     "cinecam_generator_metadata_json": (_STATUS, [POINTER(cinecam_generator), POINTER(c_char), c_size_t, POINTER(c_size_t)]),
     "cinecam_generate": (
         _STATUS,

@@ -59,6 +59,18 @@ def test_weights_load_from_path_or_bytes_with_metadata(weights, scene, g, psi):
         assert np.array_equal(a, g3.generate(frames, 1.5, scene.camera, seed=42, intrinsics=scene.intrinsics))
 
 
+def test_bf16_generator_is_a_new_handle_close_to_f32(scene, g):
+    frames = scene.frames()
+    with g.with_precision(cinecam.Precision.BF16) as half:
+        a = g.generate(frames, 1.5, scene.camera, seed=3, intrinsics=scene.intrinsics)
+        b = half.generate(frames, 1.5, scene.camera, seed=3, intrinsics=scene.intrinsics)
+        np.testing.assert_allclose(b, a, atol=5e-3)
+        with pytest.raises(CinecamError, match="bf16 already"):
+            half.with_precision(cinecam.Precision.F32)
+    with pytest.raises(ValueError):
+        g.with_precision(7)
+
+
 def test_generate_is_deterministic_per_seed(scene, g, psi):
     frames = scene.frames()
     i = scene.intrinsics
