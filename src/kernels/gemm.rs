@@ -184,8 +184,11 @@ fn for_each_tile(
     let (n, out) = (w.in_dim, w.out_dim);
     let (rows, panels) = (x.len() / n, out.div_ceil(NR));
     let (mc, group) = (row_block(n, mr), panel_group(n));
-    for r0 in (0..rows).step_by(mc) {
-        let r1 = rows.min(r0 + mc);
+    let mut r0 = 0;
+    while r0 < rows {
+        // A short last block joins the one before (up to 1.5 blocks): a GRU step's 64 rows
+        // run as one block rather than 60 + 4, which would stream W twice for 4 rows.
+        let r1 = if rows - r0 < mc + mc / 2 { rows } else { r0 + mc };
         for p0 in (0..panels).step_by(group) {
             for r in (r0..r1).step_by(mr) {
                 let m = mr.min(r1 - r);
@@ -196,6 +199,7 @@ fn for_each_tile(
                 }
             }
         }
+        r0 = r1;
     }
 }
 

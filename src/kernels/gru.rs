@@ -266,6 +266,12 @@ impl Gru {
         let hd = self.hidden;
         let gh = &mut gh[..prev.len() * 3];
         gemm(isa, prev, &self.hh, Some(&self.b_hh_n), gh);
+        #[cfg(target_arch = "x86_64")]
+        if matches!(isa.path(), Path::Avx2 | Path::Avx512) {
+            // SAFETY: the token proves the CPU has AVX2 and FMA (an AVX-512 one has them too).
+            unsafe { x86::gates_rows_avx2(hd, gi, gh, prev, next) };
+            return;
+        }
         for (((g, a), p), n) in gi.chunks_exact(3 * hd).zip(gh.chunks_exact_mut(3 * hd)).zip(prev.chunks_exact(hd)).zip(next.chunks_exact_mut(hd)) {
             let (rz, a_n) = a.split_at_mut(2 * hd);
             axpy(isa, 1.0, &g[..2 * hd], rz);
@@ -550,6 +556,40 @@ mod x86 {
             let v = unsafe { _mm256_loadu_si256(gate.cast()) };
             let zero = _mm256_setzero_si256();
             _mm256_castsi256_ps(if HALF == 0 { _mm256_unpacklo_epi16(zero, v) } else { _mm256_unpackhi_epi16(zero, v) })
+        }
+    }
+
+    /// The GEMM recurrence's gates in one pass: for each sequence and 8 units at a time,
+    /// r, z, n and h' from gi and gh in registers (what the portable path does in five).
+    #[target_feature(enable = "avx2,fma,f16c")]
+    pub(super) fn gates_rows_avx2(hd: usize, gi: &[f32], gh: &[f32], prev: &[f32], next: &mut [f32]) {
+        for (((g, a), p), n) in gi.chunks_exact(3 * hd).zip(gh.chunks_exact(3 * hd)).zip(prev.chunks_exact(hd)).zip(next.chunks_exact_mut(hd)) {
+            for u0 in (0..hd).step_by(8) {
+                let valid = 8.min(hd - u0);
+                let load = |s: &[f32]| {
+                    if valid == 8 {
+                        // SAFETY: the slice holds at least 8 floats (units u0..u0 + 8 ≤ hd).
+                        return unsafe { _mm256_loadu_ps(s.as_ptr()) };
+                    }
+                    let mut buf = [0.0f32; 8];
+                    buf[..valid].copy_from_slice(&s[..valid]);
+                    // SAFETY: `buf` holds 8 floats.
+                    unsafe { _mm256_loadu_ps(buf.as_ptr()) }
+                };
+                let r = sigmoid8(_mm256_add_ps(load(&g[u0..]), load(&a[u0..])));
+                let z = sigmoid8(_mm256_add_ps(load(&g[hd + u0..]), load(&a[hd + u0..])));
+                let c = tanh8(_mm256_fmadd_ps(r, load(&a[2 * hd + u0..]), load(&g[2 * hd + u0..])));
+                let out = _mm256_fmadd_ps(z, _mm256_sub_ps(load(&p[u0..]), c), c);
+                if valid == 8 {
+                    // SAFETY: units u0..u0 + 8 ≤ hd lie in `n`.
+                    unsafe { _mm256_storeu_ps(n.as_mut_ptr().add(u0), out) };
+                } else {
+                    let mut buf = [0.0f32; 8];
+                    // SAFETY: `buf` holds 8 floats.
+                    unsafe { _mm256_storeu_ps(buf.as_mut_ptr(), out) };
+                    n[u0..u0 + valid].copy_from_slice(&buf[..valid]);
+                }
+            }
         }
     }
 

@@ -17,6 +17,19 @@ fn main() {
     let mut ws = GeneratorWorkspace::default();
     let mut out = vec![Placement::default(); 150];
     let mut pws = PsiWorkspace::default();
+    if which == "gru64" {
+        let n = 256;
+        let r: Vec<f32> = (0..3 * n * n).map(|i| ((i * 7919 % 1000) as f32 / 1000.0 - 0.5) * 0.12).collect();
+        let b: Vec<f32> = vec![0.01; 3 * n];
+        let gru = cinecam::kernels::Gru::new(n, n, &r, &r, &b, &b);
+        let x: Vec<f32> = (0..150 * 64 * n).map(|i| (i * 31 % 997) as f32 / 997.0 - 0.5).collect();
+        let (mut h, mut out) = (vec![0.0; 64 * n], vec![0.0; 150 * 64 * n]);
+        let mut ws = cinecam::kernels::GruWorkspace::new(&gru, 150, 64);
+        let t = std::time::Instant::now();
+        for _ in 0..20 { h.fill(0.0); gru.forward(isa, &x, 64, &mut h, &mut out, &mut ws); }
+        eprintln!("{:.1} ms per forward", t.elapsed().as_secs_f64() / 20.0 * 1e3);
+        return;
+    }
     let t = std::time::Instant::now();
     for k in 0..4000 {
         if which == "batch" {

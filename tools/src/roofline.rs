@@ -137,3 +137,21 @@ pub fn cpu_model() -> String {
         .and_then(|s| s.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split(':').nth(1)).map(|m| m.trim().to_string()))
         .unwrap_or_else(|| "unknown CPU".to_string())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_are_finite_and_plausible_on_every_x86_path() {
+        // What bench/run.sh and kernel_bench divide by: on an AVX2-only CPU this used to be NaN.
+        let Some(limits) = measure() else {
+            assert!(Isa::new(Path::Avx2).is_none(), "an AVX2 CPU measures its limits");
+            return;
+        };
+        // Finite and positive; how large depends on the build (a debug build reads at < 1 GB/s).
+        assert!(limits.peak.is_finite() && limits.peak > 0.0 && limits.peak < 1e13, "peak {}", limits.peak);
+        assert!(limits.l2.is_finite() && limits.l2 > 0.0 && limits.l2 < 1e13, "bandwidth {}", limits.l2);
+        assert_eq!(limits.path, if Isa::new(Path::Avx512).is_some() { Path::Avx512 } else { Path::Avx2 });
+    }
+}
