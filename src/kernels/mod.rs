@@ -44,6 +44,10 @@ macro_rules! multiversion {
     };
 }
 
+/// For per-element loops outside the kernels (G's feature normalisation) that want the same
+/// dispatch.
+pub(crate) use multiversion;
+
 pub mod activation;
 pub mod attention;
 pub mod dense;

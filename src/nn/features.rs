@@ -101,6 +101,37 @@ fn placements_features(frame: &CanonicalFrame, placements: &[Placement], out: &m
     }
 }
 
+/// G's normalised per-frame pose inputs from M_t (and M_{t−1}): velocity (f64, then
+/// /v_std), |velocity| and (M − mean)/std. Every path computes the same bits (IEEE
+/// division, no FMA contraction), so the features do not depend on the CPU.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn normalise_pose_lanes(m: &[f64], previous: Option<&[f64]>, fps: f64, m_mean: &[f32], m_std: &[f32], v_std: &[f32], velocity: &mut [f32], speed: &mut [f32], pose: &mut [f32]) {
+    let n = m.len();
+    let (m_mean, m_std, v_std, velocity, speed, pose) = (&m_mean[..n], &m_std[..n], &v_std[..n], &mut velocity[..n], &mut speed[..n], &mut pose[..n]);
+    match previous {
+        Some(p) => {
+            let p = &p[..n];
+            for i in 0..n {
+                velocity[i] = ((m[i] - p[i]) * fps / v_std[i] as f64) as f32;
+            }
+        }
+        None => velocity.fill(0.0),
+    }
+    for i in 0..n {
+        speed[i] = velocity[i].abs();
+        pose[i] = (m[i] as f32 - m_mean[i]) / m_std[i];
+    }
+}
+
+crate::kernels::multiversion! {
+    /// Writes `velocity`, `speed` = |velocity| and `pose` (all m.len() long) for G's inputs.
+    #[allow(clippy::too_many_arguments)]
+    pub fn normalise_pose(m: &[f64], previous: Option<&[f64]>, fps: f64, m_mean: &[f32], m_std: &[f32], v_std: &[f32], velocity: &mut [f32], speed: &mut [f32], pose: &mut [f32]) {
+        scalar: normalise_pose_lanes, simd: normalise_pose_lanes,
+    }
+}
+
 /// `M_t`: each joint's canonical position and rot6 (f64, see `placements_features`).
 pub fn pose_features(frame: &CanonicalFrame, pose: &Pose, out: &mut [f64]) {
     placements_features(frame, &pose.joints, out);

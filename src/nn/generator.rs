@@ -12,7 +12,7 @@ use crate::director::spring::{Spring3, omega_for_damping};
 use crate::error::{Error, Result};
 use crate::kernels::{self, Gru, GruWorkspace, Isa, Precision};
 use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN};
-use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, pose_features};
+use crate::nn::features::{CAMERA_FEATURES, CanonicalFrame, JOINT_FEATURES, POSE_FEATURES, camera_features, normalise_pose, pose_features};
 use crate::nn::layers::{Block, LEAKY_SLOPE, Linear, sized};
 use crate::nn::psi::Trace;
 use crate::nn::weights::WeightFile;
@@ -306,12 +306,8 @@ impl Generator {
         let (m_part, c_part) = rest.split_at_mut(POSE_FEATURES);
         let d = &mut ws.d[row * POSE_FEATURES..(row + 1) * POSE_FEATURES];
         let has_previous = shot.t > 0;
-        for i in 0..POSE_FEATURES {
-            let velocity = if has_previous { (m[i] - shot.previous[i]) * self.fps as f64 } else { 0.0 };
-            v_part[i] = (velocity / self.norm.v_std[i] as f64) as f32;
-            d[i] = v_part[i].abs();
-            m_part[i] = (m[i] as f32 - self.norm.m_mean[i]) / self.norm.m_std[i];
-        }
+        let n = &self.norm;
+        normalise_pose(Isa::active(), &m, has_previous.then_some(&shot.previous[..]), self.fps as f64, &n.m_mean, &n.m_std, &n.v_std, v_part, d, m_part);
         for (c, base) in c_part.iter_mut().zip(shot.camera) {
             *c = base + shot.noise.next(self.noise_std);
         }
