@@ -512,6 +512,10 @@ mod x86 {
         let mut w2 = wb.chunks_exact(2 * STRIDE);
         let mut h2 = p.chunks_exact(2);
         for (w, hk) in (&mut w2).zip(&mut h2) {
+            // The weights stream from L3 (786 KiB at H = 256): ask for the lines PREFETCH_AHEAD on.
+            _mm_prefetch::<_MM_HINT_T0>(w.as_ptr().wrapping_add(PREFETCH_AHEAD).cast());
+            _mm_prefetch::<_MM_HINT_T0>(w.as_ptr().wrapping_add(PREFETCH_AHEAD + 32).cast());
+            _mm_prefetch::<_MM_HINT_T0>(w.as_ptr().wrapping_add(PREFETCH_AHEAD + 64).cast());
             let (even, odd) = acc.split_at_mut(1);
             fma(&mut even[0], w, _mm256_set1_ps(hk[0]));
             fma(&mut odd[0], &w[STRIDE..], _mm256_set1_ps(hk[1]));
@@ -527,6 +531,9 @@ mod x86 {
             }
         }
     }
+
+    /// Weights ahead of the one being read that `row256` prefetches (elements: 2 KiB of f32).
+    const PREFETCH_AHEAD: usize = 512;
 
     /// A packed weight type the AVX2 kernels widen to f32, 8 lanes at a time.
     pub(super) trait Packed: Copy {
