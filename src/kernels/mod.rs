@@ -66,7 +66,7 @@ pub use dense::{Dense, axpy, linear};
 pub use gemm::{PackedWeights, gemm};
 pub use gru::{Gru, GruWorkspace, Precision};
 pub use isa::{ISA_ENV, Isa, Path};
-pub use norm::layer_norm;
+pub use norm::{layer_norm, layer_norm_leaky_relu};
 pub use softmax::softmax;
 
 /// Lanes of the widest path; lane-structured bodies use it as their width.

@@ -40,8 +40,9 @@ impl LayerNorm {
     pub fn load(w: &mut WeightFile, name: &str, width: usize) -> Result<LayerNorm> {
         Ok(LayerNorm { gamma: w.take(&format!("{name}.weight"), &[width])?, beta: w.take(&format!("{name}.bias"), &[width])? })
     }
-    pub fn forward(&self, isa: Isa, x: &mut [f32]) {
-        kernels::layer_norm(isa, x, &self.gamma, &self.beta, LN_EPS);
+    /// LayerNorm then LeakyReLU, in one pass (every use in ψ and G is followed by it).
+    pub fn forward_leaky(&self, isa: Isa, x: &mut [f32]) {
+        kernels::layer_norm_leaky_relu(isa, x, &self.gamma, &self.beta, LN_EPS, LEAKY_SLOPE);
     }
 }
 
@@ -58,8 +59,7 @@ impl Block {
     }
     pub fn forward(&self, isa: Isa, x: &[f32], y: &mut [f32]) {
         self.linear.forward(isa, x, y);
-        self.norm.forward(isa, y);
-        kernels::leaky_relu(isa, y, LEAKY_SLOPE);
+        self.norm.forward_leaky(isa, y);
     }
 }
 
@@ -108,8 +108,7 @@ impl AttentionBlock {
             kernels::attention(isa, &q[span.clone()], &k[span.clone()], &v[span], d, &mut ws.attention, zw);
             kernels::axpy(isa, self.alpha, zw, zg_s);
         }
-        self.norm.forward(isa, zg);
-        kernels::leaky_relu(isa, zg, LEAKY_SLOPE);
+        self.norm.forward_leaky(isa, zg);
         for (zg_s, pooled) in zg.chunks_exact(sample).zip(out.chunks_mut(stride)) {
             let pooled = &mut pooled[..d];
             pooled.fill(0.0);
