@@ -276,7 +276,7 @@ fn attention_every_path_matches_exact() {
         let (q, k, v) = (rng.vec(n * d, 1.0), rng.vec(n * d, 1.0), rng.vec(n * dv, 1.0));
         for isa in paths() {
             let mut out = vec![f32::NAN; n * dv];
-            kernels::attention(isa, &q, &k, &v, d, &mut kernels::AttentionWorkspace::default(), &mut out);
+            kernels::attention(isa, &q, &k, &v, n, d, &mut kernels::AttentionWorkspace::default(), &mut out);
             for i in 0..n {
                 let s: Vec<f64> = (0..n)
                     .map(|j| (0..d).map(|c| q[i * d + c] as f64 * k[j * d + c] as f64).sum::<f64>() / (d as f64).sqrt())
@@ -288,6 +288,24 @@ fn attention_every_path_matches_exact() {
                     assert!((out[i * dv + c] as f64 - exact).abs() <= 1e-5, "{isa:?} n={n} d={d}");
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn attention_over_several_samples_equals_each_sample_alone() {
+    let mut rng = Rng(18);
+    let (samples, n, d, dv) = (5, 21, 32, 32);
+    let (q, k, v) = (rng.vec(samples * n * d, 1.0), rng.vec(samples * n * d, 1.0), rng.vec(samples * n * dv, 1.0));
+    for isa in paths() {
+        let mut ws = kernels::AttentionWorkspace::default();
+        let mut all = vec![f32::NAN; samples * n * dv];
+        kernels::attention(isa, &q, &k, &v, n, d, &mut ws, &mut all);
+        for s in 0..samples {
+            let mut one = vec![f32::NAN; n * dv];
+            let (a, b) = (s * n * d..(s + 1) * n * d, s * n * dv..(s + 1) * n * dv);
+            kernels::attention(isa, &q[a.clone()], &k[a], &v[b.clone()], n, d, &mut ws, &mut one);
+            assert_eq!(&all[b], &one[..], "{isa:?} sample {s}: a batch gives each sample the bits it gets alone");
         }
     }
 }

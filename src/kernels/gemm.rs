@@ -65,15 +65,16 @@ impl PackedWeights {
         PackedWeights { in_dim, out_dim, panels }
     }
 
-    /// Repacks W (out×in rows, as [`PackedWeights::new`]) in place, reusing the storage:
-    /// for operands made at run time (attention's keys), allocation-free once large enough.
-    pub fn set(&mut self, w: &[f32], in_dim: usize) {
+    /// Repacks `scale`·W (W out×in rows, as [`PackedWeights::new`]) in place, reusing the
+    /// storage: for operands made at run time (attention's keys, scaled by 1/√d on the way),
+    /// allocation-free once large enough.
+    pub fn set(&mut self, w: &[f32], in_dim: usize, scale: f32) {
         assert!(in_dim > 0 && w.len().is_multiple_of(in_dim), "PackedWeights: W is not out×in");
         self.reshape(in_dim, w.len() / in_dim);
         for (o, row) in w.chunks_exact(in_dim).enumerate() {
             let (p, j) = (o / NR, o % NR);
             for (k, &v) in row.iter().enumerate() {
-                self.panels[p * in_dim + k].0[j] = v;
+                self.panels[p * in_dim + k].0[j] = v * scale;
             }
         }
     }

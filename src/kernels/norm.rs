@@ -14,7 +14,16 @@ pub(crate) fn sum_lanes(x: &[f32], f: impl Fn(f32) -> f32) -> f32 {
         }
     }
     let tail: f32 = chunks.remainder().iter().map(|v| f(*v)).sum();
-    acc.iter().sum::<f32>() + tail
+    // Halving tree over the lanes (vector adds), not 15 dependent scalar adds: for the short
+    // rows of ψ and G (16–64 features) that chain was most of a LayerNorm's time.
+    let mut width = LANES / 2;
+    while width > 0 {
+        for i in 0..width {
+            acc[i] += acc[i + width];
+        }
+        width /= 2;
+    }
+    acc[0] + tail
 }
 
 /// LeakyReLU with `slope` on the normalised value (slope 1 leaves it as is, bit for bit).

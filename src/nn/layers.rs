@@ -101,15 +101,11 @@ impl AttentionBlock {
         self.q.forward(isa, zg, q);
         self.k.forward(isa, zg, k);
         self.v.forward(isa, zg, v);
-        let zw = sized(&mut ws.zw, n * d);
-        let sample = n * d;
-        for (s, zg_s) in zg.chunks_exact_mut(sample).enumerate() {
-            let span = s * sample..(s + 1) * sample;
-            kernels::attention(isa, &q[span.clone()], &k[span.clone()], &v[span], d, &mut ws.attention, zw);
-            kernels::axpy(isa, self.alpha, zw, zg_s);
-        }
+        let zw = sized(&mut ws.zw, rows * d);
+        kernels::attention(isa, q, k, v, n, d, &mut ws.attention, zw);
+        kernels::axpy(isa, self.alpha, zw, zg);
         self.norm.forward_leaky(isa, zg);
-        for (zg_s, pooled) in zg.chunks_exact(sample).zip(out.chunks_mut(stride)) {
+        for (zg_s, pooled) in zg.chunks_exact(n * d).zip(out.chunks_mut(stride)) {
             let pooled = &mut pooled[..d];
             pooled.fill(0.0);
             for row in zg_s.chunks_exact(d) {
