@@ -234,7 +234,7 @@ fn kernels_agree_across_isa_paths_within_1e5() {
     let (q, k, v) = (random(&mut rng, n * d, 1.0), random(&mut rng, n * d, 1.0), random(&mut rng, n * dv, 1.0));
     sweep("attention", |isa| {
         let mut out = vec![0.0; n * dv];
-        kernels::attention(isa, &q, &k, &v, d, &mut kernels::AttentionWorkspace::default(), &mut out);
+        kernels::attention(isa, &q, &k, &v, n, d, &mut kernels::AttentionWorkspace::default(), &mut out);
         out
     });
     let gru = test_gru(&mut rng, 21, 33);
