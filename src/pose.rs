@@ -90,7 +90,7 @@ pub fn motion_from_flat(values: &[f32], place: &str) -> Result<Vec<Pose>> {
 
 /// As [`motion_from_flat`] into `motion` (cleared first), reusing its storage.
 pub fn motion_into(values: &[f32], place: &str, motion: &mut Vec<Pose>) -> Result<()> {
-    if values.is_empty() || values.len() % POSE_FLOATS != 0 {
+    if values.is_empty() || !values.len().is_multiple_of(POSE_FLOATS) {
         return Err(Error::length(format!(
             "{place}: expected T x {POSE_FLOATS} floats with T >= 1, got {}",
             values.len()
