@@ -137,7 +137,9 @@ quickstarts() {
   mono "$work/QuickStart.exe" &&
   CINECAM_LIBRARY="$target/libcinecam.so" PYTHONPATH=bindings/python python3 "$work/quickstart.py" &&
   g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -Ibindings/cpp "$work/quickstart.cpp" -L"$target" -lcinecam -o "$work/quickstart" &&
-  "$work/quickstart"
+  "$work/quickstart" &&
+  # Outside the repository the C++ quick-start says which file it could not open, and fails.
+  ! (cd "$work" && ./quickstart 2> "$work/quickstart.err") && grep -q "cannot open examples/standing_talk.json" "$work/quickstart.err"
 }
 step "docs/BINDINGS.md quick-starts (C#, Python, C++)" quickstarts
 # --- networks (ψ, G, streams): the `tested LANG networks` blocks ---
@@ -160,6 +162,9 @@ cpp_tests() {
     grep -q "\b$f(" bindings/cpp/cinecam.hpp || { echo "cinecam.hpp does not wrap $f"; missing=1; }
   done
   [ $missing = 0 ] &&
+  # An older standard gets the header's own message, not an error deep inside <string_view> use.
+  ! g++ -std=c++14 -fsyntax-only -Iinclude -Ibindings/cpp bindings/cpp/tests/test_cinecam.cpp 2> "$work/cxx14.txt" &&
+  grep -q "cinecam.hpp needs C++17" "$work/cxx14.txt" &&
   "${CXX[@]}" -Iinclude -Ibindings/cpp bindings/cpp/tests/test_cinecam.cpp -L"$target" -lcinecam -o "$work/test_cpp" &&
   "$work/test_cpp" examples/standing_talk.json &&
   "${CXX[@]}" -Iinclude -Ibindings/cpp examples/cpp/shoot.cpp -L"$target" -lcinecam -o "$work/shoot" &&

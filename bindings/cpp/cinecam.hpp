@@ -7,6 +7,11 @@
 #ifndef CINECAM_HPP
 #define CINECAM_HPP
 
+// MSVC reports its language level in _MSVC_LANG (its __cplusplus stays 199711L without /Zc:__cplusplus).
+#if (defined(_MSVC_LANG) ? _MSVC_LANG : __cplusplus) < 201703L
+#error "cinecam.hpp needs C++17 (std::string_view): compile with -std=c++17 (MSVC: /std:c++17), or use the C header cinecam.h"
+#endif
+
 #include "cinecam.h"
 
 #include <array>
