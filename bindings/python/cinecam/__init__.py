@@ -20,6 +20,9 @@ import numpy.typing as npt
 
 from . import _native as _n
 
+#: This package's version; the loaded library's is :func:`version` (a test keeps them equal).
+__version__ = "0.1.0"
+
 __all__ = [
     "AdjustMethod", "AdjustOptions", "AdjustReport", "CinecamError", "Composition", "ExactAdjustor", "GateFit",
     "Intrinsics", "Scene", "ShotSide", "Status", "abi_version", "check_abi", "evaluate_composition",

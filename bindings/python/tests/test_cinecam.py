@@ -15,8 +15,11 @@ from cinecam import CinecamError, ExactAdjustor, Intrinsics, Scene, Status
 from conftest import EXAMPLES
 
 
-def test_version_and_abi():
+def test_version_and_abi(repo):
     assert cinecam.version().startswith("0.")
+    assert cinecam.__version__ == cinecam.version(), "the package and the library it loads are one release"
+    pyproject = (repo / "bindings" / "python" / "pyproject.toml").read_text()
+    assert f'version = "{cinecam.__version__}"' in pyproject
     assert cinecam.abi_version() == cinecam._native.CINECAM_ABI_VERSION
     cinecam.check_abi()
 
