@@ -24,6 +24,14 @@ fn temp_dir(name: &str) -> PathBuf {
 const EXAMPLES: [&str; 4] = ["standing_talk", "sitting", "lying", "walking_past"];
 
 #[test]
+fn version_names_the_release_and_the_c_abi() {
+    let o = cinecam(&["--version"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let want = format!("cinecam {} (C ABI {})\n", env!("CARGO_PKG_VERSION"), cinecam::ffi::CINECAM_ABI_VERSION);
+    assert_eq!(String::from_utf8_lossy(&o.stdout), want);
+}
+
+#[test]
 fn adjust_prints_before_and_after() {
     let o = cinecam(&["adjust", "examples/standing_talk.json"]);
     assert!(o.status.success(), "{}", stderr(&o));

@@ -15,10 +15,16 @@ mod preview;
 
 use clap::{Parser, Subcommand};
 
+/// `cinecam --version`: the release and the C ABI version hosts check (`cinecam_abi_version`).
+/// Built once per run (clap wants a `'static` string).
+fn version() -> &'static str {
+    Box::leak(format!("{} (C ABI {})", env!("CARGO_PKG_VERSION"), cinecam::ffi::CINECAM_ABI_VERSION).into_boxed_str())
+}
+
 #[derive(Parser)]
 #[command(
     name = "cinecam",
-    version,
+    version = version(),
     about = "An automatic virtual cinematographer: rule-of-thirds camera adjustment and camera trajectories for an actor's motion.",
     after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam generate examples/walking_past.json --emotion 1.5 --out traj.json\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/lying.json --json\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam import ../shared/mocap/bandai-1/data/dataset-1_walk_normal_001.bvh --out walk.json\n  cinecam motion agree --seed 3 --out agree.json\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval shots ../shared/mocap/bandai-1/data --json shots.json\n  cinecam bench\n  cinecam examples --out examples\n\nConventions (Unity's: left-handed, +Y up, metres, degrees) are in docs/CONVENTIONS.md;\nthe scene format is in docs/SCENE_FORMAT.md."
 )]
