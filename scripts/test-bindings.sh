@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tests the C#, Unity (compile against stand-ins + Mono unit tests), Python and C++ bindings
 # against the real library. Installs what it needs (Debian: mono-mcs mono-runtime cmake;
-# PyPI: numpy pytest), skipping what is present. Prints a summary; exits non-zero on any failure.
+# PyPI: numpy pytest mypy), skipping what is present. Prints a summary; exits non-zero on any failure.
 # CINECAM_TARGET_DIR: where `cargo build` put the library and CLI (default target/debug;
 # with CARGO_TARGET_DIR set, $CARGO_TARGET_DIR/debug).
 set -uo pipefail
@@ -32,6 +32,7 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need_apt[@]}" >/dev/null || exit 1
 fi
 python3 -c "import numpy, pytest" 2>/dev/null || { echo "== installing numpy pytest"; python3 -m pip install -q numpy pytest || exit 1; }
+python3 -c "import mypy" 2>/dev/null || { echo "== installing mypy"; python3 -m pip install -q mypy || exit 1; }
 
 echo "== cargo build (library and CLI into $target)"
 if [ -z "${CINECAM_TARGET_DIR:-}" ]; then cargo build --locked || exit 1; fi
@@ -108,6 +109,8 @@ step "Unity .meta files" python3 "$pkg/Tests~/check_meta.py"
 
 # ---- Python -----------------------------------------------------------------------------------
 step "Python (pytest)" bash -c 'cd bindings/python && python3 -m pytest -q -p no:cacheprovider'
+# The package is marked py.typed: its annotations must hold under the strictest settings.
+step "Python types (mypy --strict)" bash -c 'cd bindings/python && python3 -m mypy --strict --cache-dir=/dev/null -p cinecam'
 python_wheel() {
   CINECAM_LIBRARY="$target/libcinecam.so" python3 -m pip wheel -q --no-deps -w "$work/wheel" bindings/python &&
   rm -rf bindings/python/build bindings/python/*.egg-info &&

@@ -322,7 +322,7 @@ public:
     static generator from_bytes(const std::vector<std::uint8_t>& bytes) { return from_bytes(bytes.data(), bytes.size()); }
 
     /// A new generator with these weights and the recurrent ones stored at `precision`
-    /// (CINECAM_PRECISION_BF16: faster steps, error bound in docs/KERNELS.md); this one is unchanged.
+    /// (CINECAM_PRECISION_BF16: half the recurrent weights' bytes, within 5e-3 of f32; speed in docs/KERNELS.md); this one is unchanged.
     generator with_precision(std::uint32_t precision) const {
         cinecam_generator* raw = nullptr;
         detail::check(cinecam_generator_with_precision(handle_.get(), precision, &raw));

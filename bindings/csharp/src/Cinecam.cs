@@ -608,7 +608,7 @@ namespace Cinecam
         }
 
         /// <summary>A new Generator with these weights and the recurrent ones stored at <paramref name="precision"/>
-        /// (Bf16: faster steps, error bound in docs/KERNELS.md); this one is unchanged.</summary>
+        /// (Bf16: half the recurrent weights' bytes, within 5e-3 of f32; speed in docs/KERNELS.md); this one is unchanged.</summary>
         public Generator WithPrecision(Precision precision)
         {
             cinecam_generator raw;

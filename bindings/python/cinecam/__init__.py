@@ -96,7 +96,8 @@ class AdjustMethod(enum.IntEnum):
 
 def version() -> str:
     """The library version, e.g. ``"0.1.0"``."""
-    return _lib.cinecam_version().decode()
+    raw: bytes = _lib.cinecam_version()
+    return raw.decode()
 
 
 def abi_version() -> int:
@@ -426,7 +427,8 @@ def _metadata(fn: Any, ptr: Any) -> Dict[str, Any]:
             raise
     buffer = ctypes.create_string_buffer(needed.value + 1)
     fn(ptr, ctypes.cast(buffer, POINTER(c_char)), len(buffer), byref(needed))
-    return json.loads(buffer.raw[: needed.value].decode("utf-8"))
+    metadata: Dict[str, Any] = json.loads(buffer.raw[: needed.value].decode("utf-8"))
+    return metadata
 
 
 def _weights(data: Union[bytes, bytearray, memoryview]) -> Tuple[Any, int, Any]:
@@ -573,10 +575,11 @@ class Generator(_Network):
 
     def with_precision(self, precision: Precision) -> "Generator":
         """A new Generator with these weights and the recurrent ones stored at ``precision``
-        (``Precision.BF16``: about 1.3-1.4x faster steps, error bound in docs/KERNELS.md); this one is unchanged."""
+        (``Precision.BF16``: half the recurrent weights' bytes, within 5e-3 of f32; speed in docs/KERNELS.md); this one is unchanged."""
         ptr = POINTER(_n.cinecam_generator)()
         _lib.cinecam_generator_with_precision(self._live(), int(Precision(precision)), byref(ptr))
-        return Generator._adopt(ptr)
+        copy: Generator = Generator._adopt(ptr)
+        return copy
 
     def stream(self, camera: ArrayLike, emotion: float, seed: int = 0) -> "Stream":
         """A frame-by-frame :class:`Stream` from ``camera`` (6,), already adjusted."""

@@ -109,7 +109,7 @@ class cinecam_scene_info(Structure):
     ]
 
 
-OPAQUE = (cinecam_exact_adjustor, cinecam_scene)
+OPAQUE: Tuple[type, ...] = (cinecam_exact_adjustor, cinecam_scene)
 STRUCTS = (cinecam_intrinsics, cinecam_adjust_options, cinecam_composition, cinecam_adjust_report, cinecam_scene_info)
 
 _f32p = POINTER(c_float)

@@ -150,3 +150,18 @@ def test_garbage_collection_frees_handles(monkeypatch):
         ExactAdjustor()
     gc.collect()
     assert len(freed) == 10
+
+
+def test_no_name_is_defined_twice_in_the_package(repo):
+    # A second `def`/`class` of a name silently replaces the first (a merge once left two copies
+    # of five classes and helpers, and the later, older one won).
+    import ast
+    import collections
+
+    for path in sorted((repo / "bindings" / "python" / "cinecam").glob("*.py")):
+        tree = ast.parse(path.read_text(), str(path))
+        scopes = [("module", tree.body)] + [(n.name, n.body) for n in tree.body if isinstance(n, ast.ClassDef)]
+        for scope, body in scopes:
+            names = [n.name for n in body if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef))]
+            twice = [name for name, count in collections.Counter(names).items() if count > 1]
+            assert not twice, f"{path.name}, {scope}: defined more than once: {twice}"
