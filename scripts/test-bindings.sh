@@ -138,6 +138,9 @@ quickstarts() {
   quickstart csharp "$work/QuickStart.cs" && quickstart python "$work/quickstart.py" && quickstart cpp "$work/quickstart.cpp" &&
   "${MCS[@]}" -r:"$work/Cinecam.dll" -r:System.Core.dll -out:"$work/QuickStart.exe" "$work/QuickStart.cs" &&
   mono "$work/QuickStart.exe" &&
+  # Without the library on the search path, C# says where it looks and how to fix it.
+  ! (cd "$work" && env -u LD_LIBRARY_PATH mono QuickStart.exe > /dev/null 2> "$work/nolib.txt") &&
+  grep -q "cinecam: the native library 'cinecam' was not found" "$work/nolib.txt" &&
   CINECAM_LIBRARY="$target/libcinecam.so" PYTHONPATH=bindings/python python3 "$work/quickstart.py" &&
   g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -Ibindings/cpp "$work/quickstart.cpp" -L"$target" -lcinecam -o "$work/quickstart" &&
   "$work/quickstart" &&

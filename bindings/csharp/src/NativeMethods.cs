@@ -223,6 +223,25 @@ namespace Cinecam.Native
         public const string Library = "cinecam";
 #endif
 
+        /// <summary>Loads the library before the first call, so a missing one fails with where it
+        /// is looked for and how to fix it, rather than a bare DllNotFoundException("cinecam").</summary>
+        static NativeMethods()
+        {
+            try
+            {
+                cinecam_abi_version();
+            }
+            catch (DllNotFoundException e)
+            {
+                throw new DllNotFoundException(
+                    "cinecam: the native library '" + Library + "' was not found (libcinecam.so on Linux, cinecam.dll on Windows, " +
+                    "libcinecam.dylib on macOS). It is looked for next to the program (in Unity: the package's Plugins folder " +
+                    "for this platform), then on the system's library path (LD_LIBRARY_PATH, PATH or DYLD_LIBRARY_PATH). " +
+                    "Build it with `cargo build --release -p cinecam` and copy it there, or add its folder to that variable. (" +
+                    e.Message + ")", e);
+            }
+        }
+
         public const uint CINECAM_VERSION_MAJOR = 0;
         public const uint CINECAM_VERSION_MINOR = 1;
         public const uint CINECAM_VERSION_PATCH = 0;
