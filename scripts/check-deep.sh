@@ -22,6 +22,7 @@ fail=0
 build_lib() {
   cargo build --locked --lib --quiet || { echo "cargo build failed"; exit 1; }
   LIB_DIR=$CARGO_TARGET_DIR/debug
+  ln -sf libcinecam.so "$LIB_DIR/libcinecam.so.0"  # the SONAME linked programs look for
 }
 
 step_asan() {

@@ -37,6 +37,8 @@ python3 -c "import mypy" 2>/dev/null || { echo "== installing mypy"; python3 -m 
 echo "== cargo build (library and CLI into $target)"
 if [ -z "${CINECAM_TARGET_DIR:-}" ]; then cargo build --locked || exit 1; fi
 [ -f "$target/libcinecam.so" ] || { echo "no $target/libcinecam.so; run cargo build or set CINECAM_TARGET_DIR" >&2; exit 1; }
+# Programs linked with -lcinecam record its SONAME, libcinecam.so.0, which cargo does not create.
+ln -sf libcinecam.so "$target/libcinecam.so.0"
 export LD_LIBRARY_PATH="$target${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export CINECAM_REPO=$repo CINECAM_TARGET_DIR=$target
 

@@ -38,11 +38,18 @@ fn c_program_passes() {
     std::fs::create_dir_all(&weights).unwrap();
     std::fs::write(weights.join("g.safetensors"), common::random_g(0.05, 11)).unwrap();
     std::fs::write(weights.join("psi.safetensors"), common::random_psi(12)).unwrap();
+    // The program records the library's SONAME, libcinecam.so.0, which cargo does not create.
+    let soname_dir = weights.join("lib");
+    std::fs::create_dir_all(&soname_dir).unwrap();
+    let link = soname_dir.join("libcinecam.so.0");
+    let _ = std::fs::remove_file(&link);
+    #[cfg(unix)]
+    std::os::unix::fs::symlink(lib_dir.join("libcinecam.so"), &link).unwrap();
     let output = Command::new(&exe)
         .arg(root.join("examples/standing_talk.json"))
         .arg(weights.join("g.safetensors"))
         .arg(weights.join("psi.safetensors"))
-        .env("LD_LIBRARY_PATH", &lib_dir)
+        .env("LD_LIBRARY_PATH", std::env::join_paths([&soname_dir, &lib_dir]).unwrap())
         .output()
         .unwrap();
     print!("{}", String::from_utf8_lossy(&output.stdout));
