@@ -187,15 +187,30 @@ cpp_networks() {
   "$work/test_networks" examples/standing_talk.json "$CINECAM_TEST_WEIGHTS/g.safetensors" "$CINECAM_TEST_WEIGHTS/psi.safetensors"
 }
 step "C++ networks: adjustor, generator, stream (g++)" cpp_networks
-cpp_packages() {
-  bindings/cpp/install.sh "$work/prefix" "$target" &&
-  "${CXX[@]}" examples/cpp/shoot.cpp $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --cflags --libs cinecam) -o "$work/shoot-pc" &&
-  "$work/shoot-pc" examples/sitting.json "$work/sitting.json" &&
-  cmake -S examples/cpp -B "$work/cmake" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/cmake.log" &&
-  cmake --build "$work/cmake" >>"$work/cmake.log" &&
-  "$work/cmake/shoot" examples/lying.json "$work/lying.json" || { cat "$work/cmake.log" 2>/dev/null; return 1; }
+cpp_packages() {  # the top-level CMakeLists.txt, on the library already built (cargo sees nothing to do)
+  local cm=(-DCINECAM_CARGO_PROFILE=dev -DCINECAM_CARGO_TARGET_DIR="$(dirname "$target")")
+  { cmake -S . -B "$work/cmake-sdk" "${cm[@]}" && cmake --build "$work/cmake-sdk" && cmake --install "$work/cmake-sdk" --prefix "$work/prefix"; } >"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; return 1; }
+  # The installed library: real file stripped with its debug info in lib/.debug, and the SONAME links.
+  [ "$(readlink "$work/prefix/lib/libcinecam.so")" = libcinecam.so.0 ] && [ -L "$work/prefix/lib/libcinecam.so.0" ] &&
+  readelf -d "$work/prefix/lib/libcinecam.so.0" | grep -q 'Library soname: \[libcinecam.so.0\]' &&
+  ! readelf -S "$work/prefix/lib/libcinecam.so.0" | grep -q '\.debug_info' &&
+  readelf -S "$work/prefix/lib/.debug/$(readlink "$work/prefix/lib/libcinecam.so.0").debug" | grep -q '\.debug_info' || { echo "installed library: wrong links, SONAME or debug split"; ls -la "$work/prefix/lib" "$work/prefix/lib/.debug"; return 1; }
+  # pkg-config: a program records the SONAME and runs with the prefix's lib on its rpath.
+  local pc; pc=$(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --cflags --libs cinecam) &&
+  "${CXX[@]}" examples/cpp/shoot.cpp $pc -Wl,-rpath,"$work/prefix/lib" -o "$work/shoot-pc" &&
+  readelf -d "$work/shoot-pc" | grep -q 'NEEDED.*\[libcinecam.so.0\]' &&
+  (cd "$work" && env -u LD_LIBRARY_PATH ./shoot-pc "$repo/examples/sitting.json" sitting.json) || return 1
+  # find_package, add_subdirectory and FetchContent (pointed at this checkout) from examples/cpp.
+  local how
+  for how in package subdirectory fetch; do
+    { cmake -S examples/cpp -B "$work/consumer-$how" -DCINECAM_FROM=$how -DCMAKE_PREFIX_PATH="$work/prefix" \
+        -DFETCHCONTENT_SOURCE_DIR_CINECAM="$repo" "${cm[@]}" && cmake --build "$work/consumer-$how"; } >"$work/consumer.log" 2>&1 &&
+    (cd "$work" && env -u LD_LIBRARY_PATH "$work/consumer-$how/shoot" "$repo/examples/lying.json" "lying-$how.json") ||
+      { cat "$work/consumer.log"; echo "examples/cpp with CINECAM_FROM=$how failed"; return 1; }
+  done
+  echo "cmake --install, pkg-config, find_package, add_subdirectory and FetchContent all link and run"
 }
-step "C++ pkg-config and find_package(cinecam)" cpp_packages
+step "C++ packages: cmake --install, pkg-config, find_package, add_subdirectory, FetchContent" cpp_packages
 
 echo
 echo "== bindings summary"
