@@ -113,16 +113,6 @@ step "Unity .meta files" python3 "$pkg/Tests~/check_meta.py"
 step "Python (pytest)" bash -c 'cd bindings/python && python3 -m pytest -q -p no:cacheprovider'
 # The package is marked py.typed: its annotations must hold under the strictest settings.
 step "Python types (mypy --strict)" bash -c 'cd bindings/python && python3 -m mypy --strict --cache-dir=/dev/null -p cinecam'
-python_wheel() {
-  CINECAM_LIBRARY="$target/libcinecam.so" python3 -m pip wheel -q --no-deps -w "$work/wheel" bindings/python &&
-  rm -rf bindings/python/build bindings/python/*.egg-info &&
-  local whl=("$work"/wheel/cinecam-*-py3-none-linux_*.whl) &&
-  python3 -m zipfile -e "${whl[0]}" "$work/wheel/unpacked" &&
-  [ -f "$work/wheel/unpacked/cinecam/libcinecam.so" ] &&
-  (cd "$work" && env -u CINECAM_LIBRARY -u LD_LIBRARY_PATH PYTHONPATH="$work/wheel/unpacked" \
-     python3 -c "import cinecam; assert cinecam._native.find_library().startswith('$work'); cinecam.check_abi(); print('wheel', '$(basename "${whl[0]}")', 'loads its bundled', cinecam.version())")
-}
-step "Python wheel bundles the library" python_wheel
 
 # ---- docs/BINDINGS.md quick-starts (the blocks marked <!-- tested LANG -->) ---------------------
 quickstart() {  # quickstart LANG FILE [NAME]: writes the block marked `tested LANG` (or `tested LANG NAME`) to FILE
@@ -161,6 +151,24 @@ network_quickstarts() {
   "$work/networks_quickstart"
 }
 step "docs/BINDINGS.md network quick-starts (C#, Python, C++)" network_quickstarts
+
+# ---- Python packages: sdist -> manylinux wheel, installed where there is no Rust ----------------
+python_packages() {
+  bash scripts/build-wheel.sh "$work/dist" &&
+  python3 -m venv "$work/venv" && "$work/venv/bin/pip" install -q "$work"/dist/cinecam-*-manylinux_2_28_x86_64.whl &&
+  quickstart python "$work/quickstart.py" || return 1
+  # No cargo on the PATH, no CINECAM_* or LD_LIBRARY_PATH: the wheel's own library runs the quick-start.
+  local clean=(env -i HOME="$work" PATH="$work/venv/bin:/usr/bin:/bin")
+  (cd "$repo" && "${clean[@]}" python -c "import cinecam._native as n; assert n.find_library().startswith('$work/venv'), n.find_library()" &&
+   "${clean[@]}" python "$work/quickstart.py" > "$work/wheel-quickstart.txt") || return 1
+  # pip install -e: the package imports from bindings/python with the library built beside it.
+  CINECAM_LIBRARY="$target/libcinecam.so" "$work/venv/bin/pip" install -q --force-reinstall --no-deps -e bindings/python &&
+  (cd "$work" && "${clean[@]}" python -c "import cinecam, sys; assert cinecam.__file__.startswith('$repo/bindings/python'), cinecam.__file__; print('editable install loads', cinecam._native.find_library())")
+  local ok=$?
+  rm -rf bindings/python/cinecam/libcinecam.so bindings/python/build bindings/python/*.egg-info
+  return $ok
+}
+step "Python sdist -> manylinux_2_28 wheel (auditwheel), installed in a venv without Rust; pip install -e" python_packages
 
 # ---- C++ --------------------------------------------------------------------------------------
 CXX=(g++ -std=c++17 -Wall -Wextra -Werror -Wpedantic)
