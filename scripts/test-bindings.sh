@@ -53,13 +53,18 @@ fi
 export CINECAM_G_WEIGHTS="$CINECAM_TEST_WEIGHTS/g.safetensors"
 
 # ---- C# ---------------------------------------------------------------------------------------
+# The tests and other compiles may skip XML docs (-nowarn:1591); the bindings may not: build.sh
+# makes Cinecam.dll and Cinecam.xml with every warning an error, CS1591 (no doc comment) included,
+# and DocsTests checks Cinecam.xml has a summary for every visible member.
 MCS=(mcs -langversion:7.2 -nowarn:1591 -warnaserror)
 csharp() {
-  "${MCS[@]}" -unsafe -target:library -out:"$work/Cinecam.dll" bindings/csharp/src/*.cs &&
+  bindings/csharp/build.sh "$work" &&
   "${MCS[@]}" -unsafe -r:"$work/Cinecam.dll" -r:System.Core.dll -out:"$work/CinecamTests.exe" bindings/csharp/tests/*.cs &&
   mono "$work/CinecamTests.exe" 2>"$work/csharp.log" || { cat "$work/csharp.log"; return 1; }
 }
-step "C# bindings (drift + API, mono)" csharp
+step "C# bindings (XML docs, drift + API, mono)" csharp
+# No .NET SDK here to build Cinecam.csproj: check it asks for what build.sh builds.
+step "C# Cinecam.csproj matches build.sh" python3 bindings/csharp/tests/check_csproj.py
 
 # The drift tests must fail on a header that disagrees with the bindings.
 drift_catches() {

@@ -8,28 +8,48 @@ using Cinecam.Native;
 
 namespace Cinecam
 {
-    /// <summary>Mirrors cinecam_status; DriftTest checks every value against the header.</summary>
+    /// <summary>Why a call failed (<see cref="CinecamException.Status"/>): the C <c>cinecam_status</c>, value for value
+    /// (the drift test checks every value against the header).</summary>
     public enum Status
     {
+        /// <summary>Success (never carried by a <see cref="CinecamException"/>).</summary>
         Ok = 0,
+        /// <summary>A required pointer was NULL.</summary>
         NullPointer = 1,
+        /// <summary>A buffer has the wrong number of floats: a camera is 6, a pose 126, a motion T × 126.</summary>
         InvalidLength = 2,
+        /// <summary>A value is outside its documented range (intrinsics, options, emotion 0.05 to 3, dt, precision),
+        /// or the camera is inside the actor.</summary>
         InvalidArgument = 3,
+        /// <summary>NaN or infinity in a camera, pose or dt, or a network whose weights overflow on this input.</summary>
         NonFinite = 4,
+        /// <summary>Malformed scene JSON, BVH or weight file; the message names the place.</summary>
         ParseError = 5,
+        /// <summary>The camera sees no joint of the actor, so there is nothing to adjust: aim it at the actor first.</summary>
         NoJointOnFrame = 6,
+        /// <summary>An output buffer is too small; the bindings size their buffers, so callers should not see it.</summary>
         BufferTooSmall = 7,
+        /// <summary>The loaded library has another ABI than these bindings (<see cref="CinecamLibrary.CheckAbi"/>).</summary>
         AbiMismatch = 8,
+        /// <summary>Not in this build, e.g. no trained ψ or G embedded: load a weight file instead.</summary>
         NotAvailable = 9,
+        /// <summary>A bug in cinecam; the call had no effect and the library stays usable. Please report the message.</summary>
         InternalError = 10,
     }
 
-    /// <summary>A failed cinecam call: the native status and the library's message for it.</summary>
+    /// <summary>A failed cinecam call: the native status and the library's message for it. Every method of these
+    /// bindings that calls the library throws it instead of returning a status; the message is read on the failing
+    /// thread right after the call, so it is always this call's.</summary>
     public class CinecamException : Exception
     {
+        /// <summary>Why the call failed, for <c>catch (CinecamException e) when (e.Status == Status.NotAvailable)</c>.</summary>
         public Status Status { get; private set; }
+        /// <summary>The library's message, "function: what and where" (e.g. which float of which joint is NaN).</summary>
         public string NativeMessage { get; private set; }
 
+        /// <summary>Wraps a failed call; the bindings throw it, and hosts may too (e.g. in tests).</summary>
+        /// <param name="status">The native status.</param>
+        /// <param name="nativeMessage">The library's message for it.</param>
         public CinecamException(Status status, string nativeMessage)
             : base(string.Format("cinecam: {0}: {1}", status, nativeMessage))
         {
@@ -46,18 +66,38 @@ namespace Cinecam
         }
     }
 
-    public enum GateFit : uint { Vertical = 0, Horizontal = 1, Fill = 2, Overscan = 3 }
+    /// <summary>Which part of the sensor the image covers when the sensor and resolution aspects differ, as Unity's
+    /// Camera.gateFit (docs/CONVENTIONS.md). Unity's None (stretched pixels) is not supported.</summary>
+    public enum GateFit : uint
+    {
+        /// <summary>The sensor's full height; width = height × resolution aspect.</summary>
+        Vertical = 0,
+        /// <summary>The sensor's full width; height = width ÷ resolution aspect. Unity's and cinecam's default.</summary>
+        Horizontal = 1,
+        /// <summary>The largest region of the resolution's aspect inside the sensor.</summary>
+        Fill = 2,
+        /// <summary>The smallest region of the resolution's aspect that contains the sensor.</summary>
+        Overscan = 3,
+    }
 
-    /// <summary>Like Unity's physical camera (docs/CONVENTIONS.md).</summary>
+    /// <summary>Like Unity's physical camera (docs/CONVENTIONS.md). Start from <see cref="Default"/>: <c>new Intrinsics()</c>
+    /// is all zeros, which every call taking intrinsics refuses with InvalidArgument (as it does a resolution over 16384).</summary>
     [Serializable]
     public struct Intrinsics
     {
+        /// <summary>Focal length, millimetres (&gt; 0; default 35).</summary>
         public float FocalLengthMm;
+        /// <summary>Sensor width, millimetres (&gt; 0; default 36).</summary>
         public float SensorWidthMm;
+        /// <summary>Sensor height, millimetres (&gt; 0; default 24).</summary>
         public float SensorHeightMm;
+        /// <summary>Image width, pixels (1 to 16384; default 1920).</summary>
         public uint WidthPx;
+        /// <summary>Image height, pixels (1 to 16384; default 1080).</summary>
         public uint HeightPx;
+        /// <summary>Which part of the sensor the image covers (default Horizontal, as Unity).</summary>
         public GateFit GateFit;
+        /// <summary>Near clip, metres (&gt; 0; default 0.1): nearer joints count as off frame.</summary>
         public float NearClipM;
 
         /// <summary>35 mm, 36×24 mm sensor, 1920×1080, horizontal fit, near 0.1 m (from the library).</summary>
@@ -72,6 +112,7 @@ namespace Cinecam
         }
 
         /// <summary>Vertical and horizontal field of view, degrees; Unity's Camera.fieldOfView is the vertical one.</summary>
+        /// <exception cref="CinecamException">InvalidArgument for degenerate intrinsics (no field of view strictly between 0° and 180°).</exception>
         public unsafe void GetFieldOfView(out float verticalDeg, out float horizontalDeg)
         {
             cinecam_intrinsics n = ToNative();
@@ -81,6 +122,7 @@ namespace Cinecam
             horizontalDeg = h;
         }
 
+        /// <summary>The same values as the C struct, for calls to <see cref="NativeMethods"/>.</summary>
         public cinecam_intrinsics ToNative()
         {
             return new cinecam_intrinsics
@@ -90,6 +132,8 @@ namespace Cinecam
             };
         }
 
+        /// <summary>The same values from the C struct.</summary>
+        /// <param name="n">Intrinsics from a native call.</param>
         public static Intrinsics FromNative(cinecam_intrinsics n)
         {
             return new Intrinsics
@@ -100,16 +144,24 @@ namespace Cinecam
         }
     }
 
-    /// <summary>Options of the composition analysis and the exact adjuster.</summary>
+    /// <summary>Options of the composition analysis and the exact adjuster; out-of-range values throw InvalidArgument
+    /// where they are used.</summary>
     [Serializable]
     public struct AdjustOptions
     {
+        /// <summary>σ of the body-centre weights around the torso, metres (&gt; 0; default 0.35).</summary>
         public float BodySigmaM;
+        /// <summary>Head-minus-hips height at or above which the actor counts as standing, metres (default 0.35).</summary>
         public float LieThresholdM;
+        /// <summary>Largest camera move the exact adjuster may use, metres (≥ 0; default 2).</summary>
         public float MaxTranslationM;
+        /// <summary>Distance from the line still counted as on it, pixels (&gt; 0; default 0.05).</summary>
         public float TolerancePx;
+        /// <summary>Minimum distance from the camera to any joint and to the ground, metres (≥ 0; default 0.25). A start
+        /// camera closer than this to a joint is refused (InvalidArgument); 0 turns the check off.</summary>
         public float ClearanceM;
 
+        /// <summary>The library's defaults. Start from these: <c>new AdjustOptions()</c> is all zeros, which the library refuses.</summary>
         public static unsafe AdjustOptions Default
         {
             get
@@ -124,6 +176,7 @@ namespace Cinecam
             }
         }
 
+        /// <summary>The same values as the C struct, for calls to <see cref="NativeMethods"/>.</summary>
         public cinecam_adjust_options ToNative()
         {
             return new cinecam_adjust_options
@@ -134,7 +187,19 @@ namespace Cinecam
         }
     }
 
-    public enum ShotSide { Front = 0, Right = 1, Back = 2, Left = 3 }
+    /// <summary>Where the camera stands relative to the actor's facing (Algorithm 1's sectors of
+    /// <see cref="Composition.RelativeAngleDeg"/>).</summary>
+    public enum ShotSide
+    {
+        /// <summary>In front of the actor: the relative angle is under 45° or over 315°.</summary>
+        Front = 0,
+        /// <summary>On the actor's right: 45° to 135°.</summary>
+        Right = 1,
+        /// <summary>Behind the actor: 135° to 225°.</summary>
+        Back = 2,
+        /// <summary>On the actor's left: 225° to 315°.</summary>
+        Left = 3,
+    }
 
     /// <summary>The composition of one pose seen from one camera.</summary>
     public sealed class Composition
@@ -145,11 +210,18 @@ namespace Cinecam
         public float[] CandidatesPx;
         /// <summary>Distance to the nearer candidate, pixels; null without a body centre.</summary>
         public float? RotsftPx;
+        /// <summary>Angle about +Y from the actor's facing (taken from the hips) to the camera, degrees in [0, 360):
+        /// 0 front, 90 on the actor's right.</summary>
         public float RelativeAngleDeg;
+        /// <summary>Head height minus hips height, metres; standing when at least LieThresholdM.</summary>
         public float HeadPelvisHeightM;
+        /// <summary>21 flags, one per joint in HumanBodyBones order (docs/CONVENTIONS.md): on frame and in front of the near clip.</summary>
         public bool[] Visible;
+        /// <summary>How many of the 21 joints are on frame.</summary>
         public int VisibleCount;
+        /// <summary>Standing (sitting and crouching count) rather than lying; picks Algorithm 1's branch.</summary>
         public bool Standing;
+        /// <summary>The sector of RelativeAngleDeg the camera is in.</summary>
         public ShotSide ShotSide;
 
         internal static unsafe Composition FromNative(cinecam_composition* n)
@@ -175,17 +247,48 @@ namespace Cinecam
     }
 
     /// <summary>How G stores its GRU's recurrent weights (Generator.WithPrecision).</summary>
-    public enum Precision { F32 = (int)NativeMethods.CINECAM_PRECISION_F32, Bf16 = (int)NativeMethods.CINECAM_PRECISION_BF16 }
+    public enum Precision
+    {
+        /// <summary>The recurrent weights as trained.</summary>
+        F32 = (int)NativeMethods.CINECAM_PRECISION_F32,
+        /// <summary>The GRU's recurrent weights rounded to bfloat16 (arithmetic stays f32; cameras within 5e-3 of F32).
+        /// One-way: a Bf16 generator cannot go back to F32.</summary>
+        Bf16 = (int)NativeMethods.CINECAM_PRECISION_BF16,
+    }
 
-    public enum AdjustMethod { Unchanged = 0, PanTilt = 1, PanTiltRoll = 2, MoveAndPanTilt = 3, Partial = 4, Network = (int)NativeMethods.CINECAM_ADJUST_METHOD_NETWORK }
+    /// <summary>How an adjustment moved the camera (<see cref="AdjustReport.Method"/>).</summary>
+    public enum AdjustMethod
+    {
+        /// <summary>The camera was already on its third; nothing moved.</summary>
+        Unchanged = 0,
+        /// <summary>Turned in place (pan and tilt).</summary>
+        PanTilt = 1,
+        /// <summary>Turned in place with roll as well.</summary>
+        PanTiltRoll = 2,
+        /// <summary>Moved (dolly, truck or crane, within MaxTranslationM) and turned.</summary>
+        MoveAndPanTilt = 3,
+        /// <summary>No exact solution: the best partial turn that keeps every joint's visibility (Solved is false).</summary>
+        Partial = 4,
+        /// <summary>Adjusted by the network ψ (<see cref="Adjustor"/>).</summary>
+        Network = (int)NativeMethods.CINECAM_ADJUST_METHOD_NETWORK,
+    }
 
     /// <summary>What one adjustment achieved (the paper's Table I metrics).</summary>
     public struct AdjustReport
     {
-        /// <summary>RoTSft before and after, pixels; −1 when no joint is on frame.</summary>
-        public float RotsftBeforePx, RotsftAfterPx;
-        public float AdjDisM, VisAccPct, AestheticLoss;
+        /// <summary>RoTSft (body centre to the nearer third's candidate) of the input camera, pixels; −1 without a body centre.</summary>
+        public float RotsftBeforePx;
+        /// <summary>RoTSft of the adjusted camera, pixels; −1 without a body centre.</summary>
+        public float RotsftAfterPx;
+        /// <summary>How far the camera's position moved, metres.</summary>
+        public float AdjDisM;
+        /// <summary>Share of the 21 joints whose on-frame visibility is unchanged, percent.</summary>
+        public float VisAccPct;
+        /// <summary>The paper's L_aes = L_cmp + 0.25·L_adj + 0.01·L_vis of the result (docs/CONVENTIONS.md); lower is better.</summary>
+        public float AestheticLoss;
+        /// <summary>How the camera was moved.</summary>
         public AdjustMethod Method;
+        /// <summary>True when the body centre is on its line and every joint kept its visibility.</summary>
         public bool Solved;
 
         internal static AdjustReport FromNative(cinecam_adjust_report n)
@@ -201,10 +304,14 @@ namespace Cinecam
     /// <summary>Library-wide calls: version, ABI check, projection and composition.</summary>
     public static unsafe class CinecamLibrary
     {
+        /// <summary>Joints in a pose: 21, in Unity's HumanBodyBones order.</summary>
         public const int JointCount = (int)NativeMethods.CINECAM_JOINT_COUNT;
+        /// <summary>Floats in one pose: 21 joints × [x, y, z, yaw, pitch, roll] = 126.</summary>
         public const int PoseFloats = (int)NativeMethods.CINECAM_POSE_FLOATS;
+        /// <summary>Floats in one camera: [x, y, z, yaw, pitch, roll] = 6 (metres, degrees).</summary>
         public const int PlacementFloats = (int)NativeMethods.CINECAM_PLACEMENT_FLOATS;
 
+        /// <summary>The loaded library's version, e.g. "0.1.0".</summary>
         public static string Version { get { return Utf8(NativeMethods.cinecam_version()); } }
 
         /// <summary>The ABI version of the loaded library; these bindings were written for NativeMethods.CINECAM_ABI_VERSION.</summary>
@@ -213,16 +320,21 @@ namespace Cinecam
         /// <summary>The native message of the last failed call on this thread ("" after a success).</summary>
         public static string LastErrorMessage { get { return Utf8(NativeMethods.cinecam_last_error_message()); } }
 
-        /// <summary>Native handles (adjusters, scenes) currently alive; for leak checks.</summary>
+        /// <summary>Native objects made by these classes and not yet freed (every handle type); for leak checks.</summary>
         public static long LiveHandles { get { return HandleCounter.Live; } }
 
-        /// <summary>Throws CinecamException(AbiMismatch) unless the loaded library has the ABI these bindings were written for.</summary>
+        /// <summary>Throws unless the loaded library has the ABI these bindings were written for; call it once at start-up.</summary>
+        /// <exception cref="CinecamException">AbiMismatch, naming both versions.</exception>
         public static void CheckAbi()
         {
             CinecamException.Check(NativeMethods.cinecam_check_abi(NativeMethods.CINECAM_ABI_VERSION));
         }
 
-        /// <summary>Projects 21 joints: writes 42 floats (u, v per joint) and 21 on-frame flags.</summary>
+        /// <summary>Projects the 21 joints of <paramref name="pose"/> (126 floats) through <paramref name="camera"/> (6 floats):
+        /// writes exactly 42 floats (u, v per joint, pixels, top-left origin) to <paramref name="outUv"/> and 21 bytes (1 on frame)
+        /// to <paramref name="outVisible"/>. Joints behind the camera get (0, 0).</summary>
+        /// <exception cref="CinecamException">InvalidLength for any other buffer length, NonFinite for NaN,
+        /// InvalidArgument for bad intrinsics.</exception>
         public static void ProjectPose(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose,
             Span<float> outUv, Span<byte> outVisible)
         {
@@ -235,7 +347,10 @@ namespace Cinecam
                     uv, Len(outUv.Length), vis, Len(outVisible.Length)));
         }
 
-        /// <summary>Body centre, visibility, shot side and Algorithm 1's candidates; options null for the defaults.</summary>
+        /// <summary>Body centre, visibility, shot side and Algorithm 1's candidates of <paramref name="pose"/> (126 floats) seen
+        /// from <paramref name="camera"/> (6 floats); <paramref name="options"/> null for the defaults. A camera that sees no joint
+        /// is not an error: the result has no body centre.</summary>
+        /// <exception cref="CinecamException">InvalidLength, NonFinite, or InvalidArgument for bad intrinsics or options.</exception>
         public static Composition EvaluateComposition(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose,
             AdjustOptions? options = null)
         {
@@ -285,7 +400,9 @@ namespace Cinecam
     {
         readonly cinecam_exact_adjustor handle;
 
-        /// <param name="options">null for the library's defaults.</param>
+        /// <summary>Makes an exact adjuster; dispose it to free the native object.</summary>
+        /// <param name="options">null for the library's defaults (<see cref="AdjustOptions.Default"/>).</param>
+        /// <exception cref="CinecamException">InvalidArgument for out-of-range options.</exception>
         public ExactAdjustor(AdjustOptions? options = null)
         {
             cinecam_adjust_options o = options.HasValue ? options.Value.ToNative() : default(cinecam_adjust_options);
@@ -293,8 +410,12 @@ namespace Cinecam
             HandleCounter.Created();
         }
 
-        /// <summary>Adjusts <paramref name="camera"/> (6 floats) for <paramref name="pose"/> (126 floats) into
-        /// <paramref name="outCamera"/> (6 floats; may be the same memory as camera).</summary>
+        /// <summary>Moves <paramref name="camera"/> (6 floats) as little as possible so the body centre of <paramref name="pose"/>
+        /// (126 floats) lies on its rule-of-thirds line with every joint's visibility kept; writes the result to
+        /// <paramref name="outCamera"/> (6 floats; may be the same memory as camera). When the report's Solved is false the
+        /// result is the best partial turn.</summary>
+        /// <exception cref="CinecamException">NoJointOnFrame when the camera sees no joint; InvalidArgument when it is closer
+        /// than ClearanceM to a joint or the intrinsics are bad; InvalidLength or NonFinite for bad buffers.</exception>
         public AdjustReport Adjust(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, Span<float> outCamera)
         {
             cinecam_intrinsics n = intrinsics.ToNative();
@@ -307,7 +428,7 @@ namespace Cinecam
             return AdjustReport.FromNative(report);
         }
 
-        /// <summary>Returns the adjusted camera as a new array.</summary>
+        /// <summary>As the Span overload, returning the adjusted camera as a new 6-float array.</summary>
         public float[] Adjust(Intrinsics intrinsics, float[] camera, float[] pose, out AdjustReport report)
         {
             var result = new float[CinecamLibrary.PlacementFloats];
@@ -315,8 +436,10 @@ namespace Cinecam
             return result;
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return handle.IsClosed; } }
 
+        /// <summary>Frees the native object now rather than at finalization. Calling it again does nothing.</summary>
         public void Dispose() { handle.Dispose(); }
     }
 
@@ -325,11 +448,15 @@ namespace Cinecam
     {
         readonly cinecam_scene handle;
 
+        /// <summary>Frames of the actor (T ≥ 1).</summary>
         public int FrameCount { get; private set; }
+        /// <summary>Frames per second of the scene's motion.</summary>
         public float Fps { get; private set; }
+        /// <summary>The scene's emotion E, 0.05 to 3 (below 1 relaxed, above 1 tense; 1 for an imported BVH).</summary>
         public float Emotion { get; private set; }
         /// <summary>The rough initial camera C0 [x, y, z, yaw, pitch, roll].</summary>
         public float[] Camera { get; private set; }
+        /// <summary>The scene's camera intrinsics.</summary>
         public Intrinsics Intrinsics { get; private set; }
 
         Scene(cinecam_scene handle)
@@ -345,12 +472,15 @@ namespace Cinecam
             Intrinsics = Intrinsics.FromNative(info.intrinsics);
         }
 
-        /// <summary>Parses scene JSON; throws CinecamException(ParseError) with the place and reason.</summary>
+        /// <summary>Parses scene JSON (docs/SCENE_FORMAT.md). Dispose the scene to free the native copy.</summary>
+        /// <exception cref="CinecamException">ParseError with the place and reason (also for an emotion outside 0.05 to 3).</exception>
         public static Scene FromJson(string json)
         {
             return FromJson(Encoding.UTF8.GetBytes(json));
         }
 
+        /// <summary>Parses scene JSON from UTF-8 bytes (no terminator needed).</summary>
+        /// <exception cref="CinecamException">ParseError with the place and reason.</exception>
         public static Scene FromJson(byte[] utf8)
         {
             cinecam_scene h;
@@ -359,9 +489,10 @@ namespace Cinecam
             return Wrap(h);
         }
 
-        /// <summary>A scene from BVH text (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs), retargeted to the 21
-        /// joints, resampled to <paramref name="fps"/>, the floor at y = 0, with a rough full-shot camera.
-        /// A malformed file throws CinecamException(ParseError) naming the line.</summary>
+        /// <summary>A scene from a BVH file's bytes (Unity, Mixamo, CMU, Daz, Bandai or LAFAN1 rigs), retargeted to the 21
+        /// joints, resampled to <paramref name="fps"/> (1 to 1000; 0 also means 30), the floor at y = 0, with a rough full-shot camera and E = 1.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="bvh"/> is null.</exception>
+        /// <exception cref="CinecamException">ParseError naming the line of a malformed file; InvalidArgument for a bad fps.</exception>
         public static Scene FromBvh(byte[] bvh, float fps = 30f)
         {
             if (bvh == null) throw new ArgumentNullException("bvh");
@@ -371,14 +502,14 @@ namespace Cinecam
             return Wrap(h);
         }
 
-        /// <summary>FromBvh on BVH text.</summary>
+        /// <summary>FromBvh on BVH text (encoded as UTF-8).</summary>
         public static Scene FromBvh(string bvh, float fps = 30f)
         {
             if (bvh == null) throw new ArgumentNullException("bvh");
             return FromBvh(Encoding.UTF8.GetBytes(bvh), fps);
         }
 
-        /// <summary>FromBvh on a .bvh file.</summary>
+        /// <summary>FromBvh on a .bvh file; File.ReadAllBytes's IO exceptions pass through.</summary>
         public static Scene LoadBvh(string path, float fps = 30f)
         {
             if (path == null) throw new ArgumentNullException("path");
@@ -387,7 +518,8 @@ namespace Cinecam
 
         /// <summary>Shoots the scene's whole screenplay with G: each segment continues from the last camera or cuts to a
         /// freshly adjusted placement (by <paramref name="adjustor"/>, ψ, or the exact adjuster when null); one shot when it
-        /// has none. Returns FrameCount × 6 floats.</summary>
+        /// has none. Returns FrameCount × 6 floats; the same seed gives the same cameras.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="generator"/> is null.</exception>
         public float[] Generate(Generator generator, Adjustor adjustor = null, ulong seed = 0)
         {
             if (generator == null) throw new ArgumentNullException("generator");
@@ -422,7 +554,7 @@ namespace Cinecam
             }
         }
 
-        /// <summary>The actor's frames, FrameCount × 126 floats.</summary>
+        /// <summary>A copy of the actor's frames, FrameCount × 126 floats (one pose per frame).</summary>
         public float[] GetFrames()
         {
             var frames = new float[FrameCount * CinecamLibrary.PoseFloats];
@@ -431,7 +563,9 @@ namespace Cinecam
             return frames;
         }
 
-        /// <summary>Trajectory JSON for cameras (FrameCount × 6 floats), with per-frame composition metrics.</summary>
+        /// <summary>The trajectory file (JSON) for <paramref name="cameras"/> (exactly FrameCount × 6 floats), with per-frame
+        /// composition metrics (format "cinecam-trajectory", docs/SCENE_FORMAT.md).</summary>
+        /// <exception cref="CinecamException">InvalidLength for another length, NonFinite for NaN.</exception>
         public string TrajectoryToJson(ReadOnlySpan<float> cameras)
         {
             fixed (float* c = &MemoryMarshal.GetReference(cameras))
@@ -448,8 +582,10 @@ namespace Cinecam
             }
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return handle.IsClosed; } }
 
+        /// <summary>Frees the native object now rather than at finalization. Calling it again does nothing.</summary>
         public void Dispose() { handle.Dispose(); }
     }
 
@@ -528,13 +664,20 @@ namespace Cinecam
             () => new Adjustor(), NativeMethods.cinecam_adjustor_new_default, NativeMethods.cinecam_adjustor_new_from_file,
             NativeMethods.cinecam_adjustor_new_from_bytes);
 
-        /// <summary>The trained ψ compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
+        /// <summary>The trained ψ compiled into the library. Dispose it to free the native object.</summary>
+        /// <exception cref="CinecamException">NotAvailable when this build embeds none: load a weight file instead.</exception>
         public static Adjustor Default() { return Loader.Default(); }
 
-        /// <summary>ψ from a weight file (safetensors); ParseError names what is wrong with it.</summary>
+        /// <summary>ψ from a safetensors weight file (docs/MODELS.md); a relative <paramref name="path"/> is resolved by the
+        /// library against the process's working directory.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="path"/> is null.</exception>
+        /// <exception cref="CinecamException">InvalidArgument when the file cannot be read; ParseError naming what is wrong
+        /// (truncated, not cinecam's, a G file, a wrong shape); NonFinite for a NaN weight.</exception>
         public static Adjustor FromFile(string path) { return Loader.FromFile(path); }
 
-        /// <summary>ψ from the bytes of a weight file.</summary>
+        /// <summary>ψ from the bytes of a weight file; the bytes are only read during the call.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="weights"/> is null.</exception>
+        /// <exception cref="CinecamException">ParseError or NonFinite, as FromFile.</exception>
         public static Adjustor FromBytes(byte[] weights) { return Loader.FromBytes(weights); }
 
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
@@ -557,7 +700,7 @@ namespace Cinecam
             return AdjustReport.FromNative(report);
         }
 
-        /// <summary>Returns the adjusted camera as a new array.</summary>
+        /// <summary>As the Span overload, returning the adjusted camera as a new 6-float array.</summary>
         public float[] Adjust(Intrinsics intrinsics, float[] camera, float[] pose, out AdjustReport report)
         {
             var result = new float[CinecamLibrary.PlacementFloats];
@@ -579,6 +722,7 @@ namespace Cinecam
             return result;
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return IsClosed; } }
     }
 
@@ -592,13 +736,20 @@ namespace Cinecam
             () => new Generator(), NativeMethods.cinecam_generator_new_default, NativeMethods.cinecam_generator_new_from_file,
             NativeMethods.cinecam_generator_new_from_bytes);
 
-        /// <summary>The trained G compiled into the library; throws CinecamException(NotAvailable) when this build has none.</summary>
+        /// <summary>The trained G compiled into the library. Dispose it to free the native object.</summary>
+        /// <exception cref="CinecamException">NotAvailable when this build embeds none: load a weight file instead.</exception>
         public static Generator Default() { return Loader.Default(); }
 
-        /// <summary>G from a weight file (safetensors); ParseError names what is wrong with it (e.g. a ψ file).</summary>
+        /// <summary>G from a safetensors weight file (docs/MODELS.md); a relative <paramref name="path"/> is resolved by the
+        /// library against the process's working directory.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="path"/> is null.</exception>
+        /// <exception cref="CinecamException">InvalidArgument when the file cannot be read; ParseError naming what is wrong
+        /// (truncated, not cinecam's, a ψ file, a wrong shape); NonFinite for a NaN weight.</exception>
         public static Generator FromFile(string path) { return Loader.FromFile(path); }
 
-        /// <summary>G from the bytes of a weight file.</summary>
+        /// <summary>G from the bytes of a weight file; the bytes are only read during the call.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="weights"/> is null.</exception>
+        /// <exception cref="CinecamException">ParseError or NonFinite, as FromFile.</exception>
         public static Generator FromBytes(byte[] weights) { return Loader.FromBytes(weights); }
 
         /// <summary>The weight file's metadata (architecture, provenance, "trained") as JSON.</summary>
@@ -608,7 +759,9 @@ namespace Cinecam
         }
 
         /// <summary>A new Generator with these weights and the recurrent ones stored at <paramref name="precision"/>
-        /// (Bf16: half the recurrent weights' bytes, within 5e-3 of f32; speed in docs/KERNELS.md); this one is unchanged.</summary>
+        /// (Bf16: half the recurrent weights' bytes, within 5e-3 of f32; speed in docs/KERNELS.md); this one is unchanged.
+        /// Dispose the new one as well.</summary>
+        /// <exception cref="CinecamException">InvalidArgument for F32 from a Bf16 generator (the rounding cannot be undone).</exception>
         public Generator WithPrecision(Precision precision)
         {
             cinecam_generator raw;
@@ -621,7 +774,9 @@ namespace Cinecam
         /// <summary>A camera per frame for <paramref name="motion"/> (T × 126 floats) under one emotion for the
         /// whole shot, from <paramref name="camera"/> (6 floats); returns T × 6 floats. With
         /// <paramref name="adjust"/> the start camera is first moved onto a third, by <paramref name="adjustor"/>
-        /// (ψ) or, when it is null, by the exact adjuster.</summary>
+        /// (ψ) or, when it is null, by the exact adjuster. The same inputs and seed give bit-identical cameras.</summary>
+        /// <exception cref="CinecamException">InvalidLength (motion not T × 126, camera not 6 floats); InvalidArgument for an
+        /// emotion outside 0.05 to 3 or bad intrinsics; NonFinite for NaN; with adjust, the adjuster's errors too.</exception>
         public float[] Generate(Intrinsics intrinsics, ReadOnlySpan<float> motion, float emotion, ReadOnlySpan<float> camera,
             ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
         {
@@ -629,7 +784,7 @@ namespace Cinecam
             return Generate(intrinsics, motion, new ReadOnlySpan<float>(&e, 1), camera, seed, adjust, adjustor);
         }
 
-        /// <summary>As above with one emotion per frame (<paramref name="emotion"/> T values, or 1).</summary>
+        /// <summary>As the other Generate with one emotion per frame (<paramref name="emotion"/> T values, or 1).</summary>
         public float[] Generate(Intrinsics intrinsics, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotion, ReadOnlySpan<float> camera,
             ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
         {
@@ -638,7 +793,7 @@ namespace Cinecam
             return result;
         }
 
-        /// <summary>Generate into a caller buffer (<paramref name="outCameras"/> T × 6 floats), for hosts that reuse memory.</summary>
+        /// <summary>Generate into a caller buffer (<paramref name="outCameras"/> exactly T × 6 floats), for hosts that reuse memory.</summary>
         public void GenerateInto(Intrinsics intrinsics, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotion, ReadOnlySpan<float> camera,
             Span<float> outCameras, ulong seed = 0, bool adjust = true, Adjustor adjustor = null)
         {
@@ -655,6 +810,8 @@ namespace Cinecam
         /// <summary>emotions.Length shots of <paramref name="frames"/> frames: <paramref name="motion"/> batch × frames × 126,
         /// <paramref name="emotions"/> one per shot, <paramref name="cameras"/> batch × 6; returns batch × frames × 6.
         /// Shot k equals Generate with seed + k. <paramref name="threads"/> (0 or 1: this thread) splits the batch.</summary>
+        /// <exception cref="ArgumentOutOfRangeException"><paramref name="frames"/> or <paramref name="threads"/> is negative.</exception>
+        /// <exception cref="CinecamException">As Generate, for any shot.</exception>
         public float[] GenerateBatch(Intrinsics intrinsics, int frames, ReadOnlySpan<float> motion, ReadOnlySpan<float> emotions,
             ReadOnlySpan<float> cameras, ulong seed = 0, bool adjust = true, Adjustor adjustor = null, int threads = 1)
         {
@@ -686,6 +843,7 @@ namespace Cinecam
             return new GeneratorStream(this, startCamera, emotion, seed);
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return IsClosed; } }
     }
 
@@ -694,7 +852,13 @@ namespace Cinecam
     /// adjust off. Keeps working after its Generator is disposed (the weights are shared). One thread at a time.</summary>
     public sealed unsafe class GeneratorStream : cinecam_stream
     {
+        /// <summary>Starts a stream of <paramref name="generator"/>; dispose it to free the native object.</summary>
+        /// <param name="generator">The G to run; it may be disposed while the stream lives.</param>
         /// <param name="startCamera">6 floats, already adjusted (Generate's adjust flag does not apply here).</param>
+        /// <param name="emotion">E for the whole shot, 0.05 to 3 (below 1 relaxed, above 1 tense).</param>
+        /// <param name="seed">Seeds G's noise; the same seed gives the same cameras.</param>
+        /// <exception cref="ArgumentNullException"><paramref name="generator"/> is null.</exception>
+        /// <exception cref="CinecamException">InvalidLength, NonFinite or InvalidArgument for a bad camera or emotion.</exception>
         public GeneratorStream(Generator generator, ReadOnlySpan<float> startCamera, float emotion, ulong seed = 0)
         {
             if (generator == null) throw new ArgumentNullException("generator");
@@ -709,7 +873,9 @@ namespace Cinecam
             }
         }
 
-        /// <summary>The camera (6 floats into <paramref name="outCamera"/>) for the next pose (126 floats).</summary>
+        /// <summary>The camera (6 floats into <paramref name="outCamera"/>) for the next pose (126 floats), one model frame
+        /// (1/30 s) after the previous one.</summary>
+        /// <exception cref="CinecamException">InvalidLength or NonFinite for a bad pose or buffer.</exception>
         public void Push(ReadOnlySpan<float> pose, Span<float> outCamera)
         {
             fixed (float* p = &MemoryMarshal.GetReference(pose))
@@ -717,7 +883,7 @@ namespace Cinecam
                 CinecamException.Check(NativeMethods.cinecam_stream_push(this, p, CinecamLibrary.Len(pose.Length), o, CinecamLibrary.Len(outCamera.Length)));
         }
 
-        /// <summary>The camera for the next pose, as a new array.</summary>
+        /// <summary>The camera for the next pose, as a new 6-float array.</summary>
         public float[] Push(ReadOnlySpan<float> pose)
         {
             var result = new float[CinecamLibrary.PlacementFloats];
@@ -731,6 +897,7 @@ namespace Cinecam
             CinecamException.Check(NativeMethods.cinecam_stream_reset(this));
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return IsClosed; } }
     }
     // --- end networks ---
@@ -738,7 +905,21 @@ namespace Cinecam
     // --- live loop (docs/LIVE.md) ---
 
     /// <summary>The director's artist styles, in the order cinecam_director_stream_new takes them.</summary>
-    public enum DirectorStyle : uint { Steady = 0, Handheld = 1, PushIn = 2, LateralTrack = 3, OrbitDrift = 4, Crane = 5 }
+    public enum DirectorStyle : uint
+    {
+        /// <summary>Follows the actor with smooth springs; little drift.</summary>
+        Steady = 0,
+        /// <summary>Follows with looser springs and a constant operator sway, even when calm.</summary>
+        Handheld = 1,
+        /// <summary>Follows while dollying in, eased over the shot's duration.</summary>
+        PushIn = 2,
+        /// <summary>Trucks along with the actor's travel, keeping height.</summary>
+        LateralTrack = 3,
+        /// <summary>Follows while slowly orbiting the actor, eased over the shot's duration.</summary>
+        OrbitDrift = 4,
+        /// <summary>Follows while craning up or down, eased over the shot's duration.</summary>
+        Crane = 5,
+    }
 
     /// <summary>A camera trajectory evaluated at any time: the same bits for the same time in any order,
     /// so Timeline scrubbing and reverse playback are exact. Immutable: share one across threads.</summary>
@@ -749,7 +930,12 @@ namespace Cinecam
 
         readonly cinecam_trajectory handle;
 
-        /// <param name="cameras">T × 6 floats [x, y, z, yaw, pitch, roll], one every 1/<paramref name="fps"/> s.</param>
+        /// <summary>A trajectory through <paramref name="cameras"/>: positions on a C1 Catmull-Rom spline, rotations on a
+        /// spline of unit quaternions. The cameras are copied; dispose it to free the native object.</summary>
+        /// <param name="cameras">T × 6 floats [x, y, z, yaw, pitch, roll], one every 1/<paramref name="fps"/> s; T ≥ 1.</param>
+        /// <param name="fps">Camera rate, frames per second.</param>
+        /// <exception cref="CinecamException">InvalidLength for no cameras or a length not a multiple of 6, NonFinite
+        /// for NaN, InvalidArgument for a bad fps.</exception>
         public Trajectory(ReadOnlySpan<float> cameras, float fps)
         {
             fixed (float* c = &MemoryMarshal.GetReference(cameras))
@@ -768,13 +954,15 @@ namespace Cinecam
             }
         }
 
-        /// <summary>Writes the camera at <paramref name="time"/> seconds (held outside [0, Duration]) to 6 floats.</summary>
+        /// <summary>Writes the camera at <paramref name="time"/> seconds (held at the ends outside [0, Duration]) to
+        /// <paramref name="outCamera"/> (exactly 6 floats).</summary>
         public void Sample(double time, Span<float> outCamera)
         {
             fixed (float* o = &MemoryMarshal.GetReference(outCamera))
                 CinecamException.Check(NativeMethods.cinecam_trajectory_sample(handle, time, o, CinecamLibrary.Len(outCamera.Length)));
         }
 
+        /// <summary>The camera at <paramref name="time"/> seconds as a new 6-float array.</summary>
         public float[] Sample(double time)
         {
             var camera = new float[CinecamLibrary.PlacementFloats];
@@ -783,7 +971,10 @@ namespace Cinecam
         }
 
         /// <summary>Keys (KeyCount × BakedKeyFloats floats) sampled at <paramref name="rateHz"/>, keeping only those that
-        /// per-channel Hermite curves (AnimationCurve) through the others cannot reproduce within the tolerances.</summary>
+        /// per-channel Hermite curves (AnimationCurve) through the others cannot reproduce within
+        /// <paramref name="positionToleranceM"/> metres and <paramref name="angleToleranceDeg"/> degrees.</summary>
+        /// <exception cref="CinecamException">InvalidArgument for a rate outside (0, 1000] Hz, a negative tolerance, or more
+        /// samples than the bake allows (lower the rate or split the shot).</exception>
         public float[] Bake(float rateHz, float positionToleranceM = 0.001f, float angleToleranceDeg = 0.05f)
         {
             UIntPtr count;
@@ -796,8 +987,10 @@ namespace Cinecam
             return keys;
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return handle.IsClosed; } }
 
+        /// <summary>Frees the native object now rather than at finalization. Calling it again does nothing.</summary>
         public void Dispose() { handle.Dispose(); }
     }
 
@@ -810,12 +1003,28 @@ namespace Cinecam
 
         internal LiveStream() { }
 
+        /// <summary>The stream's native push: Push's arguments as pointers and lengths.</summary>
+        /// <param name="pose">126 floats.</param>
+        /// <param name="poseLen">Floats at <paramref name="pose"/>.</param>
+        /// <param name="dt">Seconds since the previous push.</param>
+        /// <param name="outCamera">Receives 6 floats.</param>
+        /// <param name="outCameraLen">Floats at <paramref name="outCamera"/>.</param>
+        /// <returns>The native status; the caller checks it.</returns>
         protected abstract cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen);
+        /// <summary>The stream's native reset.</summary>
+        /// <param name="camera">6 floats, or null for the stream's first camera.</param>
+        /// <param name="cameraLen">Floats at <paramref name="camera"/>.</param>
+        /// <returns>The native status; the caller checks it.</returns>
         protected abstract cinecam_status NativeReset(float* camera, UIntPtr cameraLen);
+        /// <summary>The stream's native latency query.</summary>
+        /// <param name="seconds">Receives the latency.</param>
+        /// <returns>The native status; the caller checks it.</returns>
         protected abstract cinecam_status NativeLatency(double* seconds);
 
         /// <summary>Pushes one frame: the pose (126 floats) and the seconds since the previous push; writes the camera
         /// (6 floats). dt = 0 returns the last camera; a gap over 0.5 s restarts the stream's camera from it.</summary>
+        /// <exception cref="CinecamException">NonFinite for a NaN or infinite dt, InvalidArgument for a negative one (time cannot
+        /// run backwards: Reset for a cut); the stream is then unchanged. InvalidLength or NonFinite for a bad pose.</exception>
         public void Push(ReadOnlySpan<float> pose, float dt, Span<float> outCamera)
         {
             fixed (float* p = &MemoryMarshal.GetReference(pose))
@@ -823,6 +1032,7 @@ namespace Cinecam
                 CinecamException.Check(NativePush(p, CinecamLibrary.Len(pose.Length), dt, o, CinecamLibrary.Len(outCamera.Length)));
         }
 
+        /// <summary>As the Span overload of Push, returning the camera as a new 6-float array.</summary>
         public float[] Push(float[] pose, float dt)
         {
             var camera = new float[CinecamLibrary.PlacementFloats];
@@ -854,8 +1064,10 @@ namespace Cinecam
             }
         }
 
+        /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return handle.IsClosed; } }
 
+        /// <summary>Frees the native object now rather than at finalization. Calling it again does nothing.</summary>
         public void Dispose() { handle.Dispose(); }
     }
 
@@ -863,8 +1075,15 @@ namespace Cinecam
     /// Time.deltaTime, get the camera for that frame (Latency seconds behind). Feed it from one thread.</summary>
     public sealed unsafe class DirectorStream : LiveStream<cinecam_director_stream>
     {
+        /// <summary>Starts the director; dispose it to free the native object.</summary>
+        /// <param name="intrinsics">The camera the director frames for.</param>
         /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
-        /// <param name="durationS">The shot's expected length for the push-in/orbit/crane ease; 0 for 5 s.</param>
+        /// <param name="emotion">E for the whole shot, 0.05 to 3 (below 1 relaxed, above 1 tense).</param>
+        /// <param name="style">The artist style.</param>
+        /// <param name="seed">Seeds the director's noise; the same seed and frames give the same cameras.</param>
+        /// <param name="durationS">The shot's expected length for the push-in/orbit/crane ease; 0 for 5 s. After it the move holds.</param>
+        /// <exception cref="CinecamException">InvalidArgument for bad intrinsics, emotion or duration; InvalidLength or
+        /// NonFinite for a bad camera.</exception>
         public DirectorStream(Intrinsics intrinsics, ReadOnlySpan<float> camera, float emotion, DirectorStyle style = DirectorStyle.Steady,
             ulong seed = 0, float durationS = 0f)
         {
@@ -875,16 +1094,30 @@ namespace Cinecam
             HandleCounter.Created();
         }
 
+        /// <summary>Calls the native push of this stream type.</summary>
+        /// <param name="pose">126 floats.</param>
+        /// <param name="poseLen">Floats at <paramref name="pose"/>.</param>
+        /// <param name="dt">Seconds since the previous push.</param>
+        /// <param name="outCamera">Receives 6 floats.</param>
+        /// <param name="outCameraLen">Floats at <paramref name="outCamera"/>.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen)
         {
             return NativeMethods.cinecam_director_stream_push(handle, pose, poseLen, dt, outCamera, outCameraLen);
         }
 
+        /// <summary>Calls the native reset of this stream type.</summary>
+        /// <param name="camera">6 floats, or null for the stream's first camera.</param>
+        /// <param name="cameraLen">Floats at <paramref name="camera"/>.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativeReset(float* camera, UIntPtr cameraLen)
         {
             return NativeMethods.cinecam_director_stream_reset(handle, camera, cameraLen);
         }
 
+        /// <summary>Calls the native latency query of this stream type.</summary>
+        /// <param name="seconds">Receives the latency.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativeLatency(double* seconds)
         {
             return NativeMethods.cinecam_director_stream_latency(handle, seconds);
@@ -896,7 +1129,13 @@ namespace Cinecam
     /// disposed (the weights are shared). Feed it from one thread.</summary>
     public sealed unsafe class GeneratorLiveStream : LiveStream<cinecam_generator_live_stream>
     {
+        /// <summary>Starts G live; dispose it to free the native object.</summary>
+        /// <param name="generator">The G to run; it may be disposed while the stream lives.</param>
         /// <param name="camera">The start camera (6 floats; adjust it onto a third first for the best framing).</param>
+        /// <param name="emotion">E for the whole shot, 0.05 to 3 (below 1 relaxed, above 1 tense).</param>
+        /// <param name="seed">Seeds G's noise.</param>
+        /// <exception cref="ArgumentNullException"><paramref name="generator"/> is null.</exception>
+        /// <exception cref="CinecamException">InvalidArgument for a bad emotion; InvalidLength or NonFinite for a bad camera.</exception>
         public GeneratorLiveStream(Generator generator, ReadOnlySpan<float> camera, float emotion, ulong seed = 0)
         {
             if (generator == null) throw new ArgumentNullException("generator");
@@ -906,16 +1145,30 @@ namespace Cinecam
             HandleCounter.Created();
         }
 
+        /// <summary>Calls the native push of this stream type.</summary>
+        /// <param name="pose">126 floats.</param>
+        /// <param name="poseLen">Floats at <paramref name="pose"/>.</param>
+        /// <param name="dt">Seconds since the previous push.</param>
+        /// <param name="outCamera">Receives 6 floats.</param>
+        /// <param name="outCameraLen">Floats at <paramref name="outCamera"/>.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativePush(float* pose, UIntPtr poseLen, float dt, float* outCamera, UIntPtr outCameraLen)
         {
             return NativeMethods.cinecam_generator_live_stream_push(handle, pose, poseLen, dt, outCamera, outCameraLen);
         }
 
+        /// <summary>Calls the native reset of this stream type.</summary>
+        /// <param name="camera">6 floats, or null for the stream's first camera.</param>
+        /// <param name="cameraLen">Floats at <paramref name="camera"/>.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativeReset(float* camera, UIntPtr cameraLen)
         {
             return NativeMethods.cinecam_generator_live_stream_reset(handle, camera, cameraLen);
         }
 
+        /// <summary>Calls the native latency query of this stream type.</summary>
+        /// <param name="seconds">Receives the latency.</param>
+        /// <returns>The native status.</returns>
         protected override cinecam_status NativeLatency(double* seconds)
         {
             return NativeMethods.cinecam_generator_live_stream_latency(handle, seconds);
