@@ -87,32 +87,103 @@ drift_catches() {
 step "drift tests reject a mutated header" drift_catches
 
 # ---- Unity ------------------------------------------------------------------------------------
+# No Unity here. The package's assemblies (as its asmdefs split them) compile against
+# tests/unity_stub (UnityEngine, UnityEditor, Timeline and Cinemachine 3 stand-ins), with and
+# without CINECAM_CINEMACHINE; its NUnit tests (Tests/Runtime) run under nunit-console against the
+# real library; and the package as users get it (scripts/build-unity-package.sh with the debug
+# library: tarball and upm branch) is checked, compiled and its tests run against its own plugin.
 pkg=unity-sample/Packages/com.cinecam.camera
+if ! command -v nunit-console >/dev/null || ! ls /usr/lib/cli/nunit.framework-2.*/nunit.framework.dll >/dev/null 2>&1; then
+  echo "== installing nunit-console libnunit-cil-dev"
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nunit-console libnunit-cil-dev >/dev/null || exit 1
+fi
+NUNIT=$(ls /usr/lib/cli/nunit.framework-2.*/nunit.framework.dll | tail -1)  # NUnit 2.6; the tests use only API NUnit 3 (Unity's) has too
+unity_stubs() {
+  local s=tests/unity_stub u=$work/unity
+  mkdir -p "$u" &&
+  "${MCS[@]}" -target:library -out:"$u/UnityEngine.dll" $s/UnityEngine.cs &&
+  "${MCS[@]}" -target:library -r:"$u/UnityEngine.dll" -out:"$u/UnityEditor.dll" $s/UnityEditor.cs &&
+  "${MCS[@]}" -target:library -r:"$u/UnityEngine.dll" -out:"$u/Unity.Timeline.dll" $s/UnityTimeline.cs &&
+  "${MCS[@]}" -target:library -r:"$u/UnityEngine.dll" -r:"$u/UnityEditor.dll" -r:"$u/Unity.Timeline.dll" -out:"$u/Unity.Timeline.Editor.dll" $s/UnityTimelineEditor.cs &&
+  "${MCS[@]}" -target:library -r:"$u/UnityEngine.dll" -out:"$u/Unity.Cinemachine.dll" $s/Cinemachine.cs
+}
+unity_package_compile() {  # unity_package_compile PACKAGE_DIR OUT_DIR [cinemachine]: Runtime, Editor, both test assemblies, the sample
+  local p=$1 o=$2 u=$work/unity cm=() bindings
+  [ "${3:-}" = cinemachine ] && cm=(-define:CINECAM_CINEMACHINE -r:"$u/Unity.Cinemachine.dll")
+  bindings=("$p"/Runtime/Bindings/*.cs)
+  [ -f "${bindings[0]}" ] || bindings=(bindings/csharp/src/*.cs)  # the source tree before build-unity-plugin.sh
+  local engine=(-r:"$u/UnityEngine.dll" -r:"$u/Unity.Timeline.dll" -r:System.Core.dll)
+  local editor=("${engine[@]}" -r:"$u/UnityEditor.dll" -r:"$u/Unity.Timeline.Editor.dll")
+  mkdir -p "$o" &&
+  "${MCS[@]}" -unsafe -target:library "${cm[@]}" "${engine[@]}" -out:"$o/Cinecam.Runtime.dll" \
+    "${bindings[@]}" $(find "$p/Runtime" -name '*.cs' -not -path '*/Bindings/*') &&
+  "${MCS[@]}" -target:library "${cm[@]}" "${editor[@]}" -r:"$o/Cinecam.Runtime.dll" -out:"$o/Cinecam.Editor.dll" "$p"/Editor/*.cs &&
+  "${MCS[@]}" -target:library "${engine[@]}" -r:"$o/Cinecam.Runtime.dll" -r:"$NUNIT" -out:"$o/Cinecam.Runtime.Tests.dll" "$p"/Tests/Runtime/*.cs &&
+  "${MCS[@]}" -target:library "${cm[@]}" "${editor[@]}" -r:"$o/Cinecam.Runtime.dll" -r:"$o/Cinecam.Editor.dll" -r:"$o/Cinecam.Runtime.Tests.dll" \
+    -r:"$NUNIT" -out:"$o/Cinecam.Editor.Tests.dll" "$p"/Tests/Editor/*.cs &&
+  "${MCS[@]}" -target:library "${editor[@]}" -r:"$o/Cinecam.Runtime.dll" -out:"$o/Cinecam.Samples.Editor.dll" $(find "$p/Samples~" -name '*.cs')
+}
 unity_compile() {
-  local runtime=(bindings/csharp/src/*.cs)
   if [ -d "$pkg/Runtime/Bindings" ]; then  # copied by build-unity-plugin.sh: must be current
     for f in bindings/csharp/src/*.cs; do
       cmp -s "$f" "$pkg/Runtime/Bindings/$(basename "$f")" || { echo "$pkg/Runtime/Bindings is stale; rerun scripts/build-unity-plugin.sh"; return 1; }
     done
   fi
-  "${MCS[@]}" -target:library -out:"$work/UnityEngine.dll" tests/unity_stub/UnityEngine.cs &&
-  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -out:"$work/UnityEditor.dll" tests/unity_stub/UnityEditor.cs &&
-  "${MCS[@]}" -unsafe -target:library -r:"$work/UnityEngine.dll" -r:System.Core.dll -out:"$work/Cinecam.Runtime.dll" \
-    "${runtime[@]}" $(find "$pkg/Runtime" -name '*.cs' -not -path '*/Bindings/*') &&
-  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -r:"$work/UnityEditor.dll" -r:"$work/Cinecam.Runtime.dll" -r:System.Core.dll \
-    -out:"$work/Cinecam.Editor.dll" "$pkg"/Editor/*.cs &&
-  "${MCS[@]}" -target:library -r:"$work/UnityEngine.dll" -r:"$work/UnityEditor.dll" -r:"$work/Cinecam.Runtime.dll" \
-    -out:"$work/Assembly-CSharp-Editor.dll" $(find unity-sample/Assets -name '*.cs') &&
-  echo "Runtime, Editor and sample scripts compile against tests/unity_stub"
+  unity_stubs &&
+  unity_package_compile "$pkg" "$work/unity/plain" &&
+  unity_package_compile "$pkg" "$work/unity/cinemachine" cinemachine &&
+  echo "Runtime, Editor, test and sample assemblies compile against tests/unity_stub, with and without Cinemachine 3"
 }
-step "Unity scripts compile (mcs + tests/unity_stub)" unity_compile
-unity_core() {
-  "${MCS[@]}" -unsafe -r:System.Core.dll -out:"$work/CoreTests.exe" bindings/csharp/src/*.cs "$pkg"/Runtime/Core/*.cs \
-    "$pkg"/Tests~/*.cs bindings/csharp/tests/TestRunner.cs bindings/csharp/tests/Paths.cs &&
-  mono "$work/CoreTests.exe" 2>"$work/core.log" || { cat "$work/core.log"; return 1; }
+step "Unity scripts compile (mcs + tests/unity_stub, with and without CINECAM_CINEMACHINE)" unity_compile
+unity_nunit() {  # unity_nunit DIR LOG [ENV...]: runs DIR/Cinecam.Runtime.Tests.dll under nunit-console
+  local dir=$1 log=$2; shift 2
+  cp "$NUNIT" "$dir/" &&
+  (cd "$dir" && env "$@" nunit-console -nologo -noresult Cinecam.Runtime.Tests.dll) > "$log" 2>&1
+  local rc=$?
+  grep -E '^Tests run:|^  Not run:' "$log"
+  [ $rc = 0 ] && grep -q 'Failures: 0' "$log" || { cat "$log"; return 1; }
 }
-step "Unity Runtime/Core logic (mono)" unity_core
-step "Unity .meta files" python3 "$pkg/Tests~/check_meta.py"
+unity_tests() {
+  # The Runtime tests need Runtime/Core only (no UnityEngine), so they run here as in Unity's Test Runner.
+  mkdir -p "$work/unity/tests" &&
+  "${MCS[@]}" -unsafe -target:library -r:System.Core.dll -r:"$NUNIT" -out:"$work/unity/tests/Cinecam.Runtime.Tests.dll" \
+    bindings/csharp/src/*.cs "$pkg"/Runtime/Core/*.cs "$pkg"/Tests/Runtime/*.cs &&
+  unity_nunit "$work/unity/tests" "$work/unity/tests.log" || return 1
+  grep -q 'Ignored: 0' "$work/unity/tests.log" || { echo "a test was ignored: in the repository every input is there"; return 1; }
+}
+step "Unity Tests/Runtime (NUnit, nunit-console)" unity_tests
+step "Unity .meta files" python3 tests/unity_stub/check_meta.py
+unity_built_package() {
+  local u=$work/upm tarball list
+  mkdir -p "$u" && git init -q --bare "$u/repo.git" &&
+  GIT_AUTHOR_NAME=test GIT_AUTHOR_EMAIL=test@invalid GIT_COMMITTER_NAME=test GIT_COMMITTER_EMAIL=test@invalid \
+    scripts/build-unity-package.sh --debug --lib-dir "$target" --out "$u/out" --branch upm --repo "$u/repo.git" > "$u/build.log" 2>&1 ||
+    { cat "$u/build.log"; return 1; }
+  grep -E '^(plugin|tarball|debug symbols|branch)' "$u/build.log"
+  tarball=$(ls "$u"/out/com.cinecam.camera-*.tgz | grep -v debug-symbols) && list=$(tar -tzf "$tarball") &&
+  # npm's layout: everything under package/, package.json at its top; no debug info; the plugin is there.
+  { ! grep -v '^package/' <<< "$list" || { echo "entries outside package/"; return 1; }; } &&
+  grep -qx 'package/package.json' <<< "$list" && grep -qx 'package/Plugins/Linux/x86_64/libcinecam.so' <<< "$list" &&
+  { ! grep '\.debug$' <<< "$list" || { echo "debug info in the tarball"; return 1; }; } &&
+  tar -tzf "$u"/out/com.cinecam.camera-*-debug-symbols.tar.gz | grep -qx './Plugins/Linux/x86_64/libcinecam.so.debug' &&
+  mkdir -p "$u/x" && tar -xzf "$tarball" -C "$u/x" &&
+  { ! objdump -h "$u/x/package/Plugins/Linux/x86_64/libcinecam.so" | grep -q '\.debug_info' || { echo "the plugin is not stripped"; return 1; }; } &&
+  python3 tests/unity_stub/check_meta.py --built "$u/x/package" &&
+  unity_package_compile "$u/x/package" "$u/bin" &&
+  # As Unity's Test Runner would in a project holding only the package: the sample's take, the
+  # networks embedded in the shipped plugin, no repository and no test weights.
+  mkdir -p "$u/project/Packages" && ln -s "$u/x/package" "$u/project/Packages/com.cinecam.camera" &&
+  "${MCS[@]}" -unsafe -target:library -r:System.Core.dll -r:"$NUNIT" -out:"$u/project/Cinecam.Runtime.Tests.dll" \
+    "$u"/x/package/Runtime/Bindings/*.cs "$u"/x/package/Runtime/Core/*.cs "$u"/x/package/Tests/Runtime/*.cs &&
+  unity_nunit "$u/project" "$u/project.log" -u CINECAM_REPO -u CINECAM_TEST_WEIGHTS LD_LIBRARY_PATH="$u/x/package/Plugins/Linux/x86_64" &&
+  # The git URL: the upm branch holds the same package at its root; a rebuild of the same tree adds no commit.
+  git clone -q --branch upm "file://$u/repo.git" "$u/clone" && diff -r --exclude=.git "$u/clone" "$u/x/package" &&
+  GIT_AUTHOR_NAME=test GIT_AUTHOR_EMAIL=test@invalid GIT_COMMITTER_NAME=test GIT_COMMITTER_EMAIL=test@invalid \
+    scripts/build-unity-package.sh --debug --lib-dir "$target" --out "$u/out" --branch upm --repo "$u/repo.git" > "$u/again.log" 2>&1 &&
+  grep -q '^branch upm: unchanged' "$u/again.log" &&
+  echo "tarball and upm branch: the same package, metas complete, compiles, its tests pass on its own plugin"
+}
+step "Unity package as shipped (build-unity-package.sh --debug: tarball, upm branch)" unity_built_package
 
 # ---- Python -----------------------------------------------------------------------------------
 step "Python (pytest)" bash -c 'cd bindings/python && python3 -m pytest -q -p no:cacheprovider'

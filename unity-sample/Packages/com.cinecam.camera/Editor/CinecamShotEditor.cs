@@ -1,6 +1,6 @@
-// Inspector for CinecamShot: emotion, seed, flags and the initial camera, plus the workflow
-// buttons (Moving Camera Generation, bake, take import/export).
-using Cinecam.Shots;
+// Inspector for CinecamShot: the motion source and cameras, the shot settings (ShotSettingsGUI),
+// the workflow buttons (Moving Camera Generation, bake, take import/export) and an edit-mode
+// preview that scrubs the generated trajectory on the target camera.
 using Cinecam.Unity;
 using UnityEditor;
 using UnityEngine;
@@ -10,31 +10,17 @@ namespace Cinecam.EditorTools
     [CustomEditor(typeof(CinecamShot))]
     public sealed class CinecamShotEditor : Editor
     {
+        float previewTime;
+
         public override void OnInspectorGUI()
         {
             var shot = (CinecamShot)target;
-            DrawDefaultInspector();
-            var s = shot.settings;
+            serializedObject.Update();
+            DrawPropertiesExcluding(serializedObject, "settings");
             EditorGUILayout.Space();
             EditorGUILayout.LabelField("Shot", EditorStyles.boldLabel);
-            EditorGUI.BeginChangeCheck();
-            float emotion = EditorGUILayout.Slider("Emotion", s.Emotion, 0.1f, 3f);
-            int seed = EditorGUILayout.IntField("Seed", s.Seed);
-            var initial = (InitialCamera)EditorGUILayout.EnumPopup("Initial camera", s.InitialCamera);
-            bool adjust = EditorGUILayout.Toggle("Aesthetic adjustment (flag 2)", s.AestheticAdjustment);
-            using (new EditorGUI.DisabledScope(true))
-                EditorGUILayout.Toggle("Synthesise trajectory (flag 1)", false);
-            EditorGUILayout.HelpBox("Flag 1 needs the generator G, which this cinecam build does not expose yet; "
-                + "the shot is the adjusted camera held for the whole take.", MessageType.Info);
-            if (EditorGUI.EndChangeCheck())
-            {
-                Undo.RecordObject(shot, "Cinecam shot settings");
-                s.Emotion = emotion;
-                s.Seed = seed;
-                s.InitialCamera = initial;
-                s.AestheticAdjustment = adjust;
-                EditorUtility.SetDirty(shot);
-            }
+            ShotSettingsGUI.Draw(serializedObject.FindProperty("settings"));
+            serializedObject.ApplyModifiedProperties();
 
             EditorGUILayout.Space();
             if (GUILayout.Button("Moving Camera Generation")) CinecamMenu.Generate(shot);
@@ -44,6 +30,24 @@ namespace Cinecam.EditorTools
             if (GUILayout.Button("Import take…")) TakeFiles.Import(shot);
             if (GUILayout.Button("Export take…")) TakeFiles.Export(shot);
             EditorGUILayout.EndHorizontal();
+            Preview(shot);
+        }
+
+        // Edit-mode preview: moves the target camera (undoably) along the trajectory.
+        void Preview(CinecamShot shot)
+        {
+            if (shot.trajectory == null || shot.trajectory.Cameras == null || shot.trajectory.FrameCount < 2 || shot.targetCamera == null) return;
+            var player = shot.targetCamera.GetComponent<TrajectoryPlayer>();
+            if (player == null) return;
+            EditorGUILayout.Space();
+            EditorGUI.BeginChangeCheck();
+            float t = EditorGUILayout.Slider("Preview (s)", previewTime, 0f, shot.trajectory.Duration);
+            if (!EditorGUI.EndChangeCheck()) return;
+            previewTime = t;
+            Undo.RecordObject(shot.targetCamera.transform, "Cinecam preview");
+            if (player.CinemachineTarget != null) Undo.RecordObject(player.CinemachineTarget.transform, "Cinecam preview");
+            player.Seek(t);
+            SceneView.RepaintAll();
         }
     }
 }

@@ -1,5 +1,5 @@
-// The shot on an actor: settings (emotion, seed, flags, initial camera), the source motion
-// (the Animator's clip or an imported take) and the generated trajectory.
+// The shot on an actor: settings (emotion, seed, flags, G or the director, initial camera), the
+// source motion (the Animator's clip range or an imported take) and the generated trajectory.
 using System;
 using Cinecam.Shots;
 using UnityEngine;
@@ -65,22 +65,31 @@ namespace Cinecam.Unity
             return System.IO.File.Exists(path) ? path : null;
         }
 
+        /// <summary>Runs the shot pipeline on <see cref="CurrentTake"/> with <paramref name="shotSettings"/> (this shot's
+        /// settings, or a Timeline clip's) and the networks this shot names; changes nothing in the scene.</summary>
+        public ShotResult Run(ShotSettings shotSettings)
+        {
+            Take take = CurrentTake();
+            if (shotSettings.InitialCamera == InitialCamera.Manual)
+            {
+                if (manualCamera == null) throw new InvalidOperationException("the initial camera is Manual but no manual camera is set");
+                shotSettings.ManualCamera = UnityConvert.ToPlacement(manualCamera.transform);
+            }
+            take.Emotion = shotSettings.Emotion;
+            bool needG = shotSettings.SynthesiseTrajectory && shotSettings.Model == CameraModel.Generator;
+            ShotResult result;
+            using (var adjustor = new ExactAdjustor())
+            using (var psi = shotSettings.AestheticAdjustment ? Networks.LoadAdjustor(WeightPath(adjustorWeights)) : null)
+            using (var generator = needG ? Networks.LoadGenerator(WeightPath(generatorWeights)) : null)
+                result = ShotPipeline.Run(take, shotSettings, adjustor, psi, generator);
+            return result;
+        }
+
         /// <summary>"Moving Camera Generation": runs the shot pipeline and hands the result to the target camera.</summary>
         [ContextMenu("Moving Camera Generation")]
         public ShotResult Generate()
         {
-            Take take = CurrentTake();
-            if (settings.InitialCamera == InitialCamera.Manual)
-            {
-                if (manualCamera == null) throw new InvalidOperationException("the initial camera is Manual but no manual camera is set");
-                settings.ManualCamera = UnityConvert.ToPlacement(manualCamera.transform);
-            }
-            take.Emotion = settings.Emotion;
-            ShotResult result;
-            using (var adjustor = new ExactAdjustor())
-            using (var psi = Networks.LoadAdjustor(WeightPath(adjustorWeights)))
-            using (var generator = settings.SynthesiseTrajectory ? Networks.LoadGenerator(WeightPath(generatorWeights)) : null)
-                result = ShotPipeline.Run(take, settings, adjustor, psi, generator);
+            ShotResult result = Run(settings);
             trajectory = result.Trajectory;
             if (targetCamera != null)
             {
@@ -88,14 +97,32 @@ namespace Cinecam.Unity
                 var player = targetCamera.GetComponent<TrajectoryPlayer>();
                 if (player == null) player = targetCamera.gameObject.AddComponent<TrajectoryPlayer>();
                 player.trajectory = trajectory;
-                UnityConvert.Apply(take.Intrinsics, targetCamera);
+                player.actor = transform;
+                CameraOutput.ApplyLens(result.Lens, targetCamera, player.CinemachineTarget);
                 player.Seek(0f);
             }
-            Debug.Log(result.Report.HasValue
-                ? string.Format("cinecam: {0}: RoTSft {1:F1} px -> {2:F2} px, moved {3:F2} m ({4}{5})", name, result.Report.Value.RotsftBeforePx, result.Report.Value.RotsftAfterPx, result.Report.Value.AdjDisM,
-                    result.AdjustedByNetwork ? "ψ" : "exact adjuster", result.Generated ? ", trajectory by G" : "")
-                : "cinecam: " + name + ": initial camera kept (aesthetic adjustment off)");
+            Debug.Log(Describe(name, result));
             return result;
+        }
+
+        /// <summary>One line on what the pipeline did (RoTSft before and after, distance moved, which models).</summary>
+        public static string Describe(string who, ShotResult result)
+        {
+            string motion = !result.Generated ? "" : result.Model == CameraModel.Generator ? ", trajectory by G" : ", trajectory by the director";
+            return result.Report.HasValue
+                ? string.Format("cinecam: {0}: RoTSft {1:F1} px -> {2:F2} px, moved {3:F2} m ({4}{5})", who, result.Report.Value.RotsftBeforePx, result.Report.Value.RotsftAfterPx, result.Report.Value.AdjDisM,
+                    result.AdjustedByNetwork ? "ψ" : "exact adjuster", motion)
+                : "cinecam: " + who + ": initial camera kept (aesthetic adjustment off" + motion + ")";
+        }
+
+        // The generated path and the thirds of the target camera's frame at the actor.
+        void OnDrawGizmosSelected()
+        {
+            Gizmos.color = new Color(1f, 0.75f, 0.2f, 1f);
+            CinecamGizmos.DrawPath(trajectory);
+            if (targetCamera != null)
+                CinecamGizmos.DrawThirds(UnityConvert.Intrinsics(targetCamera), UnityConvert.ToPlacement(targetCamera.transform),
+                    CinecamGizmos.DepthOf(transform.position, targetCamera.transform));
         }
     }
 }

@@ -1,7 +1,10 @@
 // The reference director filming an actor live, at whatever frame rate the game runs: each frame
 // reads the actor's humanoid bones, pushes them with the frame's delta time through a native
 // DirectorStream (which steps the director at 30 Hz and interpolates for this frame's time), and
-// puts the camera there. See docs/LIVE.md for the latency (one director step), pauses and gaps.
+// puts the camera there (or on its Cinemachine camera: see CameraOutput). See docs/LIVE.md for the
+// latency (one director step), pauses and gaps. The emotion is clamped to 0.05..3 (one warning);
+// changing the emotion, style, seed or shot length while playing restarts the director from the
+// current camera (Runtime/Core/LiveDirection.cs).
 using System;
 using Cinecam.Shots;
 using UnityEngine;
@@ -10,71 +13,85 @@ namespace Cinecam.Unity
 {
     [AddComponentMenu("Cinecam/Live Director Camera")]
     [RequireComponent(typeof(Camera))]
-    public sealed class LiveDirectorCamera : MonoBehaviour
+    public sealed class LiveDirectorCamera : CinecamCameraBehaviour
     {
         [Tooltip("The actor's humanoid Animator.")]
         public Animator actor;
-        [Tooltip("Emotion E: below 1 relaxed, above 1 tense (0.05 <= E <= 3).")]
+        [Tooltip("Emotion E: below 1 relaxed, above 1 tense. A change while playing restarts the director from the current camera.")]
+        [Range(EmotionRange.AcceptedMin, EmotionRange.AcceptedMax)]
         public float emotion = 1f;
+        [Tooltip("The director's style. A change while playing restarts the director from the current camera.")]
         public DirectorStyle style = DirectorStyle.Steady;
         public int seed;
         [Tooltip("Expected shot length for the push-in, orbit and crane moves, seconds; 0 for 5 s.")]
+        [Min(0f)]
         public float shotDuration;
         [Tooltip("Film in unscaled time (keeps moving while Time.timeScale is 0 or slowed). Off: game time, so a paused game holds the camera.")]
         public bool useUnscaledTime;
 
-        DirectorStream stream;
-        Transform[] bones;
-        bool[] present;
-        readonly float[] pose = new float[Skeleton.PoseFloats];
-        readonly float[] placement = new float[CinecamLibrary.PlacementFloats];
+        LiveDirection direction;
+        ActorPose pose;
+        EmotionGuard guard;
+        bool failed;
 
         /// <summary>The director's camera lags the game's time by this much (one 30 Hz step).</summary>
-        public double Latency { get { return stream != null ? stream.Latency : 1.0 / 30.0; } }
+        public double Latency { get { return direction != null ? direction.Latency : 1.0 / 30.0; } }
+
+        void OnEnable()
+        {
+            failed = false;
+            guard = new EmotionGuard(message => Debug.LogWarning(message, this));
+        }
 
         void OnDisable()
         {
-            if (stream != null) stream.Dispose();
-            stream = null;
+            if (direction != null) direction.Dispose();
+            direction = null;
         }
 
         // After the Animator has posed the actor for this frame.
         void LateUpdate()
         {
-            if (actor == null) return;
-            if (stream == null) Begin();
-            ReadPose();
-            float dt = useUnscaledTime ? Time.unscaledDeltaTime : Time.deltaTime;
-            stream.Push(pose, dt, placement);
-            UnityConvert.Apply(placement, transform);
+            if (actor == null || failed) return;
+            try
+            {
+                float e = guard.Apply(emotion, EmotionRange.Accepted, name);
+                if (direction == null) Begin(e);
+                direction.Emotion = e;
+                direction.Style = style;
+                direction.Seed = (ulong)(uint)seed;
+                direction.ShotDuration = Mathf.Max(0f, shotDuration);
+                pose.Read();
+                direction.Push(new ArraySegment<float>(pose.Pose), useUnscaledTime ? Time.unscaledDeltaTime : Time.deltaTime);
+                Drive(direction.Camera);
+            }
+            catch (Exception e) when (e is CinecamException || e is ArgumentException)
+            {
+                // Once, not every frame: a bad setup stays bad until someone changes it.
+                Debug.LogError("cinecam: " + name + ": Live Director Camera stopped: " + e.Message, this);
+                failed = true;
+                enabled = false;
+            }
         }
 
         /// <summary>A cut: the next frame starts a new shot from where the camera is now.</summary>
         public void Cut()
         {
-            if (stream != null) stream.Reset(UnityConvert.ToPlacement(transform));
+            if (direction != null) direction.Cut(CurrentPlacement());
         }
 
         /// <summary>Starts the director from the camera's current placement and lens.</summary>
-        void Begin()
+        void Begin(float e)
         {
-            if (!actor.isHuman) throw new ArgumentException(actor.name + " has no humanoid avatar");
-            bones = new Transform[Skeleton.JointCount];
-            present = new bool[Skeleton.JointCount];
-            for (int j = 0; j < bones.Length; j++)
-            {
-                bones[j] = actor.GetBoneTransform(AnimatorSampler.Bones[j]);
-                present[j] = bones[j] != null;
-            }
+            pose = new ActorPose(actor);
             var lens = UnityConvert.Intrinsics(GetComponent<Camera>());
-            stream = new DirectorStream(lens, UnityConvert.ToPlacement(transform), emotion, style, (ulong)(uint)seed, shotDuration);
+            direction = new LiveDirection(lens, CurrentPlacement(), e, style, (ulong)(uint)seed, Mathf.Max(0f, shotDuration));
+            ClearTrail();
         }
 
-        void ReadPose()
+        protected override float GuideDepth()
         {
-            for (int j = 0; j < bones.Length; j++)
-                if (present[j]) UnityConvert.ToPlacement(bones[j].position, bones[j].rotation, pose, 6 * j);
-            Skeleton.FillMissing(pose, 0, present);
+            return actor != null ? CinecamGizmos.DepthOf(actor.transform.position, transform) : base.GuideDepth();
         }
     }
 }
