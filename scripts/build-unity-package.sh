@@ -4,10 +4,12 @@
 # C# bindings, the example take and the native plugins of every platform that has been built:
 #   Linux   x86_64  target/release/libcinecam.so                         (cargo build --release, here)
 #   Windows x86_64  target/x86_64-pc-windows-gnu/release/cinecam.dll     (scripts/build-windows.sh)
-#   macOS           target/{aarch64,x86_64,universal}-apple-darwin/release/libcinecam.dylib
-#                   (two architectures are joined into one universal dylib with lipo)
-# Each plugin is stripped (scripts/split-debug.sh; macOS: strip -x) and, release, must be at most
-# 3 MB; its debug information goes into a separate archive, never into the package. Writes
+#   macOS           target/universal2-apple-darwin/release/libcinecam.dylib  (scripts/build-macos.sh),
+#                   else target/{aarch64,x86_64}-apple-darwin/release/libcinecam.dylib, joined with lipo
+# Each plugin is stripped (scripts/split-debug.sh; one already split, as build-windows.sh and
+# build-macos.sh leave theirs, is taken with its debug file) and, release, must be at most 3 MB
+# (per architecture for a universal dylib); its debug information goes into a separate archive,
+# never into the package. Writes
 #   OUT/com.cinecam.camera-VERSION.tgz                     Package Manager ▸ Add package from tarball
 #   OUT/com.cinecam.camera-VERSION-debug-symbols.tar.gz    Plugins/<platform>/<library>.debug
 #   OUT/stage/package/                                     the package, as in the tarball
@@ -100,33 +102,50 @@ if [ -z "$lib_dir" ] && [ -f "$windows" ]; then
   built+=(Windows)
 fi
 
+# macOS: scripts/build-macos.sh's universal2 dylib (stripped, signed, dSYM beside it), else one
+# made here from the two architectures, else the one there is.
+lipo=$(command -v lipo || command -v llvm-lipo || ls /usr/lib/llvm-*/bin/llvm-lipo 2>/dev/null | tail -1 || true)
 macs=()
 if [ -z "$lib_dir" ]; then
-  for triple in universal-apple-darwin aarch64-apple-darwin x86_64-apple-darwin; do
-    [ -f "$target_dir/$triple/$profile/libcinecam.dylib" ] && macs+=("$target_dir/$triple/$profile/libcinecam.dylib")
+  for triple in universal2-apple-darwin universal-apple-darwin; do
+    f=$target_dir/$triple/$profile/libcinecam.dylib
+    if [ -f "$f" ] && [ ${#macs[@]} = 0 ]; then macs=("$f"); fi
   done
+  if [ ${#macs[@]} = 0 ]; then
+    for triple in aarch64-apple-darwin x86_64-apple-darwin; do
+      f=$target_dir/$triple/$profile/libcinecam.dylib
+      if [ -f "$f" ]; then macs+=("$f"); fi
+    done
+  fi
 fi
 if [ ${#macs[@]} -gt 0 ]; then
-  lipo=$(command -v lipo || command -v llvm-lipo || ls /usr/lib/llvm-*/bin/llvm-lipo 2>/dev/null | tail -1 || true)
-  strip_macho=$(command -v llvm-strip || { [ "$(uname -s)" = Darwin ] && command -v strip; } || true)
-  [ -n "$strip_macho" ] || { echo "build-unity-package.sh: a macOS plugin needs llvm-strip (or strip on macOS) to be stripped" >&2; exit 1; }
   dest=$pkg/Plugins/macOS/libcinecam.dylib
   mkdir -p "$(dirname "$dest")" "$symbols/Plugins/macOS"
-  if [[ ${macs[0]} == */universal-apple-darwin/* ]] || [ ${#macs[@]} = 1 ]; then
-    cp "${macs[0]}" "$dest"
-  elif [ -n "$lipo" ]; then
-    "$lipo" -create "${macs[@]}" -output "$dest"
+  if [ ${#macs[@]} = 2 ] && [ -n "$lipo" ]; then
+    "$lipo" -create "${macs[@]}" -output "$dest"  # lipo keeps each slice (and its signature) as it is
   else
-    echo "build-unity-package.sh: two macOS architectures but no lipo/llvm-lipo to join them; shipping ${macs[0]} only" >&2
+    [ ${#macs[@]} = 1 ] || echo "build-unity-package.sh: two macOS architectures but no lipo/llvm-lipo to join them; shipping ${macs[0]} only" >&2
+    macs=("${macs[0]}")
     cp "${macs[0]}" "$dest"
   fi
-  # Mach-O keeps DWARF in the object files (or a .dSYM next to the dylib), not in the dylib:
-  # strip the local symbols and ship any .dSYM with the other debug information.
-  "$strip_macho" -x "$dest"
+  # Mach-O keeps its DWARF in a .dSYM (dsymutil), not in the dylib. build-macos.sh strips the
+  # dylib and writes the .dSYM beside it; stripping again would break the arm64 slice's code
+  # signature, so a dylib that comes with a .dSYM ships as it is, and its .dSYM goes with the
+  # other debug information.
+  stripped=1
   for m in "${macs[@]}"; do
     triple=$(basename "$(dirname "$(dirname "$m")")")  # target/<triple>/<profile>/libcinecam.dylib
-    if [ -d "$m.dSYM" ]; then mkdir -p "$symbols/Plugins/macOS/$triple" && cp -r "$m.dSYM" "$symbols/Plugins/macOS/$triple/"; fi
+    if [ -d "$m.dSYM" ]; then mkdir -p "$symbols/Plugins/macOS/$triple" && cp -r "$m.dSYM" "$symbols/Plugins/macOS/$triple/"; else stripped=0; fi
   done
+  if [ $stripped = 0 ]; then
+    if file "$dest" | grep -q arm64; then
+      echo "build-unity-package.sh: $dest has an arm64 slice and no .dSYM beside its source: shipped as built (stripping here would invalidate its signature; use scripts/build-macos.sh)" >&2
+    else
+      strip_macho=$(command -v llvm-strip || { [ "$(uname -s)" = Darwin ] && command -v strip; } || true)
+      [ -n "$strip_macho" ] || { echo "build-unity-package.sh: a macOS plugin needs llvm-strip (or strip on macOS) to be stripped" >&2; exit 1; }
+      "$strip_macho" -x "$dest"
+    fi
+  fi
   built+=(macOS)
 fi
 [ ${#built[@]} -gt 0 ] || { echo "build-unity-package.sh: no library built (looked for $linux, $windows, target/*-apple-darwin/)" >&2; exit 1; }
@@ -140,13 +159,30 @@ for dir in Plugins/Linux/x86_64 Plugins/Linux Plugins/Windows/x86_64 Plugins/Win
   [ -d "$pkg/$dir" ] || rm -f "$pkg/$dir.meta"
 done
 
+# The limit holds per architecture: a universal dylib is two libraries in one file.
 too_big=0
-for rel in Plugins/Linux/x86_64/libcinecam.so Plugins/Windows/x86_64/cinecam.dll Plugins/macOS/libcinecam.dylib; do
-  [ -f "$pkg/$rel" ] || continue
-  size=$(stat -c %s "$pkg/$rel")
-  echo "plugin $rel: $size bytes stripped ($profile)"
-  if [ $profile = release ] && [ "$size" -gt $max_bytes ]; then echo "build-unity-package.sh: $rel is over $max_bytes bytes" >&2; too_big=1; fi
+check_size() {  # check_size FILE LABEL
+  local size
+  size=$(stat -c %s "$1")
+  echo "plugin $2: $size bytes stripped ($profile)"
+  if [ $profile = release ] && [ "$size" -gt $max_bytes ]; then echo "build-unity-package.sh: $2 is over $max_bytes bytes" >&2; too_big=1; fi
+}
+for rel in Plugins/Linux/x86_64/libcinecam.so Plugins/Windows/x86_64/cinecam.dll; do
+  [ -f "$pkg/$rel" ] && check_size "$pkg/$rel" "$rel"
 done
+if [ -f "$pkg/Plugins/macOS/libcinecam.dylib" ]; then
+  archs=$([ -n "$lipo" ] && "$lipo" -archs "$pkg/Plugins/macOS/libcinecam.dylib" 2>/dev/null || true)
+  if [ "$(wc -w <<< "$archs")" -gt 1 ]; then
+    echo "plugin Plugins/macOS/libcinecam.dylib: $(stat -c %s "$pkg/Plugins/macOS/libcinecam.dylib") bytes, universal ($archs)"
+    for arch in $archs; do
+      "$lipo" -thin "$arch" "$pkg/Plugins/macOS/libcinecam.dylib" -output "$out/slice-$arch"
+      check_size "$out/slice-$arch" "Plugins/macOS/libcinecam.dylib [$arch]"
+      rm -f "$out/slice-$arch"
+    done
+  else
+    check_size "$pkg/Plugins/macOS/libcinecam.dylib" Plugins/macOS/libcinecam.dylib
+  fi
+fi
 [ $too_big = 0 ] || exit 1
 
 python3 tests/unity_stub/check_meta.py --built "$pkg"

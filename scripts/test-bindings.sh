@@ -169,6 +169,20 @@ unity_built_package() {
   mkdir -p "$u/x" && tar -xzf "$tarball" -C "$u/x" &&
   { ! objdump -h "$u/x/package/Plugins/Linux/x86_64/libcinecam.so" | grep -q '\.debug_info' || { echo "the plugin is not stripped"; return 1; }; } &&
   python3 tests/unity_stub/check_meta.py --built "$u/x/package" &&
+  python3 - "$u/x/package" <<'PY' &&
+import json, pathlib, sys
+p = pathlib.Path(sys.argv[1])
+m = json.loads((p / "package.json").read_text())
+assert m["name"] == "com.cinecam.camera" and "com.unity.timeline" in m["dependencies"], m
+for sample in m["samples"]:
+    assert (p / sample["path"]).is_dir(), sample
+licence = (p / "LICENSE.md").read_text()
+for f in ("LICENSE-MIT", "LICENSE-APACHE"):
+    assert open(f).read().strip() in licence, f + " is not in LICENSE.md"
+for f in ("README.md", "CHANGELOG.md", "Documentation~/index.md"):
+    assert (p / f).is_file(), f
+print("package.json (samples, Timeline dependency), LICENSE.md (both licences), README, CHANGELOG, Documentation~")
+PY
   unity_package_compile "$u/x/package" "$u/bin" &&
   # As Unity's Test Runner would in a project holding only the package: the sample's take, the
   # networks embedded in the shipped plugin, no repository and no test weights.

@@ -88,8 +88,11 @@ namespace Cinecam.Sample
             second.clipIn = 2.0;  // the clip's local time is the take's time, as the puppet's
             second.duration = System.Math.Max(0.5, second.duration - 2.0);
 
+            // The Timeline drives the shot camera now: its Trajectory Player (kept for the inspector's
+            // preview) does not start on Play.
             var player = shotCamera.GetComponent<TrajectoryPlayer>();
-            if (player != null) player.playOnStart = false;  // the Timeline drives the shot camera now
+            if (player == null) player = shotCamera.AddComponent<TrajectoryPlayer>();
+            player.playOnStart = false;
             EditorUtility.SetDirty(timeline);
             AssetDatabase.SaveAssets();
             Undo.RegisterCreatedObjectUndo(go, "Add cinecam sample timeline");
