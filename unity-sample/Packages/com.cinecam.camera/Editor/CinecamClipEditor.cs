@@ -72,7 +72,7 @@ namespace Cinecam.EditorTools
         void DrawPath(SceneView view)
         {
             var clip = target as CinecamClip;
-            if (clip == null || !clip.IsBaked || clip.trajectory.FrameCount < 2) return;
+            if (clip == null || !clip.IsBaked || clip.trajectory.FrameCount < 2) return;  // IsBaked: HasFrames
             float[] c = clip.trajectory.Cameras;
             var points = new Vector3[clip.trajectory.FrameCount];
             for (int t = 0; t < points.Length; t++) points[t] = new Vector3(c[6 * t], c[6 * t + 1], c[6 * t + 2]);

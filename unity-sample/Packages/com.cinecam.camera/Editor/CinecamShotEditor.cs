@@ -1,6 +1,7 @@
 // Inspector for CinecamShot: the motion source and cameras, the shot settings (ShotSettingsGUI),
 // the workflow buttons (Moving Camera Generation, bake, take import/export) and an edit-mode
 // preview that scrubs the generated trajectory on the target camera.
+using Cinecam.Shots;
 using Cinecam.Unity;
 using UnityEditor;
 using UnityEngine;
@@ -24,7 +25,7 @@ namespace Cinecam.EditorTools
 
             EditorGUILayout.Space();
             if (GUILayout.Button("Moving Camera Generation")) CinecamMenu.Generate(shot);
-            using (new EditorGUI.DisabledScope(shot.trajectory == null))
+            using (new EditorGUI.DisabledScope(!CameraTrajectory.HasFrames(shot.trajectory)))
                 if (GUILayout.Button("Bake to AnimationClip…")) TakeFiles.Bake(shot);
             EditorGUILayout.BeginHorizontal();
             if (GUILayout.Button("Import take…")) TakeFiles.Import(shot);
@@ -36,7 +37,7 @@ namespace Cinecam.EditorTools
         // Edit-mode preview: moves the target camera (undoably) along the trajectory.
         void Preview(CinecamShot shot)
         {
-            if (shot.trajectory == null || shot.trajectory.Cameras == null || shot.trajectory.FrameCount < 2 || shot.targetCamera == null) return;
+            if (!CameraTrajectory.HasFrames(shot.trajectory) || shot.trajectory.FrameCount < 2 || shot.targetCamera == null) return;
             var player = shot.targetCamera.GetComponent<TrajectoryPlayer>();
             if (player == null) return;
             EditorGUILayout.Space();

@@ -156,7 +156,7 @@ namespace Cinecam.Unity
         /// <summary>A trajectory's path: a line through its camera positions and a tick every second.</summary>
         public static void DrawPath(CameraTrajectory trajectory)
         {
-            if (trajectory == null || trajectory.Cameras == null || trajectory.FrameCount < 2) return;
+            if (!CameraTrajectory.HasFrames(trajectory) || trajectory.FrameCount < 2) return;
             float[] c = trajectory.Cameras;
             int perSecond = Mathf.Max(1, Mathf.RoundToInt(trajectory.Fps));
             for (int t = 1; t < trajectory.FrameCount; t++)
@@ -172,11 +172,23 @@ namespace Cinecam.Unity
         public static void DrawThirds(Intrinsics lens, float[] placement, float depth)
         {
             if (!(depth > 0)) return;
+            float[] outline, thirds;
+            try
+            {
+                outline = FrameGuides.Outline(lens, placement, depth);
+                thirds = FrameGuides.Thirds(lens, placement, depth);
+            }
+            catch (System.Exception)
+            {
+                // A lens the library refuses (e.g. a 0-pixel view) or no native library: no gizmo, and no
+                // exception on every repaint; the components report such problems where they run.
+                return;
+            }
             Color previous = Gizmos.color;
             Gizmos.color = new Color(1f, 1f, 1f, 0.5f);
-            Segments(FrameGuides.Outline(lens, placement, depth));
+            Segments(outline);
             Gizmos.color = new Color(1f, 0.3f, 0.3f, 0.9f);
-            Segments(FrameGuides.Thirds(lens, placement, depth));
+            Segments(thirds);
             Gizmos.color = previous;
         }
 

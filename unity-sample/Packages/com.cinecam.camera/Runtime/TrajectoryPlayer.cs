@@ -22,7 +22,7 @@ namespace Cinecam.Unity
 
         void Update()
         {
-            if (!playing || trajectory == null) return;
+            if (!playing || !CameraTrajectory.HasFrames(trajectory)) return;
             time += Time.deltaTime;
             if (loop && trajectory.Duration > 0) time %= trajectory.Duration;
             Seek(time);
@@ -35,7 +35,7 @@ namespace Cinecam.Unity
         /// <summary>Puts the camera where the trajectory is at <paramref name="seconds"/>.</summary>
         public void Seek(float seconds)
         {
-            if (trajectory == null) return;
+            if (!CameraTrajectory.HasFrames(trajectory)) return;
             time = seconds;
             trajectory.Sample(seconds, placement);
             Drive(placement);

@@ -20,6 +20,13 @@ namespace Cinecam.Shots
         }
 
         public int FrameCount { get { return Cameras.Length / 6; } }
+
+        /// <summary>Whether <paramref name="trajectory"/> holds cameras to play. Unity deserialises a field of this
+        /// type that was never set as an empty instance (Fps 0, no cameras), not as null: test with this.</summary>
+        public static bool HasFrames(CameraTrajectory trajectory)
+        {
+            return trajectory != null && trajectory.Cameras != null && trajectory.Cameras.Length >= 6 && trajectory.Fps > 0;
+        }
         public float Duration { get { return (FrameCount - 1) / Fps; } }
 
         /// <summary>One camera held for every frame (what adjustment alone produces).</summary>

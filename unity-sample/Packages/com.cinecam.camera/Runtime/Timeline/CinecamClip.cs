@@ -25,7 +25,7 @@ namespace Cinecam.Unity
         [HideInInspector] public string bakeReport = "";
 
         /// <summary>Whether the clip holds a trajectory to play.</summary>
-        public bool IsBaked { get { return trajectory != null && trajectory.Cameras != null && trajectory.FrameCount > 0; } }
+        public bool IsBaked { get { return CameraTrajectory.HasFrames(trajectory); } }
 
         /// <summary>Bakes the shot from <paramref name="shot"/> with this clip's settings and stores the result here.</summary>
         public ShotResult Bake(CinecamShot shot)

@@ -94,6 +94,20 @@ namespace Cinecam.Tests
             traj.Sample(99f, p);
             Assert.AreEqual(1f, p[0], "held after the end");
             Assert.AreEqual(0.1, traj.Duration, 1e-6, "duration");
+            Assert.IsTrue(CameraTrajectory.HasFrames(traj), "has frames");
+        }
+
+        [Test]
+        public void AnUnsetTrajectoryAsUnityDeserialisesItHasNoFrames()
+        {
+            Assert.IsFalse(CameraTrajectory.HasFrames(null), "null");
+            // What Unity makes of a serialised field that was never set: no constructor, empty array, fps 0.
+            var empty = (CameraTrajectory)System.Runtime.Serialization.FormatterServices.GetUninitializedObject(typeof(CameraTrajectory));
+            Assert.IsFalse(CameraTrajectory.HasFrames(empty), "no cameras");
+            empty.Cameras = new float[0];
+            Assert.IsFalse(CameraTrajectory.HasFrames(empty), "an empty array");
+            empty.Cameras = new float[6];
+            Assert.IsFalse(CameraTrajectory.HasFrames(empty), "fps 0");
         }
 
         [Test]
