@@ -215,7 +215,9 @@ if [ -n "$branch" ]; then
     echo "branch $branch: unchanged ($(git --git-dir="$git_dir" rev-parse --short "$parent"))"
   else
     source_rev=$(git -C "$repo_root" rev-parse --short HEAD 2>/dev/null || echo unknown)
-    [ -z "$(git -C "$repo_root" status --porcelain -- "$src" bindings/csharp/src 2>/dev/null)" ] || source_rev="$source_rev + uncommitted changes"
+    # What the package is made of: its own files, the bindings and the library's sources.
+    [ -z "$(git -C "$repo_root" status --porcelain -- "$src" bindings/csharp/src src include models build.rs Cargo.toml Cargo.lock 2>/dev/null)" ] ||
+      source_rev="$source_rev + uncommitted changes"
     message="$UNITY_PACKAGE_NAME $version: the Unity package built from $source_rev (plugins: ${built[*]}, $profile)"
     commit=$(git --git-dir="$git_dir" commit-tree "$tree" ${parent:+-p "$parent"} -m "$message")
     git --git-dir="$git_dir" update-ref -m "build-unity-package.sh" "refs/heads/$branch" "$commit" ${parent:+"$parent"}
