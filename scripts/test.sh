@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The full test suite, as README.md documents it and CI runs it (.ci/run).
-# Installs what it needs itself (Debian: mono, cmake; PyPI: numpy, pytest, PyTorch 2.5.1;
-# crates.io: cargo-fuzz; the nightly toolchain is on the base image) on a machine with Rust,
-# gcc and Python 3.11.
+# Installs what it needs itself on a machine with Rust, gcc and Python 3.11 (Debian: mono, cmake,
+# nunit, mingw-w64, wine; PyPI: numpy, pytest, PyTorch 2.5.1, build, auditwheel, ziglang;
+# crates.io: cargo-fuzz, cargo-zigbuild; rustup: the windows-gnu target; the nightly toolchain is
+# on the base image).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +17,9 @@ cargo test --locked -p cinecam --features test-hooks --test errors
 
 echo "== bindings: C#, Unity (compile + Mono), Python, C++"
 bash scripts/test-bindings.sh
+
+echo "== Windows: cinecam.dll cross-built with mingw-w64, the C and C++ tests under Wine"
+bash scripts/test-windows.sh
 
 echo "== training pipeline: PyTorch parity, golden files, smoke training"
 bash scripts/test-training.sh
