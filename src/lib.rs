@@ -13,6 +13,7 @@ pub mod director;
 pub mod error;
 pub mod ffi;
 pub mod full_shot;
+pub mod guard;
 pub mod intrinsics;
 pub mod kernels;
 pub mod limits;
