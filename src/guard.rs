@@ -77,6 +77,17 @@ pub struct GuardReport {
     pub largest_correction_deg: f32,
 }
 
+impl GuardReport {
+    /// Counts one more frame and its correction.
+    pub fn add(&mut self, correction: FrameCorrection) {
+        self.frames += 1;
+        if correction != FrameCorrection::default() {
+            self.corrected_frames += 1;
+            self.largest_correction_deg = self.largest_correction_deg.max(correction.angle_deg());
+        }
+    }
+}
+
 /// Corrections smaller than this are reported as none (float noise on a frame well inside).
 const UNCORRECTED_DEG: f32 = 1e-3;
 /// Passes: pan changes a point's vertical image position a little and tilt its horizontal one;
@@ -166,13 +177,10 @@ pub fn guard_trajectory<'p>(
 ) -> Result<GuardReport> {
     options.validate()?;
     intrinsics.validate()?;
-    let mut report = GuardReport { frames: cameras.len(), ..Default::default() };
+    let mut report = GuardReport::default();
     for (t, camera) in cameras.iter_mut().enumerate() {
-        let (guarded, c) = guard_camera(pose(t), camera, intrinsics, options);
-        if c != FrameCorrection::default() {
-            report.corrected_frames += 1;
-            report.largest_correction_deg = report.largest_correction_deg.max(c.angle_deg());
-        }
+        let (guarded, correction) = guard_camera(pose(t), camera, intrinsics, options);
+        report.add(correction);
         *camera = guarded;
     }
     Ok(report)

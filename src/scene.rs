@@ -11,8 +11,9 @@ use crate::intrinsics::{GateFit, Intrinsics};
 use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN, MAX_FRAMES, emotion_in_range, fps_in_range};
 use crate::placement::Placement;
 use crate::pose::Pose;
+use crate::projection::Camera;
 use crate::screenplay::{self, Segment, Transition};
-use crate::skeleton::{JOINT_COUNT, JOINT_NAMES};
+use crate::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint};
 
 pub const SCENE_FORMAT: &str = "cinecam-scene";
 pub const TRAJECTORY_FORMAT: &str = "cinecam-trajectory";
@@ -383,10 +384,14 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
             counted += 1;
             on_third += (d <= tolerance) as usize;
         }
+        // The head joint's pixel, on frame or not (null behind the camera): what a
+        // keep-in-frame check needs beside the body centre, which is on frame by construction.
+        let head = Camera::new(cam, &scene.intrinsics).project(scene.focused_pose(t).position(Joint::Head));
         metrics.push(json!({
             "frame": t,
             "rotsft_px": c.rotsft_px.map(rounded),
             "body_centre_px": c.body_centre.map(|b| [rounded(b.x), rounded(b.y)]),
+            "head_px": (head.depth > 0.0).then(|| [rounded(head.uv.x), rounded(head.uv.y)]),
             "visible_joints": c.visible_count(),
             "shot_side": c.side.name(),
         }));

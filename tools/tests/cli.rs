@@ -221,8 +221,13 @@ fn shoot_runs_the_papers_system_with_the_embedded_models() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(dir.join("trajectory.json")).unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(v["source"], "psi+generator");
+    assert_eq!(v["source"], "psi+generator+guard", "the keep-in-frame guard is on by default");
     assert_eq!(v["cameras"].as_array().unwrap().len(), 150);
+    // The summary's guard figures are the per-frame corrections' count and maximum.
+    let per_frame: Vec<f64> = v["metrics"].as_array().unwrap().iter().map(|m| m["guard_correction_deg"].as_f64().unwrap()).collect();
+    assert_eq!(v["summary"]["guard"]["corrected_frames"].as_u64().unwrap() as usize, per_frame.iter().filter(|c| **c > 0.0).count());
+    assert_eq!(v["summary"]["guard"]["largest_correction_deg"].as_f64().unwrap() as f32, per_frame.iter().copied().fold(0.0, f64::max) as f32);
+    assert!(v["metrics"].as_array().unwrap().iter().all(|m| m["head_px"].as_array().is_some_and(|h| h.len() == 2)), "the head's pixel in every frame");
     assert!(v["cameras"].as_array().unwrap().iter().flat_map(|c| c.as_array().unwrap()).all(|x| x.as_f64().unwrap().is_finite()));
     for name in ["sheet.png", "shot.gif", "topdown.png"] {
         assert!(dir.join(name).exists(), "{name}");
@@ -231,11 +236,15 @@ fn shoot_runs_the_papers_system_with_the_embedded_models() {
     assert!(o.status.success(), "{}", stderr(&o));
     let again: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(again["cameras"], v["cameras"], "same scene and seed, same trajectory");
+    let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--seed", "2", "--no-guard", "--json"]);
+    let raw: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(raw["source"], "psi+generator");
+    assert!(raw["summary"].get("guard").is_none() && raw["metrics"][0].get("guard_correction_deg").is_none());
     // The director is the default mover (README, "Status"); --director still names it.
     let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let rule_based: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(rule_based["source"], "exact+director");
+    assert_eq!(rule_based["source"], "exact+director+guard");
     assert!(rule_based["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.9);
     let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--director", "--json"]);
     assert_eq!(serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()["cameras"], rule_based["cameras"]);
@@ -308,10 +317,11 @@ fn eval_shots_measures_every_method_on_a_bvh_and_matches_shoot_and_direct() {
     assert!(o.status.success(), "{}", stderr(&o));
     let cameras = |v: &serde_json::Value| -> Vec<f64> { v["cameras"].as_array().unwrap().iter().flat_map(|c| c.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())).collect() };
     for (method, command) in [
-        ("psi+g", &["shoot", "--generator", "--emotion", "2"][..]),
-        ("exact+g", &["shoot", "--exact", "--generator", "--emotion", "2"]),
-        ("director", &["shoot", "--exact", "--emotion", "2"]),
-        ("psi+director", &["shoot", "--emotion", "2"]),
+        // eval shots measures each mover as it is, so shoot runs without the keep-in-frame guard.
+        ("psi+g", &["shoot", "--generator", "--no-guard", "--emotion", "2"][..]),
+        ("exact+g", &["shoot", "--exact", "--generator", "--no-guard", "--emotion", "2"]),
+        ("director", &["shoot", "--exact", "--no-guard", "--emotion", "2"]),
+        ("psi+director", &["shoot", "--no-guard", "--emotion", "2"]),
         ("burelli", &["direct", "--baseline", "burelli", "--emotion", "2"]),
         ("yu", &["direct", "--baseline", "yu", "--emotion", "2"]),
     ] {

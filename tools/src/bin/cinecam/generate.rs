@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use cinecam::director::{DirectorSettings, Emotion, direct};
+use cinecam::guard::{FrameCorrection, GuardOptions, GuardReport, guard_camera};
 use cinecam::limits::check_emotion;
 use cinecam::kernels::Isa;
 use cinecam::nn::defaults::{default_generator, default_psi};
@@ -33,7 +34,7 @@ pub struct GenerateArgs {
 /// The main job: adjust the camera (ψ), move it with the action (the reference director, or G
 /// with --generator), write the trajectory with per-frame composition metrics and preview pictures.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/walking_past.json --generator --out learned/\n  cinecam shoot examples/sitting.json --exact --out rule_based/\n  cinecam shoot examples/lying.json --json\n\n\
+#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/walking_past.json --generator --out learned/\n  cinecam shoot examples/sitting.json --exact --out rule_based/\n  cinecam shoot examples/lying.json --json\n  cinecam shoot examples/walking_past.json --generator --no-guard --out raw_g/\n\n\
 The director is the default mover until G meets every target of docs/RESULTS.md, \"Shot evaluation\non real capture\" (it is closer than before but still jerkier and less reliable about lead room).")]
 pub struct ShootArgs {
     scene: PathBuf,
@@ -48,6 +49,10 @@ pub struct ShootArgs {
     /// Move the camera with the rule-based reference director (the default; kept for scripts).
     #[arg(long)]
     director: bool,
+    /// Leave the trajectory as the director or G made it: no keep-in-frame guard (by default the
+    /// head and body centre are kept in the inner 90 % of the frame by the smallest pan/tilt).
+    #[arg(long)]
+    no_guard: bool,
     /// Print the trajectory JSON (with metrics) to stdout instead of writing files.
     #[arg(long, conflicts_with = "out")]
     json: bool,
@@ -89,8 +94,17 @@ fn scene_with_emotion(path: &Path, emotion: Option<f32>) -> Result<Scene, String
     Ok(scene)
 }
 
-fn emit(scene: &Scene, cameras: &[Placement], source: &str, json: bool, out: Option<&Path>) -> Result<serde_json::Value, String> {
-    let value = trajectory_value(scene, cameras, source, &CompositionParams::default()).map_err(|e| e.to_string())?;
+fn emit(scene: &Scene, cameras: &[Placement], source: &str, guard: Option<&Guarded>, json: bool, out: Option<&Path>) -> Result<serde_json::Value, String> {
+    let mut value = trajectory_value(scene, cameras, source, &CompositionParams::default()).map_err(|e| e.to_string())?;
+    if let Some(g) = guard {
+        value["summary"]["guard"] = serde_json::json!({
+            "corrected_frames": g.report.corrected_frames,
+            "largest_correction_deg": g.report.largest_correction_deg,
+        });
+        for (metrics, c) in value["metrics"].as_array_mut().into_iter().flatten().zip(&g.per_frame) {
+            metrics["guard_correction_deg"] = serde_json::json!(c.angle_deg());
+        }
+    }
     if json {
         println!("{value}");
     } else if let Some(path) = out {
@@ -101,12 +115,39 @@ fn emit(scene: &Scene, cameras: &[Placement], source: &str, json: bool, out: Opt
 
 fn summary(value: &serde_json::Value) -> String {
     let s = &value["summary"];
+    let guard = match s.get("guard") {
+        Some(g) => format!(
+            "; keep-in-frame guard turned {} frames, by at most {:.2}°",
+            g["corrected_frames"].as_u64().unwrap_or(0),
+            g["largest_correction_deg"].as_f64().unwrap_or(0.0)
+        ),
+        None => String::new(),
+    };
     format!(
-        "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame",
+        "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame{guard}",
         s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
         100.0 * s["frames_within_3pct_of_third"].as_f64().unwrap_or(0.0),
         100.0 * s["frames_actor_fully_on_frame"].as_f64().unwrap_or(0.0)
     )
+}
+
+/// What the keep-in-frame guard did, for the trajectory file.
+struct Guarded {
+    report: GuardReport,
+    per_frame: Vec<FrameCorrection>,
+}
+
+/// Runs the keep-in-frame guard over a shot in place.
+fn guard_shot(scene: &Scene, cameras: &mut [Placement]) -> Guarded {
+    let options = GuardOptions::default();
+    let mut guarded = Guarded { report: GuardReport::default(), per_frame: Vec::with_capacity(cameras.len()) };
+    for (t, camera) in cameras.iter_mut().enumerate() {
+        let (turned, correction) = guard_camera(scene.focused_pose(t), camera, &scene.intrinsics, &options);
+        *camera = turned;
+        guarded.report.add(correction);
+        guarded.per_frame.push(correction);
+    }
+    guarded
 }
 
 pub fn run_generate(args: GenerateArgs) -> CliResult {
@@ -119,7 +160,7 @@ pub fn run_generate(args: GenerateArgs) -> CliResult {
         |motion, e, start| g.generate(Isa::active(), motion, &Emotion::Constant(e), start, args.common.seed),
     )
     .map_err(|e| format!("{}: {e}", args.scene.display()))?;
-    let value = emit(&scene, &cameras, "generator", args.json, args.out.as_deref())?;
+    let value = emit(&scene, &cameras, "generator", None, args.json, args.out.as_deref())?;
     if let Some(out) = &args.out {
         println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, summary(&value));
     }
@@ -138,7 +179,7 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
         Some(p) => Ok(p.adjust(Isa::active(), pose, rough, &scene.intrinsics)),
         None => ExactAdjuster::default().adjust(pose, rough, &scene.intrinsics).map(|a| a.placement),
     };
-    let (cameras, moved_by) = if !args.generator {
+    let (mut cameras, moved_by) = if !args.generator {
         let settings = DirectorSettings { seed: args.common.seed, fps: scene.fps, ..Default::default() };
         let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| direct(m, &Emotion::Constant(e), s, &scene.intrinsics, &settings).map(|d| d.cameras);
         (scene.shoot(adjust, shoot).map_err(place)?, "director")
@@ -147,12 +188,13 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
         let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| g.generate(Isa::active(), m, &Emotion::Constant(e), s, args.common.seed);
         (scene.shoot(adjust, shoot).map_err(place)?, "generator")
     };
-    let source = format!("{adjusted_by}+{moved_by}");
+    let guard = (!args.no_guard).then(|| guard_shot(&scene, &mut cameras));
+    let source = format!("{adjusted_by}+{moved_by}{}", if guard.is_some() { "+guard" } else { "" });
     let Some(dir) = args.out.as_deref() else {
-        emit(&scene, &cameras, &source, true, None)?;
+        emit(&scene, &cameras, &source, guard.as_ref(), true, None)?;
         return Ok(());
     };
-    let value = emit(&scene, &cameras, &source, false, Some(&dir.join("trajectory.json")))?;
+    let value = emit(&scene, &cameras, &source, guard.as_ref(), false, Some(&dir.join("trajectory.json")))?;
     let pictures = cinecam_tools::preview::write_previews(&scene, &[(moved_by, &cameras)], dir).map_err(|e| e.to_string())?;
     println!("shot {} ({} frames, E = {}): {source}; {}", scene.name, cameras.len(), scene.emotion, summary(&value));
     println!("wrote {}", dir.join("trajectory.json").display());
