@@ -265,6 +265,35 @@ typedef struct cinecam_scene_info {
   struct cinecam_intrinsics intrinsics;
 } cinecam_scene_info;
 
+/**
+ * The guard's safe area and knee, as fractions of the frame (`cinecam_keep_in_frame_options_default`).
+ */
+typedef struct cinecam_keep_in_frame_options {
+  /**
+   * Distance of the safe area from each frame edge (default 0.05: the inner 90 %); in [0, 0.4).
+   */
+  float margin;
+  /**
+   * Width of the soft knee on each side of the safe edge (default 0.03); margin + knee < 0.45.
+   */
+  float knee;
+} cinecam_keep_in_frame_options;
+
+/**
+ * What the guard did to a trajectory.
+ */
+typedef struct cinecam_keep_in_frame_report {
+  uint32_t frames;
+  /**
+   * Frames it turned (by more than 0.001°).
+   */
+  uint32_t corrected_frames;
+  /**
+   * The largest turn, degrees.
+   */
+  float largest_correction_deg;
+} cinecam_keep_in_frame_report;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -439,6 +468,52 @@ enum cinecam_status cinecam_trajectory_to_json(const struct cinecam_scene *scene
                                                char *buffer,
                                                size_t buffer_len,
                                                size_t *out_len);
+
+/**
+ * The guard's defaults: the inner 90 % of the frame, a knee 3 % wide.
+ *
+ * # Safety
+ * `out` must point to a writable `cinecam_keep_in_frame_options`.
+ */
+enum cinecam_status cinecam_keep_in_frame_options_default(struct cinecam_keep_in_frame_options *out);
+
+/**
+ * The keep-in-frame guard on one camera: turns `camera` (6 floats) by the smallest pan/tilt
+ * that keeps the head and the body centre of `pose` (126 floats) inside the safe area, and
+ * writes it to `out_camera` (6 floats; may equal `camera`). A pure function of its inputs, so
+ * calling it on every camera a live stream returns gives the same result as guarding the
+ * trajectory afterwards. `options` may be NULL for the defaults. `out_pan_tilt_deg` may be
+ * NULL, or 2 floats: the pan (positive right) and tilt (positive up) applied, degrees.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_keep_in_frame(const struct cinecam_intrinsics *intrinsics,
+                                          const struct cinecam_keep_in_frame_options *options,
+                                          const float *pose,
+                                          size_t pose_len,
+                                          const float *camera,
+                                          size_t camera_len,
+                                          float *out_camera,
+                                          size_t out_camera_len,
+                                          float *out_pan_tilt_deg);
+
+/**
+ * The keep-in-frame guard on a whole trajectory, in place: `cameras` (T × 6 floats) are the
+ * cameras for the frames of `motion` (T × 126 floats), from any source (G, the director, a
+ * baseline, the host's own). `options` may be NULL; `out_report` may be NULL. When an input is
+ * refused the cameras are left as they were.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length; `cameras` must not overlap `motion`.
+ */
+enum cinecam_status cinecam_keep_in_frame_trajectory(const struct cinecam_intrinsics *intrinsics,
+                                                     const struct cinecam_keep_in_frame_options *options,
+                                                     const float *motion,
+                                                     size_t motion_len,
+                                                     float *cameras,
+                                                     size_t cameras_len,
+                                                     struct cinecam_keep_in_frame_report *out_report);
 
 /**
  * Makes a trajectory from `cameras` (T × 6 floats, T >= 1) spaced 1/`fps` seconds apart.

@@ -58,10 +58,12 @@ pub enum cinecam_status {
 }
 use cinecam_status::*;
 
+pub mod keep_in_frame;
 pub mod live_loop;
 pub mod models;
 mod scratch;
 pub mod shots;
+pub use keep_in_frame::*;
 pub use live_loop::*;
 pub use models::*;
 pub use shots::*;

@@ -609,6 +609,10 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             ("cinecam_direct", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_direct(&f.intr, mo.as_ptr(), mo.len(), e.as_ptr(), 1, f.camera.as_ptr(), 6, 0, 1, o.as_mut_ptr(), o.len()) })),
             ("cinecam_scene_generate", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_scene_generate(m.g, m.psi, scene, 1, o.as_mut_ptr(), o.len()) })),
             ("cinecam_scene_direct", Box::new(|| { let mut o = vec![0.0f32; f.frames * 6]; cinecam_scene_direct(std::ptr::null(), scene, 0, 1, o.as_mut_ptr(), o.len()) })),
+            // The keep-in-frame guard (src/ffi/keep_in_frame.rs).
+            ("cinecam_keep_in_frame_options_default", Box::new(|| { let mut o = std::mem::zeroed(); cinecam_keep_in_frame_options_default(&mut o) })),
+            ("cinecam_keep_in_frame", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_keep_in_frame(&f.intr, std::ptr::null(), f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, o.as_mut_ptr(), 6, std::ptr::null_mut()) })),
+            ("cinecam_keep_in_frame_trajectory", Box::new(|| { let mut c = f.camera.to_vec(); cinecam_keep_in_frame_trajectory(&f.intr, std::ptr::null(), f.pose.as_ptr(), 126, c.as_mut_ptr(), 6, std::ptr::null_mut()) })),
             // The live loop (src/ffi.rs, src/ffi/live_generator.rs).
             ("cinecam_trajectory_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut h); assert!(h.is_null()); s })),
             ("cinecam_trajectory_duration", Box::new(|| { let mut d = 0.0; cinecam_trajectory_duration(traj, &mut d) })),
@@ -690,6 +694,59 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
         cinecam_stream_free(gs);
         cinecam_generator_live_stream_free(ls);
     }
+}
+
+/// The keep-in-frame guard through the C ABI: it turns a camera that lost the actor, its
+/// trajectory form reports what it did, and refused input leaves the caller's cameras untouched.
+#[test]
+fn rows_keep_in_frame_guard() {
+    let f = fixture();
+    let mut options = unsafe { std::mem::zeroed::<cinecam_keep_in_frame_options>() };
+    expect(unsafe { cinecam_keep_in_frame_options_default(&mut options) }, CINECAM_STATUS_OK, "", "");
+    assert_eq!((options.margin, options.knee), (0.05, 0.03));
+    // The example's camera turned 40° away: the actor is off frame until the guard turns it back.
+    let mut lost = f.camera;
+    lost[3] += 40.0;
+    let (mut out, mut pan_tilt) = ([0.0f32; 6], [0.0f32; 2]);
+    let s = unsafe { cinecam_keep_in_frame(&f.intr, &options, f.pose.as_ptr(), 126, lost.as_ptr(), 6, out.as_mut_ptr(), 6, pan_tilt.as_mut_ptr()) };
+    expect(s, CINECAM_STATUS_OK, "", "");
+    assert!(pan_tilt[0] < -5.0 && pan_tilt[1].abs() < 0.5, "turned back left: {pan_tilt:?}");
+    // About the camera's own up axis, so on this slightly pitched camera yaw moves a little more.
+    assert!((out[3] - (lost[3] + pan_tilt[0])).abs() < 0.1, "yaw {} -> {} by the pan it reports", lost[3], out[3]);
+    assert_eq!(out[..3], lost[..3], "the guard never moves the camera");
+    // A trajectory of that camera and the example's own: one frame turned, the other untouched.
+    let motion = [f.pose.clone(), f.pose.clone()].concat();
+    let mut cameras = [lost, f.camera].concat();
+    let mut report = cinecam_keep_in_frame_report::default();
+    let s = unsafe { cinecam_keep_in_frame_trajectory(&f.intr, std::ptr::null(), motion.as_ptr(), motion.len(), cameras.as_mut_ptr(), cameras.len(), &mut report) };
+    expect(s, CINECAM_STATUS_OK, "", "");
+    assert_eq!((report.frames, report.corrected_frames), (2, 1));
+    assert!((report.largest_correction_deg - pan_tilt[0].hypot(pan_tilt[1])).abs() < 1e-4, "{report:?}");
+    assert_eq!(cameras[..6], out[..], "the same turn as one camera at a time");
+    assert_eq!(cameras[6..], f.camera[..]);
+    // Refused input: the status, the message's place, and the cameras as they were.
+    let before = [lost, f.camera].concat();
+    let run = |motion: &[f32], cameras: &mut Vec<f32>, options: *const cinecam_keep_in_frame_options, intr: *const cinecam_intrinsics| unsafe {
+        cinecam_keep_in_frame_trajectory(intr, options, motion.as_ptr(), motion.len(), cameras.as_mut_ptr(), cameras.len(), std::ptr::null_mut())
+    };
+    let mut c = before.clone();
+    expect(run(&motion, &mut c, std::ptr::null(), std::ptr::null()), CINECAM_STATUS_NULL_POINTER, "cinecam_keep_in_frame_trajectory", "intrinsics is NULL");
+    let wide = cinecam_keep_in_frame_options { margin: 0.6, knee: 0.0 };
+    expect(run(&motion, &mut c, &wide, &f.intr), CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_keep_in_frame_trajectory", "keep-in-frame options.margin is 0.6");
+    expect(run(&motion[..200], &mut c, std::ptr::null(), &f.intr), CINECAM_STATUS_INVALID_LENGTH, "cinecam_keep_in_frame_trajectory", "motion: expected T x 126 floats, got 200");
+    let mut short = before[..6].to_vec();
+    expect(run(&motion, &mut short, std::ptr::null(), &f.intr), CINECAM_STATUS_INVALID_LENGTH, "cinecam_keep_in_frame_trajectory", "cameras: expected 12 floats");
+    let mut bad_pose = motion.clone();
+    bad_pose[126 + 40] = f32::NAN;
+    expect(run(&bad_pose, &mut c, std::ptr::null(), &f.intr), CINECAM_STATUS_NON_FINITE, "cinecam_keep_in_frame_trajectory", "motion[1]");
+    let mut bad_camera = before.clone();
+    bad_camera[6 + 4] = f32::INFINITY;
+    let s = run(&motion, &mut bad_camera, std::ptr::null(), &f.intr);
+    expect(s, CINECAM_STATUS_NON_FINITE, "cinecam_keep_in_frame_trajectory", "cameras[1]");
+    assert_eq!(bad_camera[..6], before[..6], "the frame before the bad one was not turned");
+    assert_eq!(c, before, "no refused call changed a camera");
+    let s = unsafe { cinecam_keep_in_frame(&f.intr, std::ptr::null(), f.pose.as_ptr(), 125, lost.as_ptr(), 6, out.as_mut_ptr(), 6, std::ptr::null_mut()) };
+    expect(s, CINECAM_STATUS_INVALID_LENGTH, "cinecam_keep_in_frame", "pose");
 }
 
 #[test]

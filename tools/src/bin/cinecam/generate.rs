@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use cinecam::director::{DirectorSettings, Emotion, direct};
-use cinecam::guard::{FrameCorrection, GuardOptions, GuardReport, guard_camera};
+use cinecam::keep_in_frame::{FrameCorrection, GuardOptions, GuardReport, guard_camera};
 use cinecam::limits::check_emotion;
 use cinecam::kernels::Isa;
 use cinecam::nn::defaults::{default_generator, default_psi};

@@ -40,11 +40,11 @@ impl GuardOptions {
     pub fn validate(&self) -> Result<()> {
         let ok = |v: f32| v.is_finite() && v >= 0.0;
         if !ok(self.margin) || self.margin >= 0.4 {
-            return Err(Error::invalid(format!("guard options.margin is {}; expected a fraction of the frame in [0, 0.4)", self.margin)));
+            return Err(Error::invalid(format!("keep-in-frame options.margin is {}; expected a fraction of the frame in [0, 0.4)", self.margin)));
         }
         if !ok(self.knee) || self.margin + self.knee >= 0.45 {
             return Err(Error::invalid(format!(
-                "guard options.knee is {}; expected >= 0 with margin + knee < 0.45 (margin is {})",
+                "keep-in-frame options.knee is {}; expected >= 0 with margin + knee < 0.45 (margin is {})",
                 self.knee, self.margin
             )));
         }
@@ -284,7 +284,7 @@ mod tests {
         let mut cameras = [Placement::default()];
         for o in [GuardOptions { margin: -0.1, knee: 0.0 }, GuardOptions { margin: 0.5, knee: 0.0 }, GuardOptions { margin: 0.1, knee: f32::NAN }] {
             let e = guard_trajectory(|_| &pose, &mut cameras, &Intrinsics::default(), &o).unwrap_err();
-            assert!(e.message.starts_with("guard options."), "{}", e.message);
+            assert!(e.message.starts_with("keep-in-frame options."), "{}", e.message);
         }
     }
 }
