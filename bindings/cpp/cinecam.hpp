@@ -448,6 +448,45 @@ inline std::vector<float> direct(const cinecam_intrinsics& intrinsics, const std
                                  const placement& camera, std::uint32_t style = 0, std::uint64_t seed = 0) {
     return direct(intrinsics, motion.data(), motion.size(), &emotion, 1, camera, style, seed);
 }
+
+// --- keep-in-frame guard ----------------------------------------------------------------------
+
+inline cinecam_keep_in_frame_options default_keep_in_frame_options() {
+    cinecam_keep_in_frame_options o{};
+    detail::check(cinecam_keep_in_frame_options_default(&o));
+    return o;
+}
+
+/// What the guard did to one camera: pan (positive right) and tilt (positive up), degrees.
+struct keep_in_frame_turn {
+    placement camera;
+    float pan_deg;
+    float tilt_deg;
+};
+
+/// The keep-in-frame guard on one camera (e.g. each camera a live stream returns): the smallest
+/// pan/tilt that keeps the head and body centre of `pose` (126 floats) in the safe area.
+inline keep_in_frame_turn keep_in_frame(const cinecam_intrinsics& intrinsics, const float* pose, std::size_t pose_len,
+                                        const placement& camera, const cinecam_keep_in_frame_options* options = nullptr) {
+    keep_in_frame_turn t{};
+    float pan_tilt[2] = {0.0f, 0.0f};
+    detail::check(cinecam_keep_in_frame(&intrinsics, options, pose, pose_len, camera.data(), camera.size(), t.camera.data(),
+                                        t.camera.size(), pan_tilt));
+    t.pan_deg = pan_tilt[0];
+    t.tilt_deg = pan_tilt[1];
+    return t;
+}
+
+/// The guard on a whole trajectory in place: `cameras` (T × 6 floats) for the frames of `motion`
+/// (T × 126 floats), from any source. Throws, leaving the cameras as they were, on refused input.
+inline cinecam_keep_in_frame_report keep_in_frame(const cinecam_intrinsics& intrinsics, const std::vector<float>& motion,
+                                                  std::vector<float>& cameras,
+                                                  const cinecam_keep_in_frame_options* options = nullptr) {
+    cinecam_keep_in_frame_report report{};
+    detail::check(cinecam_keep_in_frame_trajectory(&intrinsics, options, motion.data(), motion.size(), cameras.data(),
+                                                   cameras.size(), &report));
+    return report;
+}
 // --- end networks ---
 
 // --- live loop (docs/LIVE.md) -----------------------------------------------------------------

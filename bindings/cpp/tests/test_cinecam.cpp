@@ -1,6 +1,7 @@
 // Tests of cinecam.hpp against the real library. Usage: test_cinecam EXAMPLE_SCENE.json
 #include "cinecam.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -107,6 +108,20 @@ int main(int argc, char** argv) {
         CHECK(status_of([&] { stream.push(frames.data(), CINECAM_POSE_FLOATS, -1.0f); }) == CINECAM_STATUS_INVALID_ARGUMENT);
         stream.reset();
         CHECK(stream.push(frames.data(), CINECAM_POSE_FLOATS, 1.0f / 60.0f) == first);
+    }
+
+    {   // The keep-in-frame guard: a camera turned 40 degrees off the actor is turned back, a framed one is left.
+        cinecam::placement lost = scene.camera();
+        lost[3] += 40.0f;
+        const auto turn = cinecam::keep_in_frame(intr, pose.data(), pose.size(), lost);
+        CHECK(turn.pan_deg < -5.0f && turn.camera[0] == lost[0] && turn.camera[3] < lost[3] - 5.0f);
+        CHECK(cinecam::keep_in_frame(intr, pose.data(), pose.size(), scene.camera()).camera == scene.camera());
+        std::vector<float> motion(pose.begin(), pose.end()), cameras(lost.begin(), lost.end());
+        const cinecam_keep_in_frame_report report = cinecam::keep_in_frame(intr, motion, cameras);
+        CHECK(report.frames == 1 && report.corrected_frames == 1 && std::equal(cameras.begin(), cameras.end(), turn.camera.begin()));
+        cinecam_keep_in_frame_options wide = cinecam::default_keep_in_frame_options();
+        wide.margin = 0.6f;
+        CHECK(status_of([&] { cinecam::keep_in_frame(intr, pose.data(), pose.size(), lost, &wide); }) == CINECAM_STATUS_INVALID_ARGUMENT);
     }
 
     std::printf("%d passed, %d failed\n", passed, failed);
