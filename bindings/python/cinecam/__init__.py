@@ -773,3 +773,55 @@ def load_bvh(path: Union[str, "os.PathLike[str]"], fps: float = 30.0) -> Scene:
 
 __all__ += ["BAKED_KEY_FLOATS", "DirectorStream", "DirectorStyle", "GeneratorLiveStream", "Trajectory", "direct", "load_bvh"]
 # --- end live loop ---
+
+
+# --- keep-in-frame guard ------------------------------------------------------------------------
+@dataclass(frozen=True)
+class KeepInFrameReport:
+    """What :func:`keep_in_frame_trajectory` did: frames, frames it turned, the largest turn (degrees)."""
+    frames: int
+    corrected_frames: int
+    largest_correction_deg: float
+
+
+def _guard_options(margin: Optional[float], knee: Optional[float]) -> Any:
+    """NULL (the library's defaults) unless the caller overrides one of them."""
+    if margin is None and knee is None:
+        return None
+    o = _n.cinecam_keep_in_frame_options()
+    _lib.cinecam_keep_in_frame_options_default(byref(o))
+    if margin is not None:
+        o.margin = margin
+    if knee is not None:
+        o.knee = knee
+    return byref(o)
+
+
+def keep_in_frame(pose: ArrayLike, camera: ArrayLike, intrinsics: Optional[Intrinsics] = None,
+                  margin: Optional[float] = None, knee: Optional[float] = None) -> Tuple[np.ndarray, Tuple[float, float]]:
+    """The keep-in-frame guard on one camera (e.g. each camera a live stream returns): turns ``camera``
+    (6,) by the smallest pan/tilt that keeps the head and body centre of ``pose`` in the safe area
+    (``margin`` from each edge, default 0.05 of the frame; a soft ``knee``, default 0.03). Returns the
+    camera (6,) float32 and the (pan, tilt) applied in degrees (pan positive right, tilt positive up)."""
+    p, c = _floats(pose, _POSE, "pose"), _floats(camera, _CAMERA, "camera")
+    out, turn = np.zeros(PLACEMENT_FLOATS, np.float32), np.zeros(2, np.float32)
+    _lib.cinecam_keep_in_frame(byref((intrinsics or Intrinsics())._native()), _guard_options(margin, knee), _ptr(p), p.size,
+                               _ptr(c), c.size, _ptr(out), out.size, _ptr(turn))
+    return out, (float(turn[0]), float(turn[1]))
+
+
+def keep_in_frame_trajectory(motion: ArrayLike, cameras: ArrayLike, intrinsics: Optional[Intrinsics] = None,
+                             margin: Optional[float] = None, knee: Optional[float] = None) -> Tuple[np.ndarray, KeepInFrameReport]:
+    """:func:`keep_in_frame` on every frame: ``cameras`` (T, 6) from any source for the frames of ``motion``
+    ((T, 21, 6) or (T, 126)). Returns the guarded cameras (a new (T, 6) array; the input is not changed)
+    and what the guard did."""
+    m = _floats(motion, _MOTION, "motion")
+    out = np.array(_floats(cameras, ((m.shape[0], PLACEMENT_FLOATS),), "cameras"), dtype=np.float32, copy=True)
+    report = _n.cinecam_keep_in_frame_report()
+    _lib.cinecam_keep_in_frame_trajectory(byref((intrinsics or Intrinsics())._native()), _guard_options(margin, knee),
+                                          _ptr(m), m.size, _ptr(out), out.size, byref(report))
+    return out, KeepInFrameReport(int(report.frames), int(report.corrected_frames), float(report.largest_correction_deg))
+
+
+__all__ += ["KeepInFrameReport", "keep_in_frame", "keep_in_frame_trajectory"]
+# --- end keep-in-frame guard ---

@@ -332,3 +332,28 @@ FUNCTIONS.update({
     "cinecam_generator_live_stream_latency": (_STATUS, [POINTER(cinecam_generator_live_stream), POINTER(c_double)]),
 })
 # --- end live loop: G streams ---
+
+
+# --- keep-in-frame guard ------------------------------------------------------------------------
+class cinecam_keep_in_frame_options(Structure):
+    _fields_ = [("margin", c_float), ("knee", c_float)]
+
+
+class cinecam_keep_in_frame_report(Structure):
+    _fields_ = [("frames", c_uint32), ("corrected_frames", c_uint32), ("largest_correction_deg", c_float)]
+
+
+FUNCTIONS.update({
+    "cinecam_keep_in_frame_options_default": (_STATUS, [POINTER(cinecam_keep_in_frame_options)]),
+    "cinecam_keep_in_frame": (
+        _STATUS,
+        [POINTER(cinecam_intrinsics), POINTER(cinecam_keep_in_frame_options), _f32p, c_size_t, _f32p, c_size_t,
+         _f32p, c_size_t, _f32p],
+    ),
+    "cinecam_keep_in_frame_trajectory": (
+        _STATUS,
+        [POINTER(cinecam_intrinsics), POINTER(cinecam_keep_in_frame_options), _f32p, c_size_t, _f32p, c_size_t,
+         POINTER(cinecam_keep_in_frame_report)],
+    ),
+})
+# --- end keep-in-frame guard ---
