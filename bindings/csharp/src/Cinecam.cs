@@ -1203,4 +1203,67 @@ namespace Cinecam
         }
     }
     // --- end live loop ---
+
+    /// <summary>The keep-in-frame guard: turns a camera from any source (G, the director, a live stream, your own)
+    /// by the smallest pan/tilt that keeps the actor's head and body centre inside the safe area. A pure function of
+    /// the frame, so guarding each camera a live stream returns equals guarding the baked trajectory.</summary>
+    public static unsafe class KeepInFrame
+    {
+        /// <summary>The library's defaults: the inner 90 % of the frame (margin 0.05), a soft knee 3 % wide.</summary>
+        public static cinecam_keep_in_frame_options DefaultOptions
+        {
+            get
+            {
+                cinecam_keep_in_frame_options o;
+                CinecamException.Check(NativeMethods.cinecam_keep_in_frame_options_default(&o));
+                return o;
+            }
+        }
+
+        /// <summary>Guards one camera (6 floats) for one <paramref name="pose"/> (126 floats); returns the turned camera.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="pose">The actor's pose this frame, 126 floats.</param>
+        /// <param name="camera">The camera to guard, 6 floats.</param>
+        /// <param name="panDeg">The pan applied, degrees (positive: right).</param>
+        /// <param name="tiltDeg">The tilt applied, degrees (positive: up).</param>
+        /// <param name="options">Safe area and knee; null for <see cref="DefaultOptions"/>.</param>
+        /// <exception cref="CinecamException">Invalid lengths, non-finite input or options out of range.</exception>
+        public static float[] Camera(Intrinsics intrinsics, ReadOnlySpan<float> pose, ReadOnlySpan<float> camera, out float panDeg, out float tiltDeg,
+            cinecam_keep_in_frame_options? options = null)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            float* turn = stackalloc float[2];
+            cinecam_intrinsics n = intrinsics.ToNative();
+            cinecam_keep_in_frame_options o = options ?? default(cinecam_keep_in_frame_options);
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* r = result)
+                CinecamException.Check(NativeMethods.cinecam_keep_in_frame(&n, options.HasValue ? &o : null, p, CinecamLibrary.Len(pose.Length),
+                    c, CinecamLibrary.Len(camera.Length), r, CinecamLibrary.Len(result.Length), turn));
+            panDeg = turn[0];
+            tiltDeg = turn[1];
+            return result;
+        }
+
+        /// <summary>Guards a trajectory in place: <paramref name="cameras"/> (T × 6 floats) for the frames of
+        /// <paramref name="motion"/> (T × 126 floats); on refused input the cameras are left as they were.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="motion">The actor's poses, T × 126 floats.</param>
+        /// <param name="cameras">The cameras, T × 6 floats, turned in place.</param>
+        /// <param name="options">Safe area and knee; null for <see cref="DefaultOptions"/>.</param>
+        /// <returns>How many frames it turned and the largest turn.</returns>
+        /// <exception cref="CinecamException">Invalid lengths, non-finite input or options out of range.</exception>
+        public static cinecam_keep_in_frame_report Trajectory(Intrinsics intrinsics, ReadOnlySpan<float> motion, Span<float> cameras,
+            cinecam_keep_in_frame_options? options = null)
+        {
+            cinecam_keep_in_frame_report report;
+            cinecam_intrinsics n = intrinsics.ToNative();
+            cinecam_keep_in_frame_options o = options ?? default(cinecam_keep_in_frame_options);
+            fixed (float* m = &MemoryMarshal.GetReference(motion))
+            fixed (float* c = &MemoryMarshal.GetReference(cameras))
+                CinecamException.Check(NativeMethods.cinecam_keep_in_frame_trajectory(&n, options.HasValue ? &o : null, m, CinecamLibrary.Len(motion.Length),
+                    c, CinecamLibrary.Len(cameras.Length), &report));
+            return report;
+        }
+    }
 }

@@ -656,5 +656,45 @@ namespace Cinecam.Native
         /// <summary>How far the returned camera lags the host's time, seconds: one G step (1/30 s).</summary>
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_generator_live_stream_latency(cinecam_generator_live_stream stream, double* out_seconds);
+
+        // Keep-in-frame guard
+        /// <summary>Writes the guard's defaults (the inner 90 % of the frame, a knee 3 % wide) to <paramref name="out"/>.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_keep_in_frame_options_default(cinecam_keep_in_frame_options* @out);
+
+        /// <summary>The keep-in-frame guard on one camera: the smallest pan/tilt keeping the head and body centre of
+        /// <paramref name="pose"/> in the safe area; <paramref name="options"/> may be NULL (defaults),
+        /// <paramref name="out_pan_tilt_deg"/> NULL or 2 floats (pan positive right, tilt positive up).</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_keep_in_frame(cinecam_intrinsics* intrinsics, cinecam_keep_in_frame_options* options,
+            float* pose, UIntPtr pose_len, float* camera, UIntPtr camera_len, float* out_camera, UIntPtr out_camera_len, float* out_pan_tilt_deg);
+
+        /// <summary>The guard on a whole trajectory in place (<paramref name="cameras"/> T × 6 for the T × 126 floats of
+        /// <paramref name="motion"/>); refused input leaves the cameras as they were. <paramref name="out_report"/> may be NULL.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_keep_in_frame_trajectory(cinecam_intrinsics* intrinsics, cinecam_keep_in_frame_options* options,
+            float* motion, UIntPtr motion_len, float* cameras, UIntPtr cameras_len, cinecam_keep_in_frame_report* out_report);
+    }
+
+    /// <summary>The C <c>cinecam_keep_in_frame_options</c>: the guard's safe area and knee as fractions of the frame.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_keep_in_frame_options
+    {
+        /// <summary>Distance of the safe area from each frame edge (default 0.05: the inner 90 %); in [0, 0.4).</summary>
+        public float margin;
+        /// <summary>Width of the soft knee on each side of the safe edge (default 0.03); margin + knee &lt; 0.45.</summary>
+        public float knee;
+    }
+
+    /// <summary>The C <c>cinecam_keep_in_frame_report</c>: what the guard did to a trajectory.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_keep_in_frame_report
+    {
+        /// <summary>Frames guarded.</summary>
+        public uint frames;
+        /// <summary>Frames it turned (by more than 0.001°).</summary>
+        public uint corrected_frames;
+        /// <summary>The largest turn, degrees.</summary>
+        public float largest_correction_deg;
     }
 }

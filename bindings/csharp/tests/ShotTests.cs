@@ -48,6 +48,34 @@ namespace Cinecam.Tests
         }
 
         [Test]
+        static void KeepInFrameTurnsALostCameraBackAndReportsATrajectory()
+        {
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("standing_talk"))))
+            {
+                var frames = scene.GetFrames();
+                var pose = Pose(frames, 0);
+                var lost = (float[])scene.Camera.Clone();
+                lost[3] += 40f;
+                float pan, tilt;
+                var turned = KeepInFrame.Camera(scene.Intrinsics, pose, lost, out pan, out tilt);
+                Assert.True(pan < -5f && Math.Abs(tilt) < 0.5f, "turned back left: " + pan + ", " + tilt);
+                Assert.True(turned.Take(3).SequenceEqual(lost.Take(3)), "the guard only turns");
+                Assert.True(KeepInFrame.Camera(scene.Intrinsics, pose, scene.Camera, out pan, out tilt).SequenceEqual(scene.Camera), "a framed camera is left");
+                var cameras = lost.Concat(scene.Camera).ToArray();
+                var report = KeepInFrame.Trajectory(scene.Intrinsics, frames.Take(2 * CinecamLibrary.PoseFloats).ToArray(), cameras);
+                Assert.Equal(2u, report.frames, "frames");
+                Assert.Equal(1u, report.corrected_frames, "corrected frames");
+                Assert.True(cameras.Take(6).SequenceEqual(turned), "in place, as one camera at a time");
+                var wide = KeepInFrame.DefaultOptions;
+                Assert.Equal(0.05f, wide.margin, "default margin");
+                wide.margin = 0.6f;
+                var e = Assert.Throws<CinecamException>(() => KeepInFrame.Camera(scene.Intrinsics, pose, lost, out pan, out tilt, wide), "margin 0.6");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("keep-in-frame options.margin"), e.NativeMessage);
+            }
+        }
+
+        [Test]
         static void RealMocapImportsWherePresent()
         {
             string path = Path.Combine(Paths.Repo, "../shared/mocap/cmu/07/07_01.bvh");
