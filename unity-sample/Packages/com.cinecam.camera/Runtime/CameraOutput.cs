@@ -80,6 +80,9 @@ namespace Cinecam.Unity
                  "needed when a CinemachineBrain drives this Camera.")]
         public CinemachineCamera cinemachineCamera;
 #endif
+        [Tooltip("Keep the actor's head and body centre inside the inner 90 % of the frame by the smallest pan/tilt " +
+                 "(cinecam's keep-in-frame guard), whatever the director or G does.")]
+        public bool keepInFrame = true;
         bool warnedBrain;
         PathTrail trail;
         readonly float[] xyz = new float[3];
@@ -105,6 +108,15 @@ namespace Cinecam.Unity
         {
             Transform t = CinemachineTarget != null ? CinemachineTarget.transform : transform;
             return UnityConvert.ToPlacement(t);
+        }
+
+        /// <summary>This frame's camera through the keep-in-frame guard when <see cref="keepInFrame"/> is on (a pure
+        /// function of the frame, so it needs no state and never fights the mover's own smoothing).</summary>
+        protected float[] KeepInFrameIfOn(float[] placement, float[] pose)
+        {
+            if (!keepInFrame) return placement;
+            float pan, tilt;
+            return KeepInFrame.Camera(UnityConvert.Intrinsics(GetComponent<Camera>()), pose, placement, out pan, out tilt);
         }
 
         /// <summary>Puts the camera at <paramref name="placement"/>; false when there is nothing to drive.</summary>

@@ -78,7 +78,7 @@ namespace Cinecam.Unity
             pose.Read();
             try
             {
-                if (live.Advance(Time.deltaTime, new ArraySegment<float>(pose.Pose))) Drive(live.Camera);
+                if (live.Advance(Time.deltaTime, new ArraySegment<float>(pose.Pose))) Drive(KeepInFrameIfOn(live.Camera, pose.Pose));
             }
             catch (CinecamException e)
             {

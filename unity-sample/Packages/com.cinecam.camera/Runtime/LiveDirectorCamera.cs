@@ -63,7 +63,7 @@ namespace Cinecam.Unity
                 direction.ShotDuration = Mathf.Max(0f, shotDuration);
                 pose.Read();
                 direction.Push(new ArraySegment<float>(pose.Pose), useUnscaledTime ? Time.unscaledDeltaTime : Time.deltaTime);
-                Drive(direction.Camera);
+                Drive(KeepInFrameIfOn(direction.Camera, pose.Pose));
             }
             catch (Exception e) when (e is CinecamException || e is ArgumentException)
             {
