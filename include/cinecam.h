@@ -32,6 +32,11 @@
 #define CINECAM_PLACEMENT_FLOATS 6
 
 /**
+ * `cinecam_adjust_report.method` when `cinecam_exact_adjust_zoom` changed the focal length.
+ */
+#define CINECAM_ADJUST_METHOD_ZOOM 6
+
+/**
  * Floats per baked key: [time, x, y, z, yaw, pitch, roll, then the 6 slopes per second].
  */
 #define CINECAM_BAKED_KEY_FLOATS 13
@@ -245,7 +250,9 @@ typedef struct cinecam_adjust_report {
    */
   float aesthetic_loss;
   /**
-   * 0 unchanged, 1 pan/tilt, 2 pan/tilt + roll, 3 dolly/truck/crane + pan/tilt, 4 partial.
+   * 0 unchanged, 1 pan/tilt, 2 pan/tilt + roll, 3 dolly/truck/crane + pan/tilt, 4 partial (turned
+   * part of the way, or the start camera itself), 5 the network ψ (`CINECAM_ADJUST_METHOD_NETWORK`),
+   * 6 zoom + pan/tilt (`CINECAM_ADJUST_METHOD_ZOOM`, only from `cinecam_exact_adjust_zoom`).
    */
   uint32_t method;
   /**
@@ -399,7 +406,11 @@ void cinecam_exact_adjustor_free(struct cinecam_exact_adjustor *adjustor);
  * Adjusts `camera` (6 floats) so the actor's body centre in `pose` (126 floats) lies on its
  * rule-of-thirds line with every joint's visibility kept, moving as little as possible.
  * Writes 6 floats to `out_camera`; `out_report` may be NULL. `out_camera` may equal `camera`.
- * When `solved` is 0 the result is the best partial turn that keeps visibility.
+ * When `solved` is 0 the result is the best partial turn that keeps visibility, or the start
+ * camera when no turn keeps it. The returned camera never changes a joint's visibility, and
+ * unless it is the start camera it keeps every joint at least 0.5 px from the frame edges and
+ * 1 mm from the near clip (inside for shown joints, outside for cut ones), so a float32 host
+ * sees the same shot. The focal length never changes; `cinecam_exact_adjust_zoom` may zoom.
  *
  * # Safety
  * Every pointer must be valid for its stated length.
@@ -413,6 +424,39 @@ enum cinecam_status cinecam_exact_adjust(const struct cinecam_exact_adjustor *ad
                                          float *out_camera,
                                          size_t out_camera_len,
                                          struct cinecam_adjust_report *out_report);
+
+/**
+ * As `cinecam_exact_adjust`, and the adjuster may also zoom: when neither pan/tilt nor pan/tilt
+ * + roll keeps every joint's visibility, it tries the focal length in
+ * [`focal_min_mm`, `focal_max_mm`] nearest `intrinsics->focal_length_mm` (with pan/tilt, then
+ * with roll) before it would dolly, truck or crane. Writes the adjusted camera (6 floats) to
+ * `out_camera` and its focal length in mm to `*out_focal_length_mm`: the intrinsics' own unless
+ * it zoomed, and then the report's `method` is `CINECAM_ADJUST_METHOD_ZOOM`. The range must
+ * satisfy 1 <= `focal_min_mm` <= `focal_max_mm` <= 2000 (finite, mm), or the call fails with
+ * `CINECAM_STATUS_INVALID_ARGUMENT`; the intrinsics' focal length may lie outside it (the
+ * stages that do not zoom keep it). The adjustor's options and line rule apply. `out_report` may be NULL; `out_camera`
+ * may equal `camera`.
+ *
+ * Like `cinecam_exact_adjust`, the returned camera never changes a joint's visibility, and
+ * unless it is the start camera it keeps every joint at least 0.5 px from the frame edges and
+ * 1 mm from the near clip (inside for shown joints, outside for cut ones), so a float32 host
+ * projecting it sees the same shot.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length; `out_focal_length_mm` for one float.
+ */
+enum cinecam_status cinecam_exact_adjust_zoom(const struct cinecam_exact_adjustor *adjustor,
+                                              const struct cinecam_intrinsics *intrinsics,
+                                              const float *camera,
+                                              size_t camera_len,
+                                              const float *pose,
+                                              size_t pose_len,
+                                              float focal_min_mm,
+                                              float focal_max_mm,
+                                              float *out_camera,
+                                              size_t out_camera_len,
+                                              float *out_focal_length_mm,
+                                              struct cinecam_adjust_report *out_report);
 
 /**
  * Parses a scene from UTF-8 JSON (`json_len` bytes, no terminator needed). Free with `cinecam_scene_free`.

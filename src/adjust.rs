@@ -8,10 +8,26 @@
 //!    then a walk along the remaining rotational freedom if a joint would
 //!    enter or leave the frame);
 //! 2. the same with a little roll;
-//! 3. dolly, truck or crane by the smallest distance (bisected) that lets a
-//!    pan/tilt solve keep the visibility.
+//! 3. only when [`AdjustOptions::focal_range_mm`] is given: zoom, the focal
+//!    length in that range nearest the start's (bisected) at which a pan/tilt
+//!    solve keeps the visibility, then the same with roll. Zoom comes before
+//!    translation because it leaves the camera where it stands (AdjDis 0) and
+//!    keeps the perspective, as an operator with a zoom lens on a tripod would;
+//!    it is what a *trailing cut* needs (a joint cut by the edge the body centre
+//!    must move away from: a pan brings it in, a tighter lens keeps it out);
+//! 4. dolly, truck or crane by the smallest distance (bisected) that lets a
+//!    pan/tilt solve keep the visibility (at the start's focal length).
 //! If none succeeds it turns towards the line as far as visibility allows and
-//! reports the result as unsolved.
+//! reports the result as unsolved; if no turn keeps it, the start camera.
+//!
+//! Visibility is kept *with a margin* ([`EDGE_MARGIN_PX`], [`NEAR_MARGIN_M`]):
+//! every joint the start shows ends at least 0.5 px inside every frame edge and
+//! clearly in front of the near clip, and every joint it cuts at least 0.5 px
+//! outside an edge or clearly behind the near clip, so a float32 host (Unity)
+//! projecting the returned camera sees the same shot. A returned camera never
+//! changes any joint's visibility: [`ExactAdjuster::adjust`] checks its result
+//! through the projection the composition uses and falls back to the start
+//! camera (method `Partial`) if it would.
 
 use glam::{EulerRot, Mat3, Quat, Vec2, Vec3};
 
@@ -32,6 +48,47 @@ pub struct AdjustOptions {
     pub tolerance_px: f32,
     /// The camera keeps at least this distance from every joint and this height above y = 0.
     pub clearance_m: f32,
+    /// Focal lengths `[min, max]` (mm) the zoom stage may choose; `None` (the default): the
+    /// lens is never changed. Within [`FOCAL_RANGE_LIMITS_MM`], min ≤ max. The stages that do
+    /// not zoom keep the start's focal length even when it lies outside the range.
+    pub focal_range_mm: Option<[f32; 2]>,
+}
+
+/// The focal lengths (mm) a focal range may span: wider than any cine or photo lens, narrow
+/// enough that the field of view stays well inside (0°, 180°) on any sensor of a few mm or more.
+pub const FOCAL_RANGE_LIMITS_MM: [f32; 2] = [1.0, 2000.0];
+
+/// An adjusted camera (other than the start camera itself) keeps every joint the start shows at
+/// least this far inside every frame edge, and every joint it cuts by an edge at least this far
+/// outside, pixels: far more than the float32/float64 disagreement of a projection (~0.01 px),
+/// so a float32 host sees the same shot.
+pub const EDGE_MARGIN_PX: f32 = 0.5;
+/// The same for the near clip plane, metres: a shown joint stays at least this far in front of
+/// it, a joint cut by it at least this far behind.
+pub const NEAR_MARGIN_M: f32 = 1e-3;
+/// The solver checks a little more than the guarantee, so the final check of
+/// [`ExactAdjuster::adjust`] (a different evaluation order of the same projection) never trips
+/// on rounding.
+const SOLVER_EDGE_MARGIN_PX: f32 = EDGE_MARGIN_PX + 1.0 / 64.0;
+const SOLVER_NEAR_MARGIN_M: f32 = NEAR_MARGIN_M * 1.01;
+
+/// Checks a focal range: finite, `FOCAL_RANGE_LIMITS_MM[0] <= min <= max <= FOCAL_RANGE_LIMITS_MM[1]`.
+/// `what` names it in the message (`adjust options.focal_range_mm`, `--focal-range`, ...).
+pub fn check_focal_range(range: [f32; 2], what: &str) -> Result<()> {
+    let [min, max] = range;
+    let [lo, hi] = FOCAL_RANGE_LIMITS_MM;
+    let ok = min.is_finite() && max.is_finite() && min >= lo && max <= hi && min <= max;
+    if ok {
+        return Ok(());
+    }
+    let why = if !(min.is_finite() && max.is_finite()) {
+        "both must be finite".to_string()
+    } else if min > max {
+        "min is larger than max".to_string()
+    } else {
+        format!("each must be within {lo}..={hi} mm")
+    };
+    Err(Error::invalid(format!("{what} is [{min}, {max}] mm ({why}); expected focal lengths in mm with {lo} <= min <= max <= {hi}")))
 }
 
 impl Default for AdjustOptions {
@@ -41,6 +98,7 @@ impl Default for AdjustOptions {
             max_translation_m: 2.0,
             tolerance_px: 0.05,
             clearance_m: 0.25,
+            focal_range_mm: None,
         }
     }
 }
@@ -61,7 +119,10 @@ impl AdjustOptions {
                 return Err(Error::invalid(format!("adjust options.{name} is {v}; expected a finite number {bound}")));
             }
         }
-        Ok(())
+        match self.focal_range_mm {
+            Some(range) => check_focal_range(range, "adjust options.focal_range_mm"),
+            None => Ok(()),
+        }
     }
 }
 
@@ -74,23 +135,46 @@ pub enum AdjustMethod {
     Rotation = 1,
     RotationAndRoll = 2,
     Translation = 3,
-    /// No stage kept visibility and reached the line; turned part of the way.
+    /// No stage kept visibility and reached the line; turned part of the way (or not at all:
+    /// the start camera).
     Partial = 4,
+    /// A focal length from `focal_range_mm`, with pan/tilt (and roll where needed). 5 is the
+    /// C ABI's `CINECAM_ADJUST_METHOD_NETWORK` (ψ), so zoom is 6.
+    Zoom = 6,
 }
 
 impl AdjustMethod {
+    /// Every method the exact adjuster reports, in the order of its stages' numbers.
+    pub const ALL: [AdjustMethod; 6] =
+        [AdjustMethod::Unchanged, AdjustMethod::Rotation, AdjustMethod::RotationAndRoll, AdjustMethod::Translation, AdjustMethod::Partial, AdjustMethod::Zoom];
+
     pub fn name(self) -> &'static str {
-        ["unchanged", "pan/tilt", "pan/tilt + roll", "dolly/truck/crane + pan/tilt", "partial"][self as usize]
+        match self {
+            AdjustMethod::Unchanged => "unchanged",
+            AdjustMethod::Rotation => "pan/tilt",
+            AdjustMethod::RotationAndRoll => "pan/tilt + roll",
+            AdjustMethod::Translation => "dolly/truck/crane + pan/tilt",
+            AdjustMethod::Partial => "partial",
+            AdjustMethod::Zoom => "zoom + pan/tilt",
+        }
+    }
+
+    /// The position of this method in [`AdjustMethod::ALL`].
+    pub fn index(self) -> usize {
+        AdjustMethod::ALL.iter().position(|m| *m == self).expect("every method is in ALL")
     }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Adjustment {
     pub placement: Placement,
+    /// The focal length of the adjusted camera, mm: the intrinsics' unless the zoom stage ran.
+    pub focal_length_mm: f32,
     pub method: AdjustMethod,
     /// True when the body centre is within tolerance of its line and visibility is unchanged.
     pub solved: bool,
     pub before: Composition,
+    /// The composition through the adjusted camera and focal length.
     pub after: Composition,
     pub metrics: AdjustmentMetrics,
 }
@@ -126,6 +210,8 @@ pub enum LineRule {
 const ROLL_STEPS_DEG: [f32; 8] = [3.0, -3.0, 6.0, -6.0, 10.0, -10.0, 15.0, -15.0];
 const SECONDARY_STEPS_DEG: [f32; 12] = [1.0, -1.0, 2.0, -2.0, 4.0, -4.0, 8.0, -8.0, 16.0, -16.0, 30.0, -30.0];
 const TRANSLATION_STEPS_M: [f32; 9] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0];
+/// The zoom stage's focal-length ratios, as |ln(f / f0)|: 2 % first, up to 12× (e^2.5).
+const ZOOM_STEPS_LOG: [f32; 16] = [0.02, 0.05, 0.1, 0.15, 0.22, 0.3, 0.4, 0.52, 0.66, 0.82, 1.0, 1.2, 1.45, 1.75, 2.1, 2.5];
 
 impl ExactAdjuster {
     pub fn new(options: AdjustOptions) -> Result<Self> {
@@ -163,17 +249,100 @@ impl ExactAdjuster {
             ));
         }
         let problem = Problem::new(pose, &before, intrinsics, &self.options).with_rule(self.line_rule, before.body_centre);
-        let (placement, method) = if before.rotsft_px.unwrap_or(f32::INFINITY) <= self.options.tolerance_px {
-            (*camera, AdjustMethod::Unchanged)
+        let (placement, focal, method) = if before.rotsft_px.unwrap_or(f32::INFINITY) <= self.options.tolerance_px {
+            (*camera, intrinsics.focal_length_mm, AdjustMethod::Unchanged)
         } else {
             problem.solve(camera)
         };
-        let placement = Placement { yaw: wrap_degrees(placement.yaw), roll: wrap_degrees(placement.roll), ..placement };
-        let after = composition::evaluate(pose, &placement, intrinsics, params);
+        // Angles already in (−180°, 180°] are kept bit for bit: wrapping rounds them (by up to
+        // 3e-5°), which would turn a start camera returned as it is into a slightly different one.
+        let wrap = |a: f32| if a > -180.0 && a <= 180.0 { a } else { wrap_degrees(a) };
+        let placement = Placement { yaw: wrap(placement.yaw), roll: wrap(placement.roll), ..placement };
+        let (placement, focal_length_mm, method, after) = self.keep_or_fall_back(pose, camera, intrinsics, &before, (placement, focal, method));
         let metrics = adjustment_metrics(camera, &before, &placement, &after, intrinsics.width_px);
         let solved = after.visible == before.visible
             && after.rotsft_px.is_some_and(|d| d <= self.options.tolerance_px.max(0.5));
-        Ok(Adjustment { placement, method, solved, before, after, metrics })
+        Ok(Adjustment { placement, focal_length_mm, method, solved, before, after, metrics })
+    }
+
+    /// The adjuster's guarantee, checked on what it is about to return: a camera other than the
+    /// start must show exactly the joints the start shows, through the same projection the
+    /// composition (and so every host) uses, and — unless the start was already on its line —
+    /// keep each of them [`EDGE_MARGIN_PX`] / [`NEAR_MARGIN_M`] from flipping. The solver checks
+    /// that with its own arithmetic, so this never trips in practice; if it did, the start camera
+    /// is returned (method `Partial`), exactly as given.
+    fn keep_or_fall_back(
+        &self,
+        pose: &Pose,
+        c0: &Placement,
+        intrinsics: &Intrinsics,
+        before: &Composition,
+        (placement, focal, method): (Placement, f32, AdjustMethod),
+    ) -> (Placement, f32, AdjustMethod, Composition) {
+        let f0 = intrinsics.focal_length_mm;
+        let lens = Intrinsics { focal_length_mm: focal, ..*intrinsics };
+        let after = composition::evaluate(pose, &placement, &lens, &self.options.composition);
+        if placement == *c0 && focal == f0 {
+            return (placement, focal, method, after);
+        }
+        let kept = after.visible == before.visible;
+        let robust = method == AdjustMethod::Unchanged
+            || visibility_margins(pose, &placement, &lens, &before.visible).holds(EDGE_MARGIN_PX, NEAR_MARGIN_M);
+        if kept && robust {
+            return (placement, focal, method, after);
+        }
+        #[cfg(test)]
+        tests::GUARD_TRIPS.with(|n| n.set(n.get() + 1));
+        let method = if method == AdjustMethod::Unchanged { AdjustMethod::Unchanged } else { AdjustMethod::Partial };
+        (*c0, f0, method, *before)
+    }
+}
+
+/// How far a camera is from changing a visibility pattern (one flag per joint, e.g. a start
+/// camera's `Composition::visible`): the distances [`ExactAdjuster::adjust`] keeps at least
+/// [`EDGE_MARGIN_PX`] and [`NEAR_MARGIN_M`] on every camera it returns other than the start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VisibilityMargins {
+    /// The smallest distance (px) from a joint the frame edges decide — a shown joint, or a cut
+    /// one in front of the near clip — to the edge it must stay inside (shown: the nearest edge)
+    /// or outside (cut: the edge it is farthest beyond). Negative when a joint's visibility
+    /// differs from the pattern; +∞ when no joint counts.
+    pub edge_px: f32,
+    /// The smallest distance (m) from the near clip plane of a shown joint (in front of it) or of
+    /// a joint cut by it (behind it); negative when one has crossed; +∞ when no joint counts.
+    pub near_m: f32,
+}
+
+impl VisibilityMargins {
+    pub fn holds(&self, edge_px: f32, near_m: f32) -> bool {
+        self.edge_px >= edge_px && self.near_m >= near_m
+    }
+}
+
+/// The margins of `camera` (with `intrinsics`) for the pattern `visible`; see [`VisibilityMargins`].
+pub fn visibility_margins(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, visible: &[bool; JOINT_COUNT]) -> VisibilityMargins {
+    let cam = crate::projection::Camera::new(camera, intrinsics);
+    let mut m = VisibilityMargins { edge_px: f32::INFINITY, near_m: f32::INFINITY };
+    for (joint, shown) in pose.joints.iter().zip(visible) {
+        let p = cam.project(joint.position);
+        let (edge, near) = joint_margin(p.depth, p.uv, cam.size(), intrinsics.near_clip_m, *shown, NEAR_MARGIN_M);
+        m.edge_px = m.edge_px.min(edge);
+        m.near_m = m.near_m.min(near);
+    }
+    m
+}
+
+/// One joint's (edge px, near m) margins (+∞ where it does not count). A cut joint at least
+/// `behind` metres behind the near plane is cut by depth; otherwise the edges must cut it.
+fn joint_margin(depth: f32, uv: Vec2, size: Vec2, near: f32, shown: bool, behind: f32) -> (f32, f32) {
+    if shown {
+        let inside = if depth > 0.0 { uv.x.min(size.x - uv.x).min(uv.y).min(size.y - uv.y) } else { f32::NEG_INFINITY };
+        (inside, depth - near)
+    } else if near - depth >= behind {
+        (f32::INFINITY, near - depth)
+    } else {
+        let outside = if depth > 0.0 { (-uv.x).max(uv.x - size.x).max(-uv.y).max(uv.y - size.y) } else { f32::NEG_INFINITY };
+        (outside, f32::INFINITY)
     }
 }
 
@@ -214,12 +383,15 @@ impl ExactAdjuster {
 }
 
 /// What the solver evaluates thousands of times, precomputed once.
+#[derive(Clone, Copy)]
 struct Problem<'a> {
     positions: [Vec3; JOINT_COUNT],
     weights: [f32; JOINT_COUNT],
     visible: [bool; JOINT_COUNT],
     pose: &'a Pose,
     stance: Stance,
+    /// The lens the solve uses: the start's, or a zoom stage's candidate.
+    intrinsics: Intrinsics,
     focal_px: f32,
     size: Vec2,
     near: f32,
@@ -250,6 +422,7 @@ impl<'a> Problem<'a> {
             visible: before.visible,
             pose,
             stance: before.stance,
+            intrinsics: *intrinsics,
             focal_px: intrinsics.focal_length_px(),
             size: Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32),
             near: intrinsics.near_clip_m,
@@ -261,6 +434,12 @@ impl<'a> Problem<'a> {
 
     fn with_rule(self, line_rule: LineRule, start_centre: Option<Vec2>) -> Self {
         Problem { line_rule, start_centre, ..self }
+    }
+
+    /// The same problem through a lens of `focal_mm` (pixels computed as the composition does).
+    fn with_focal(&self, focal_mm: f32) -> Self {
+        let intrinsics = Intrinsics { focal_length_mm: focal_mm, ..self.intrinsics };
+        Problem { intrinsics, focal_px: intrinsics.focal_length_px(), ..*self }
     }
 
     fn world_to_camera(a: Angles) -> Mat3 {
@@ -288,17 +467,17 @@ impl<'a> Problem<'a> {
         Some(sum / total)
     }
 
+    /// Every joint keeps its visibility with the solver's margins (a shown joint at least
+    /// `SOLVER_EDGE_MARGIN_PX` inside every edge and `SOLVER_NEAR_MARGIN_M` in front of the near
+    /// clip; a cut one as far outside an edge or behind the near clip).
     fn keeps_visibility(&self, position: Vec3, a: Angles) -> bool {
         let r = Self::world_to_camera(a);
         let half = self.size * 0.5;
         (0..JOINT_COUNT).all(|j| {
             let c = r * (self.positions[j] - position);
-            let on = c.z > self.near && {
-                let u = half.x + self.focal_px * c.x / c.z;
-                let v = half.y - self.focal_px * c.y / c.z;
-                (0.0..=self.size.x).contains(&u) && (0.0..=self.size.y).contains(&v)
-            };
-            on == self.visible[j]
+            let uv = if c.z > 0.0 { Vec2::new(half.x + self.focal_px * c.x / c.z, half.y - self.focal_px * c.y / c.z) } else { Vec2::ZERO };
+            let (edge, near) = joint_margin(c.z, uv, self.size, self.near, self.visible[j], SOLVER_NEAR_MARGIN_M);
+            edge >= SOLVER_EDGE_MARGIN_PX && near >= SOLVER_NEAR_MARGIN_M
         })
     }
 
@@ -348,7 +527,8 @@ impl<'a> Problem<'a> {
         })
     }
 
-    fn lines_at(&self, position: Vec3) -> Vec<ThirdsLine> {
+    /// The candidate lines at a camera position: `lines[..n]`.
+    fn lines_at(&self, position: Vec3) -> ([ThirdsLine; 2], usize) {
         let ra = composition::relative_angle_deg(self.pose, position);
         let (lines, n) = composition::target_lines(self.stance, ShotSide::from_relative_angle(ra), self.size);
         if let (LineRule::NearMiddle { band }, Some(c), 2) = (self.line_rule, self.start_centre, n) {
@@ -358,16 +538,17 @@ impl<'a> Problem<'a> {
             if (at - middle).abs() < band * half_gap {
                 // lines[0] is the first third (left / upper), lines[1] the second (right / lower).
                 let pick = if vertical { usize::from(ra >= 180.0) } else { 1 };
-                return vec![lines[pick]];
+                return ([lines[pick]; 2], 1);
             }
         }
-        lines[..n].to_vec()
+        (lines, n)
     }
 
     /// Best pan/tilt solution over the candidate lines at a position and roll.
     fn best_rotation(&self, position: Vec3, start: Angles) -> Option<Angles> {
         let q0 = Quat::from_euler(EulerRot::YXZ, start.yaw.to_radians(), start.pitch.to_radians(), start.roll.to_radians());
-        self.lines_at(position)
+        let (lines, n) = self.lines_at(position);
+        lines[..n]
             .iter()
             .filter_map(|line| self.solve_on_line(position, start, line))
             .map(|a| {
@@ -383,21 +564,76 @@ impl<'a> Problem<'a> {
         position.y >= c.min(0.05) && self.positions.iter().all(|p| (*p - position).length() >= c)
     }
 
-    fn solve(&self, c0: &Placement) -> (Placement, AdjustMethod) {
+    /// The stages in order (module docs): the camera, its focal length (mm) and the stage.
+    fn solve(&self, c0: &Placement) -> (Placement, f32, AdjustMethod) {
         let start = Angles { yaw: c0.yaw, pitch: c0.pitch, roll: c0.roll };
         let place = |p: Vec3, a: Angles| Placement::new(p, a.yaw, a.pitch, a.roll);
+        let f0 = self.intrinsics.focal_length_mm;
         if let Some(a) = self.best_rotation(c0.position, start) {
-            return (place(c0.position, a), AdjustMethod::Rotation);
+            return (place(c0.position, a), f0, AdjustMethod::Rotation);
         }
-        for droll in ROLL_STEPS_DEG {
-            if let Some(a) = self.best_rotation(c0.position, Angles { roll: c0.roll + droll, ..start }) {
-                return (place(c0.position, a), AdjustMethod::RotationAndRoll);
-            }
+        if let Some(a) = self.best_rolled_rotation(c0.position, start) {
+            return (place(c0.position, a), f0, AdjustMethod::RotationAndRoll);
+        }
+        if let Some(range) = self.options.focal_range_mm
+            && let Some((f, a)) = self.solve_with_zoom(c0.position, start, range)
+        {
+            return (place(c0.position, a), f, AdjustMethod::Zoom);
         }
         if let Some((p, a)) = self.solve_with_translation(c0, start) {
-            return (place(p, a), AdjustMethod::Translation);
+            return (place(p, a), f0, AdjustMethod::Translation);
         }
-        (self.partial(c0, start), AdjustMethod::Partial)
+        (self.partial(c0, start), f0, AdjustMethod::Partial)
+    }
+
+    /// Stage 2: pan/tilt with the smallest roll of `ROLL_STEPS_DEG` that keeps visibility.
+    fn best_rolled_rotation(&self, position: Vec3, start: Angles) -> Option<Angles> {
+        ROLL_STEPS_DEG.iter().find_map(|droll| self.best_rotation(position, Angles { roll: start.roll + droll, ..start }))
+    }
+
+    /// Stage 3: the focal length in `range` nearest the start's (in ratio: `ZOOM_STEPS_LOG`
+    /// outwards, zooming in before out at each step, then bisected 5 times towards the start's)
+    /// at which a pan/tilt solve keeps visibility; only then the same with roll, so a zoom
+    /// is preferred to a Dutch angle. A start focal length outside `range` tries the nearer
+    /// bound first.
+    fn solve_with_zoom(&self, position: Vec3, start: Angles, range: [f32; 2]) -> Option<(f32, Angles)> {
+        let f0 = self.intrinsics.focal_length_mm;
+        let home = f0.clamp(range[0], range[1]);
+        for rolled in [false, true] {
+            let at = |f: f32| {
+                let p = self.with_focal(f);
+                if rolled { p.best_rolled_rotation(position, start) } else { p.best_rotation(position, start) }
+            };
+            if home != f0
+                && let Some(a) = at(home)
+            {
+                return Some((home, a));
+            }
+            // The last focal length found infeasible zooming in and zooming out.
+            let mut last = [home, home];
+            for step in ZOOM_STEPS_LOG {
+                for (k, sign) in [(0, 1.0f32), (1, -1.0)] {
+                    let f = (f0 * (sign * step).exp()).clamp(range[0], range[1]);
+                    if f == last[k] {
+                        continue; // at a bound already tried
+                    }
+                    let Some(found) = at(f) else {
+                        last[k] = f;
+                        continue;
+                    };
+                    let (mut lo, mut hi, mut best) = (last[k], f, found);
+                    for _ in 0..5 {
+                        let mid = (0.5 * (lo.ln() + hi.ln())).exp();
+                        match at(mid) {
+                            Some(a) => (hi, best) = (mid, a),
+                            None => lo = mid,
+                        }
+                    }
+                    return Some((hi, best));
+                }
+            }
+        }
+        None
     }
 
     fn solve_with_translation(&self, c0: &Placement, start: Angles) -> Option<(Vec3, Angles)> {
@@ -409,7 +645,10 @@ impl<'a> Problem<'a> {
             .flat_map(|i| (i + 1..6).map(move |j| (i, j)))
             .filter(|&(i, j)| !opposite(i, j))
             .map(|(i, j)| (axes[i] + axes[j]).normalize());
-        let directions: Vec<Vec3> = axes.into_iter().chain(diagonals).map(|d| rot * d).collect();
+        let mut directions = [Vec3::ZERO; 18];
+        for (slot, d) in directions.iter_mut().zip(axes.into_iter().chain(diagonals)) {
+            *slot = rot * d;
+        }
         let feasible = |d: Vec3, m: f32| {
             let p = c0.position + d * m;
             if !self.clear_of_actor_and_ground(p) {
@@ -447,7 +686,8 @@ impl<'a> Problem<'a> {
 
     /// The pan/tilt solution of the nearest line, visibility ignored.
     fn nearest_pan_tilt(&self, position: Vec3, start: Angles) -> Option<Angles> {
-        self.lines_at(position)
+        let (lines, n) = self.lines_at(position);
+        lines[..n]
             .iter()
             .filter_map(|line| self.solve_pan_tilt(position, start, line).map(|s| s.0))
             .min_by(|x, y| {
@@ -483,6 +723,11 @@ mod tests {
     use super::*;
     use crate::poses::{PoseKind, PoseParams, build_pose};
     use crate::skeleton::Joint;
+
+    thread_local! {
+        /// How often `keep_or_fall_back` replaced a result on this thread (the solver's own checks should leave it nothing to do).
+        pub(super) static GUARD_TRIPS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    }
 
     fn adjust(pose: &Pose, camera: Placement) -> Adjustment {
         ExactAdjuster::default().adjust(pose, &camera, &Intrinsics::default()).unwrap()
@@ -590,6 +835,216 @@ mod tests {
         assert!((adjust(&pose, c0).after.body_centre.unwrap().x - other).abs() <= 0.5, "the default takes the nearest");
     }
 
+    /// A close-up (85 mm, 2 m) of the head, chest and left arm, whose body centre must move
+    /// away from the edge that cuts the left hand: every pan brings the hand in.
+    fn trailing_cut_close_up() -> (Pose, Placement, Intrinsics) {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        (pose, Placement::new(Vec3::new(-0.57, 1.71, -1.92), 8.0, 11.0, 0.0), Intrinsics { focal_length_mm: 85.0, ..Intrinsics::default() })
+    }
+
+    fn zoom_adjuster(range: [f32; 2]) -> ExactAdjuster {
+        ExactAdjuster::new(AdjustOptions { focal_range_mm: Some(range), ..AdjustOptions::default() }).unwrap()
+    }
+
+    /// The joints the start cuts beyond the frame edge its body centre must move away from.
+    fn trailing_cuts(a: &Adjustment, intrinsics: &Intrinsics) -> Vec<usize> {
+        let centre = a.before.body_centre.unwrap();
+        let c = a.before.candidates().unwrap();
+        let target = if (c[0] - centre).length() <= (c[1] - centre).length() { c[0] } else { c[1] };
+        let w = intrinsics.width_px as f32;
+        (0..JOINT_COUNT)
+            .filter(|&j| {
+                let p = a.before.projected[j];
+                !a.before.visible[j] && p.depth > intrinsics.near_clip_m && ((target.x > centre.x && p.uv.x < 0.0) || (target.x < centre.x && p.uv.x > w))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_trailing_cut_close_up_is_solved_only_by_zooming_in() {
+        let (pose, c0, lens) = trailing_cut_close_up();
+        let plain = ExactAdjuster::default().adjust(&pose, &c0, &lens).unwrap();
+        assert!(!trailing_cuts(&plain, &lens).is_empty(), "a joint is cut beyond the trailing edge");
+        assert!(plain.before.visible[Joint::Head.index()] && !plain.before.visible[Joint::Hips.index()], "a close-up");
+        // Without a focal range: no pan, roll or move of up to 2 m keeps the shot.
+        assert!(!plain.solved && plain.method == AdjustMethod::Partial, "{plain:?}");
+        assert_eq!(plain.focal_length_mm, 85.0);
+        // With 18–135 mm: a tighter lens from where the camera stands.
+        let zoomed = zoom_adjuster([18.0, 135.0]).adjust(&pose, &c0, &lens).unwrap();
+        assert!(zoomed.solved && zoomed.method == AdjustMethod::Zoom, "{zoomed:?}");
+        assert!(zoomed.focal_length_mm > 85.0 && zoomed.focal_length_mm <= 135.0, "zooms in: {}", zoomed.focal_length_mm);
+        assert_eq!(zoomed.placement.position, c0.position);
+        assert_eq!(zoomed.metrics.adjdis_m, 0.0);
+        assert_eq!(zoomed.after.visible, zoomed.before.visible);
+        assert!(zoomed.after.rotsft_px.unwrap() <= 0.5);
+        // `after` is seen through the adjusted lens, and that lens keeps the margins.
+        let lens_after = Intrinsics { focal_length_mm: zoomed.focal_length_mm, ..lens };
+        assert_eq!(zoomed.after, composition::evaluate(&pose, &zoomed.placement, &lens_after, &CompositionParams::default()));
+        let m = visibility_margins(&pose, &zoomed.placement, &lens_after, &zoomed.before.visible);
+        assert!(m.holds(EDGE_MARGIN_PX, NEAR_MARGIN_M), "{m:?}");
+        // The focal length is the smallest zoom that works: 2 % less does not (bisected to < 1 %).
+        let less = zoom_adjuster([18.0, zoomed.focal_length_mm / 1.02]).adjust(&pose, &c0, &lens).unwrap();
+        assert!(!less.solved, "{less:?}");
+        // A range that stops short of it cannot solve the shot either, and then the lens stays.
+        let short = zoom_adjuster([18.0, 86.0]).adjust(&pose, &c0, &lens).unwrap();
+        assert!(!short.solved && short.focal_length_mm == 85.0 && short.method == AdjustMethod::Partial, "{short:?}");
+    }
+
+    #[test]
+    fn zoom_is_a_fallback_and_a_start_lens_outside_the_range_is_kept_when_it_need_not_change() {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let c0 = Placement::looking_at(Vec3::new(0.3, 1.4, 5.0), pose.position(Joint::Spine));
+        let plain = adjust(&pose, c0);
+        for (range, focal) in [([18.0, 135.0], 35.0), ([50.0, 70.0], 35.0)] {
+            let lens = Intrinsics { focal_length_mm: focal, ..Intrinsics::default() };
+            let a = zoom_adjuster(range).adjust(&pose, &c0, &lens).unwrap();
+            assert_eq!((a.method, a.focal_length_mm, a.placement), (plain.method, 35.0, plain.placement), "pan/tilt first, lens unchanged");
+        }
+        // A start lens outside the range: the zoom stage starts from the nearer bound.
+        let (pose, c0, lens) = trailing_cut_close_up();
+        let a = zoom_adjuster([100.0, 135.0]).adjust(&pose, &c0, &lens).unwrap();
+        assert!(a.solved && a.method == AdjustMethod::Zoom && (100.0..=135.0).contains(&a.focal_length_mm), "{a:?}");
+    }
+
+    #[test]
+    fn focal_ranges_are_validated_with_the_field_the_value_and_the_range() {
+        for (range, needle) in [
+            ([0.0, 50.0], "each must be within 1..=2000 mm"),
+            ([18.0, 5000.0], "each must be within 1..=2000 mm"),
+            ([135.0, 18.0], "min is larger than max"),
+            ([f32::NAN, 50.0], "both must be finite"),
+            ([18.0, f32::INFINITY], "both must be finite"),
+        ] {
+            let e = ExactAdjuster::new(AdjustOptions { focal_range_mm: Some(range), ..AdjustOptions::default() }).unwrap_err();
+            assert_eq!(e.kind, ErrorKind::InvalidArgument);
+            let m = &e.message;
+            assert!(m.starts_with("adjust options.focal_range_mm is [") && m.contains(needle) && m.contains("1 <= min <= max <= 2000"), "{m}");
+        }
+        assert!(zoom_adjuster([50.0, 50.0]).options().focal_range_mm.is_some(), "a single focal length is a range");
+    }
+
+    #[test]
+    fn visibility_margins_measure_the_distance_to_flipping() {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let lens = Intrinsics::default();
+        let c0 = Placement::looking_at(Vec3::new(0.0, 1.0, 6.0), pose.position(Joint::Spine));
+        let seen = composition::evaluate(&pose, &c0, &lens, &CompositionParams::default());
+        assert!(seen.visible.iter().all(|v| *v));
+        let head_v = seen.projected[Joint::Head.index()].uv.y;
+        let m = visibility_margins(&pose, &c0, &lens, &seen.visible);
+        assert!(m.edge_px > 0.0 && m.edge_px <= head_v + 1e-3 && m.near_m > 5.0, "{m:?}");
+        // Claiming the head is cut: it is head_v inside the frame, so the margin is negative.
+        let mut wrong = seen.visible;
+        wrong[Joint::Head.index()] = false;
+        let m = visibility_margins(&pose, &c0, &lens, &wrong);
+        assert!((m.edge_px + head_v).abs() < 1e-3, "{m:?} vs {head_v}");
+        // Tilt until the head sits 0.2 px inside the top edge: visible, yet not robustly.
+        let at = |pitch: f32| composition::evaluate(&pose, &Placement { pitch, ..c0 }, &lens, &CompositionParams::default()).projected[Joint::Head.index()].uv.y;
+        let (mut lo, mut hi) = (c0.pitch, c0.pitch + 20.0);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if at(mid) > 0.2 { lo = mid } else { hi = mid }
+        }
+        let edge = Placement { pitch: lo, ..c0 };
+        let m = visibility_margins(&pose, &edge, &lens, &seen.visible);
+        assert!(m.edge_px > 0.0 && m.edge_px < EDGE_MARGIN_PX && !m.holds(EDGE_MARGIN_PX, NEAR_MARGIN_M), "{m:?}");
+    }
+
+    #[test]
+    fn a_partial_turn_keeps_its_margin_and_with_none_to_spare_the_start_camera_comes_back() {
+        let (pose, c0, lens) = trailing_cut_close_up();
+        let partial = ExactAdjuster::default().adjust(&pose, &c0, &lens).unwrap();
+        assert_eq!(partial.method, AdjustMethod::Partial);
+        assert_ne!(partial.placement, c0, "it turned part of the way");
+        assert!(partial.metrics.rotsft_after_px.unwrap() < partial.metrics.rotsft_before_px.unwrap());
+        let m = visibility_margins(&pose, &partial.placement, &lens, &partial.before.visible);
+        assert!(m.holds(EDGE_MARGIN_PX, NEAR_MARGIN_M), "{m:?}");
+        // It stopped where the trailing joint is about to come in: a little further and it is within 0.5 px.
+        let cut = trailing_cuts(&partial, &lens);
+        let u = |c: &Placement| cut.iter().map(|&j| {
+            let p = crate::projection::Camera::new(c, &lens).project(pose.joints[j].position);
+            p.uv.x.min(lens.width_px as f32 - p.uv.x).abs()
+        }).fold(f32::INFINITY, f32::min);
+        assert!(u(&partial.placement) < 2.0, "stops within a couple of pixels of the edge: {}", u(&partial.placement));
+        // Start with the trailing joint 0.2 px outside the edge: any turn towards the line brings it
+        // within the margin, so the adjuster returns the start camera exactly as given.
+        let j = cut[0];
+        let side = |c: &Placement| {
+            let p = crate::projection::Camera::new(c, &lens).project(pose.joints[j].position);
+            if p.uv.x < 0.0 { -p.uv.x } else { p.uv.x - lens.width_px as f32 }
+        };
+        let toward = partial.placement.yaw - c0.yaw;
+        let (mut lo, mut hi) = (0.0f32, 3.0f32);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if side(&Placement { yaw: c0.yaw + toward * mid, ..c0 }) > 0.2 { lo = mid } else { hi = mid }
+        }
+        let tight = Placement { yaw: c0.yaw + toward * lo, ..c0 };
+        assert!((0.0..EDGE_MARGIN_PX).contains(&side(&tight)), "{}", side(&tight));
+        let a = ExactAdjuster::default().adjust(&pose, &tight, &lens).unwrap();
+        assert_eq!(a.before.visible, partial.before.visible);
+        assert_eq!((a.method, a.placement, a.focal_length_mm), (AdjustMethod::Partial, tight, 85.0), "{a:?}");
+        assert_eq!(a.after, a.before);
+    }
+
+    /// Rough cameras as an operator frames them (14–200 mm, close-ups, roll): seeded, in the core.
+    fn operator_sweep(count: usize, seed: u64) -> Vec<(Pose, Placement, Intrinsics)> {
+        let mut rng = crate::rng::Rng::new(seed);
+        let mut out = Vec::new();
+        while out.len() < count {
+            let kind = PoseKind::ALL[rng.below(PoseKind::ALL.len())];
+            let pose = build_pose(&PoseParams::random(kind, &mut rng));
+            let target = if rng.unit() < 0.4 { pose.position(Joint::Chest).lerp(pose.position(Joint::Head), rng.unit()) } else { pose.position(Joint::Spine) };
+            let az = rng.range(0.0, 360.0).to_radians();
+            let d = (1.5f32.ln() + rng.unit() * (8.0f32.ln() - 1.5f32.ln())).exp();
+            let pos = target + Vec3::new(az.sin() * d, rng.range(-0.6, 0.8), az.cos() * d);
+            let aim = Placement::looking_at(Vec3::new(pos.x, pos.y.max(0.3), pos.z), target);
+            let roll = if rng.unit() < 0.3 { rng.range(-10.0, 10.0) } else { 0.0 };
+            let c0 = Placement::new(aim.position, aim.yaw + rng.range(-15.0, 15.0), aim.pitch + rng.range(-10.0, 10.0), roll);
+            let lens = Intrinsics { focal_length_mm: (14.0f32.ln() + rng.unit() * (200.0f32.ln() - 14.0f32.ln())).exp(), ..Intrinsics::default() };
+            let seen = composition::evaluate(&pose, &c0, &lens, &CompositionParams::default());
+            let clear = pose.joints.iter().all(|j| (j.position - c0.position).length() >= 0.25);
+            if seen.body_centre.is_some() && clear {
+                out.push((pose, c0, lens));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn no_returned_camera_changes_visibility_or_comes_within_the_margin_on_a_seeded_sweep() {
+        let sweep = operator_sweep(400, 15);
+        let (plain, zoom) = (ExactAdjuster::default(), zoom_adjuster([18.0, 135.0]));
+        let (mut solved, mut partial, mut zoomed) = ([0usize; 2], 0usize, 0usize);
+        GUARD_TRIPS.with(|n| n.set(0));
+        for (pose, c0, lens) in &sweep {
+            for (k, adjuster) in [&plain, &zoom].into_iter().enumerate() {
+                let a = adjuster.adjust(pose, c0, lens).unwrap();
+                let lens_after = Intrinsics { focal_length_mm: a.focal_length_mm, ..*lens };
+                let after = composition::evaluate(pose, &a.placement, &lens_after, &CompositionParams::default());
+                assert_eq!(after.visible, a.before.visible, "{c0:?} {lens:?} -> {a:?}");
+                if a.placement != *c0 || a.focal_length_mm != lens.focal_length_mm {
+                    let m = visibility_margins(pose, &a.placement, &lens_after, &a.before.visible);
+                    assert!(m.holds(EDGE_MARGIN_PX, NEAR_MARGIN_M), "{c0:?} {lens:?} -> {a:?}: {m:?}");
+                }
+                if k == 0 {
+                    assert_eq!(a.focal_length_mm, lens.focal_length_mm);
+                    assert_ne!(a.method, AdjustMethod::Zoom);
+                    partial += usize::from(a.method == AdjustMethod::Partial);
+                } else {
+                    zoomed += usize::from(a.method == AdjustMethod::Zoom);
+                    assert!(a.method != AdjustMethod::Zoom || (18.0..=135.0).contains(&a.focal_length_mm));
+                }
+                solved[k] += usize::from(a.solved);
+                assert_eq!(a, adjuster.adjust(pose, c0, lens).unwrap(), "deterministic");
+            }
+        }
+        // The solver kept the guarantees itself: the final check never had to fall back.
+        assert_eq!(GUARD_TRIPS.with(|n| n.get()), 0);
+        // The sweep reaches the cases the guarantees are about, and zoom solves some of them.
+        assert!(partial >= 10 && zoomed >= 1 && solved[1] > solved[0], "partial {partial}, zoomed {zoomed}, solved {solved:?}");
+    }
+
     #[test]
     fn a_band_outside_zero_to_one_is_refused() {
         for band in [0.0, -0.5, 1.5, f32::NAN] {
@@ -598,3 +1053,4 @@ mod tests {
         assert_eq!(ExactAdjuster::default().line_rule(), LineRule::Both);
     }
 }
+

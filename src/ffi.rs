@@ -12,7 +12,7 @@ use std::cell::RefCell;
 use std::ffi::{CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use crate::adjust::{AdjustOptions, ExactAdjuster};
+use crate::adjust::{AdjustOptions, ExactAdjuster, check_focal_range};
 use crate::composition::{self, CompositionParams};
 use crate::error::{Error, ErrorKind, Result};
 use crate::intrinsics::{GateFit, Intrinsics};
@@ -412,6 +412,7 @@ impl cinecam_adjust_options {
             max_translation_m: self.max_translation_m,
             tolerance_px: self.tolerance_px,
             clearance_m: self.clearance_m,
+            focal_range_mm: None,
         };
         o.validate()?;
         Ok(o)
@@ -454,7 +455,9 @@ pub struct cinecam_adjust_report {
     pub visacc_pct: f32,
     /// λ-weighted aesthetic loss L_aes of the result.
     pub aesthetic_loss: f32,
-    /// 0 unchanged, 1 pan/tilt, 2 pan/tilt + roll, 3 dolly/truck/crane + pan/tilt, 4 partial.
+    /// 0 unchanged, 1 pan/tilt, 2 pan/tilt + roll, 3 dolly/truck/crane + pan/tilt, 4 partial (turned
+    /// part of the way, or the start camera itself), 5 the network ψ (`CINECAM_ADJUST_METHOD_NETWORK`),
+    /// 6 zoom + pan/tilt (`CINECAM_ADJUST_METHOD_ZOOM`, only from `cinecam_exact_adjust_zoom`).
     pub method: u32,
     /// 1 when the centre is on its line and every joint kept its visibility.
     pub solved: u8,
@@ -484,6 +487,13 @@ impl cinecam_adjust_report {
         }
     }
 }
+
+/// `cinecam_adjust_report.method` when `cinecam_exact_adjust_zoom` changed the focal length.
+pub const CINECAM_ADJUST_METHOD_ZOOM: u32 = 6;
+const _: () = assert!(
+    crate::adjust::FOCAL_RANGE_LIMITS_MM[0] == 1.0 && crate::adjust::FOCAL_RANGE_LIMITS_MM[1] == 2000.0,
+    "cinecam_exact_adjust_zoom's documentation names the accepted focal range: update it"
+);
 
 /// Opaque: the exact rule-of-thirds adjuster.
 pub struct cinecam_exact_adjustor {
@@ -733,7 +743,11 @@ pub unsafe extern "C" fn cinecam_exact_adjustor_free(adjustor: *mut cinecam_exac
 /// Adjusts `camera` (6 floats) so the actor's body centre in `pose` (126 floats) lies on its
 /// rule-of-thirds line with every joint's visibility kept, moving as little as possible.
 /// Writes 6 floats to `out_camera`; `out_report` may be NULL. `out_camera` may equal `camera`.
-/// When `solved` is 0 the result is the best partial turn that keeps visibility.
+/// When `solved` is 0 the result is the best partial turn that keeps visibility, or the start
+/// camera when no turn keeps it. The returned camera never changes a joint's visibility, and
+/// unless it is the start camera it keeps every joint at least 0.5 px from the frame edges and
+/// 1 mm from the near clip (inside for shown joints, outside for cut ones), so a float32 host
+/// sees the same shot. The focal length never changes; `cinecam_exact_adjust_zoom` may zoom.
 ///
 /// # Safety
 /// Every pointer must be valid for its stated length.
@@ -756,6 +770,58 @@ pub unsafe extern "C" fn cinecam_exact_adjust(
             let a = adjustor.adjust(pose, c0, i)?;
             Ok((a.placement, Some(cinecam_adjust_report::new(&a.metrics, a.method as u32, a.solved))))
         })
+    })
+}
+
+/// As `cinecam_exact_adjust`, and the adjuster may also zoom: when neither pan/tilt nor pan/tilt
+/// + roll keeps every joint's visibility, it tries the focal length in
+/// [`focal_min_mm`, `focal_max_mm`] nearest `intrinsics->focal_length_mm` (with pan/tilt, then
+/// with roll) before it would dolly, truck or crane. Writes the adjusted camera (6 floats) to
+/// `out_camera` and its focal length in mm to `*out_focal_length_mm`: the intrinsics' own unless
+/// it zoomed, and then the report's `method` is `CINECAM_ADJUST_METHOD_ZOOM`. The range must
+/// satisfy 1 <= `focal_min_mm` <= `focal_max_mm` <= 2000 (finite, mm), or the call fails with
+/// `CINECAM_STATUS_INVALID_ARGUMENT`; the intrinsics' focal length may lie outside it (the
+/// stages that do not zoom keep it). The adjustor's options and line rule apply. `out_report` may be NULL; `out_camera`
+/// may equal `camera`.
+///
+/// Like `cinecam_exact_adjust`, the returned camera never changes a joint's visibility, and
+/// unless it is the start camera it keeps every joint at least 0.5 px from the frame edges and
+/// 1 mm from the near clip (inside for shown joints, outside for cut ones), so a float32 host
+/// projecting it sees the same shot.
+///
+/// # Safety
+/// Every pointer must be valid for its stated length; `out_focal_length_mm` for one float.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_exact_adjust_zoom(
+    adjustor: *const cinecam_exact_adjustor,
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    pose: *const f32,
+    pose_len: usize,
+    focal_min_mm: f32,
+    focal_max_mm: f32,
+    out_camera: *mut f32,
+    out_camera_len: usize,
+    out_focal_length_mm: *mut f32,
+    out_report: *mut cinecam_adjust_report,
+) -> cinecam_status {
+    guard("cinecam_exact_adjust_zoom", || unsafe {
+        let base = &reference(adjustor, "adjustor")?.inner;
+        check_focal_range([focal_min_mm, focal_max_mm], "the focal range [focal_min_mm, focal_max_mm]")?;
+        // Checked before anything is written, so a NULL focal output leaves out_camera untouched.
+        let out_focal = output(out_focal_length_mm, 1, "out_focal_length_mm")?;
+        let zoom = ExactAdjuster::new(AdjustOptions { focal_range_mm: Some([focal_min_mm, focal_max_mm]), ..*base.options() })?
+            .with_line_rule(base.line_rule())?;
+        let mut focal = f32::NAN;
+        let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
+        one.run(|pose, c0, i, _| {
+            let a = zoom.adjust(pose, c0, i)?;
+            focal = a.focal_length_mm;
+            Ok((a.placement, Some(cinecam_adjust_report::new(&a.metrics, a.method as u32, a.solved))))
+        })?;
+        out_focal[0] = focal;
+        Ok(())
     })
 }
 

@@ -76,6 +76,15 @@ fn adjust(a: *const cinecam_exact_adjustor, intr: &cinecam_intrinsics, camera: &
     (s, out)
 }
 
+/// `cinecam_exact_adjust_zoom` with a range; the camera, focal length and report it wrote.
+fn adjust_zoom(a: *const cinecam_exact_adjustor, intr: &cinecam_intrinsics, camera: &[f32], pose: &[f32], range: [f32; 2]) -> (cinecam_status, [f32; 6], f32, cinecam_adjust_report) {
+    let (mut out, mut focal, mut report) = ([0.0f32; 6], -1.0f32, unsafe { std::mem::zeroed::<cinecam_adjust_report>() });
+    let s = unsafe {
+        cinecam_exact_adjust_zoom(a, intr, camera.as_ptr(), camera.len(), pose.as_ptr(), pose.len(), range[0], range[1], out.as_mut_ptr(), 6, &mut focal, &mut report)
+    };
+    (s, out, focal, report)
+}
+
 fn project(intr: &cinecam_intrinsics, camera: &[f32], pose: &[f32]) -> cinecam_status {
     let (mut uv, mut vis) = ([0.0f32; 42], [0u8; 21]);
     unsafe {
@@ -129,6 +138,17 @@ fn row_null_pointers() {
         expect(cinecam_exact_adjust(a, &f.intr, c, 6, p, 126, std::ptr::null_mut(), 6, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_exact_adjust", "out_camera is NULL");
         // Documented optional pointers: options (defaults) and out_report.
         expect(cinecam_exact_adjust(a, &f.intr, c, 6, p, 126, out.as_mut_ptr(), 6, std::ptr::null_mut()), CINECAM_STATUS_OK, "", "");
+        let mut focal = 0.0f32;
+        let zoom = |a, intr, out: *mut f32, focal: *mut f32| cinecam_exact_adjust_zoom(a, intr, c, 6, p, 126, 18.0, 135.0, out, 6, focal, std::ptr::null_mut());
+        expect(zoom(std::ptr::null(), &f.intr, out.as_mut_ptr(), &mut focal), CINECAM_STATUS_NULL_POINTER, "cinecam_exact_adjust_zoom", "adjustor is NULL");
+        expect(zoom(a, std::ptr::null(), out.as_mut_ptr(), &mut focal), CINECAM_STATUS_NULL_POINTER, "cinecam_exact_adjust_zoom", "intrinsics is NULL");
+        expect(zoom(a, &f.intr, std::ptr::null_mut(), &mut focal), CINECAM_STATUS_NULL_POINTER, "cinecam_exact_adjust_zoom", "out_camera is NULL");
+        // A NULL focal output is refused before anything is written.
+        let mut untouched = [7.0f32; 6];
+        expect(zoom(a, &f.intr, untouched.as_mut_ptr(), std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_exact_adjust_zoom", "out_focal_length_mm is NULL");
+        assert_eq!(untouched, [7.0; 6]);
+        expect(zoom(a, &f.intr, out.as_mut_ptr(), &mut focal), CINECAM_STATUS_OK, "", "");
+        assert_eq!(focal, f.intr.focal_length_mm, "a scene pan/tilt solves keeps its lens");
         let mut scene = std::ptr::null_mut();
         expect(cinecam_scene_from_json(std::ptr::null(), 10, &mut scene), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_from_json", "json is NULL");
         expect(cinecam_scene_from_json(c"{}".as_ptr(), 2, std::ptr::null_mut()), CINECAM_STATUS_NULL_POINTER, "cinecam_scene_from_json", "out is NULL");
@@ -393,6 +413,54 @@ fn row_adjust_options_out_of_range() {
 }
 
 // ---------------------------------------------------------------------------
+// Row: a focal range out of range (cinecam_exact_adjust_zoom)
+
+#[test]
+fn row_focal_range_out_of_range() {
+    let f = fixture();
+    let a = adjustor();
+    for (range, needle) in [
+        ([0.0, 50.0], "the focal range [focal_min_mm, focal_max_mm] is [0, 50] mm (each must be within 1..=2000 mm); expected focal lengths in mm with 1 <= min <= max <= 2000"),
+        ([18.0, 2500.0], "is [18, 2500] mm (each must be within 1..=2000 mm)"),
+        ([135.0, 18.0], "is [135, 18] mm (min is larger than max)"),
+        ([f32::NAN, 135.0], "is [NaN, 135] mm (both must be finite)"),
+        ([18.0, f32::INFINITY], "is [18, inf] mm (both must be finite)"),
+        ([-18.0, 135.0], "each must be within 1..=2000 mm"),
+    ] {
+        let (s, out, focal, _) = adjust_zoom(a, &f.intr, &f.camera, &f.pose, range);
+        expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_exact_adjust_zoom", needle);
+        assert_eq!((out, focal), ([0.0; 6], -1.0), "nothing is written on refusal");
+    }
+    // The other inputs are checked as cinecam_exact_adjust checks them.
+    let mut nan = f.camera;
+    nan[2] = f32::NAN;
+    expect(adjust_zoom(a, &f.intr, &nan, &f.pose, [18.0, 135.0]).0, CINECAM_STATUS_NON_FINITE, "cinecam_exact_adjust_zoom", "camera[2] (z) is NaN");
+    expect(adjust_zoom(a, &f.intr, &f.camera[..5], &f.pose, [18.0, 135.0]).0, CINECAM_STATUS_INVALID_LENGTH, "cinecam_exact_adjust_zoom", "camera: expected 6");
+    let mut away = f.camera;
+    away[3] += 180.0;
+    expect(adjust_zoom(a, &f.intr, &away, &f.pose, [18.0, 135.0]).0, CINECAM_STATUS_NO_JOINT_ON_FRAME, "cinecam_exact_adjust_zoom", "no joint of the actor is on frame");
+    // A single focal length is a valid range, and a valid call clears the message.
+    let (s, _, focal, r) = adjust_zoom(a, &f.intr, &f.camera, &f.pose, [50.0, 50.0]);
+    expect(s, CINECAM_STATUS_OK, "", "");
+    assert!(focal == f.intr.focal_length_mm || (focal == 50.0 && r.method == CINECAM_ADJUST_METHOD_ZOOM), "{focal} {}", r.method);
+    // A trailing-cut close-up (85 mm) that only a zoom solves: the export gives the Rust adjuster's bits.
+    let pose = cinecam::poses::build_pose(&cinecam::poses::PoseParams::neutral(cinecam::poses::PoseKind::Standing)).to_flat();
+    let camera = [-0.57, 1.71, -1.92, 8.0, 11.0, 0.0];
+    let intr = cinecam_intrinsics { focal_length_mm: 85.0, ..f.intr };
+    let (s, out, focal, r) = adjust_zoom(a, &intr, &camera, &pose, [18.0, 135.0]);
+    expect(s, CINECAM_STATUS_OK, "", "");
+    let rust = cinecam::ExactAdjuster::new(cinecam::AdjustOptions { focal_range_mm: Some([18.0, 135.0]), ..Default::default() })
+        .unwrap()
+        .adjust(&cinecam::pose::Pose::from_flat(&pose, "pose").unwrap(), &cinecam::Placement::from_array(camera), &cinecam::intrinsics::Intrinsics { focal_length_mm: 85.0, ..Default::default() })
+        .unwrap();
+    assert_eq!((out, focal, r.method, r.solved), (rust.placement.to_array(), rust.focal_length_mm, CINECAM_ADJUST_METHOD_ZOOM, 1));
+    assert!(focal > 85.0 && focal <= 135.0);
+    let (s, _, focal, r) = adjust_zoom(a, &intr, &camera, &pose, [18.0, 86.0]);
+    assert_eq!((s, focal, r.solved), (CINECAM_STATUS_OK, 85.0, 0), "a range that stops short: unsolved, lens kept");
+    unsafe { cinecam_exact_adjustor_free(a) };
+}
+
+// ---------------------------------------------------------------------------
 // Row: a camera with nothing on frame, and a camera inside the actor
 
 #[test]
@@ -575,6 +643,7 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             ("cinecam_evaluate_composition", Box::new(|| evaluate(&f.intr, &f.camera, &f.pose).0)),
             ("cinecam_exact_adjustor_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_exact_adjustor_new(std::ptr::null(), &mut h); assert!(h.is_null()); s })),
             ("cinecam_exact_adjust", Box::new(|| adjust(a, &f.intr, &f.camera, &f.pose).0)),
+            ("cinecam_exact_adjust_zoom", Box::new(|| adjust_zoom(a, &f.intr, &f.camera, &f.pose, [18.0, 135.0]).0)),
             ("cinecam_scene_from_json", Box::new(|| {
                 let mut sc = std::ptr::null_mut();
                 let s = cinecam_scene_from_json(f.scene_json.as_ptr().cast(), f.scene_json.len(), &mut sc);
