@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The keep-in-frame guard on real capture: imports the moving Bandai clips (walk, walk-back/left/
 # right, run, dash) and every CMU clip with `cinecam import`, shoots each with G and with the
-# director, with and without the guard (`cinecam shoot --json` / `--no-guard`), and recomputes
+# director, with and without the guard (`cinecam shoot --json` / `--no-guard`), and with the two
+# baselines (`cinecam direct --baseline … [--keep-in-frame]`), and recomputes
 # from the trajectory files how often the head leaves the frame and the safe area, what the guard
 # turned, and whether it adds any pop (the largest frame-to-frame turn of the camera).
 # Usage: scripts/eval-guard.sh [WORK_DIR]   (needs ../shared/mocap; release build of the CLI)
@@ -26,6 +27,10 @@ for k in "${!clips[@]}"; do
   for mover in generator director; do
     "$cli" shoot "$work/scenes/$name.json" --$mover --json > "$work/shots/$name.$mover.guard.json"
     "$cli" shoot "$work/scenes/$name.json" --$mover --no-guard --json > "$work/shots/$name.$mover.raw.json"
+  done
+  for baseline in burelli yu; do
+    "$cli" direct "$work/scenes/$name.json" --baseline $baseline --keep-in-frame --json > "$work/shots/$name.$baseline.guard.json"
+    "$cli" direct "$work/scenes/$name.json" --baseline $baseline --json > "$work/shots/$name.$baseline.raw.json"
   done
 done
 python3 - "$work" <<'PY'

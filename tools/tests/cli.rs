@@ -246,6 +246,14 @@ fn shoot_runs_the_papers_system_with_the_embedded_models() {
     let rule_based: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(rule_based["source"], "exact+director+guard");
     assert!(rule_based["summary"]["frames_within_3pct_of_third"].as_f64().unwrap() > 0.9);
+    // generate and direct run the guard on request, for G alone and for the director or a baseline.
+    for (args, source) in [(&["generate", "examples/sitting.json", "--keep-in-frame", "--json"][..], "generator+guard"), (&["direct", "examples/sitting.json", "--baseline", "yu", "--keep-in-frame", "--json"], "yu+guard")] {
+        let o = cinecam(args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["source"], source);
+        assert!(v["summary"]["guard"]["corrected_frames"].is_u64(), "{args:?}");
+    }
     let o = cinecam(&["shoot", "examples/sitting.json", "--exact", "--director", "--json"]);
     assert_eq!(serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()["cameras"], rule_based["cameras"]);
     let o = cinecam(&["shoot", "examples/sitting.json", "--generator", "--model", "no/such.safetensors", "--json"]);

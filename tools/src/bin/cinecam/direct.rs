@@ -10,10 +10,11 @@ use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster};
 
 use crate::common::{CliResult, load_scene, write_text};
+use crate::keep_in_frame::{annotate, guard_shot, summary_line};
 
 /// Shoot a scene with the rule-based reference director (or a baseline).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam direct examples/sitting.json --style handheld --seed 4 --json\n  cinecam direct examples/standing_talk.json --baseline yu --out yu.json\n\nStyles: steady, handheld, push-in, lateral-track, orbit-drift, crane.")]
+#[command(after_help = "Examples:\n  cinecam direct examples/walking_past.json --emotion 1.5 --out shot.json\n  cinecam direct examples/sitting.json --style handheld --seed 4 --json\n  cinecam direct examples/standing_talk.json --baseline yu --out yu.json\n  cinecam direct examples/walking_past.json --baseline burelli --keep-in-frame --json\n\nStyles: steady, handheld, push-in, lateral-track, orbit-drift, crane.")]
 pub struct Args {
     scene: PathBuf,
     /// Override the scene's emotion E (0.05 <= E <= 3; below 1 relaxed, above 1 tense).
@@ -30,6 +31,9 @@ pub struct Args {
     /// Shoot with a baseline instead of the director: burelli or yu.
     #[arg(long)]
     baseline: Option<String>,
+    /// Run the keep-in-frame guard over the trajectory (as `cinecam shoot` does by default).
+    #[arg(long)]
+    keep_in_frame: bool,
     /// Print the trajectory JSON to stdout.
     #[arg(long, conflicts_with = "out")]
     json: bool,
@@ -51,7 +55,7 @@ pub fn run(args: Args) -> CliResult {
     };
     let i = &scene.intrinsics;
     let settings = DirectorSettings { style: Style::new(kind), seed: args.seed, fps: scene.fps, ..Default::default() };
-    let (cameras, source) = match args.baseline.as_deref() {
+    let (mut cameras, mut source) = match args.baseline.as_deref() {
         None => {
             let shoot = |m: &[cinecam::Pose], e: f32, s: &cinecam::Placement| direct(m, &Emotion::Constant(e), s, i, &settings).map(|d| d.cameras);
             (scene.shoot(adjust, shoot).map_err(place)?, format!("director/{}", kind.name()))
@@ -60,20 +64,28 @@ pub fn run(args: Args) -> CliResult {
         Some("yu") => (scene.shoot(adjust, |m, _, s| yu(m, s, i, &YuSettings::default())).map_err(place)?, "yu".to_string()),
         Some(other) => return Err(format!("unknown baseline '{other}'; expected burelli or yu")),
     };
-    let value = trajectory_value(&scene, &cameras, &source, &CompositionParams::default()).map_err(|e| e.to_string())?;
+    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras));
+    if guard.is_some() {
+        source.push_str("+guard");
+    }
+    let mut value = trajectory_value(&scene, &cameras, &source, &CompositionParams::default()).map_err(|e| e.to_string())?;
+    if let Some(g) = &guard {
+        annotate(&mut value, g);
+    }
     let text = serde_json::to_string(&value).expect("a Value serialises") + "\n";
     match args.out {
         Some(path) => {
             write_text(&path, &text)?;
             let s = &value["summary"];
             println!(
-                "wrote {}: {} cameras ({source}, E = {}); mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % fully on frame",
+                "wrote {}: {} cameras ({source}, E = {}); mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % fully on frame{}",
                 path.display(),
                 cameras.len(),
                 scene.emotion,
                 s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
                 100.0 * s["frames_within_3pct_of_third"].as_f64().unwrap_or(0.0),
                 100.0 * s["frames_actor_fully_on_frame"].as_f64().unwrap_or(0.0),
+                summary_line(&value),
             );
         }
         None => print!("{text}"),

@@ -3,7 +3,6 @@
 use std::path::{Path, PathBuf};
 
 use cinecam::director::{DirectorSettings, Emotion, direct};
-use cinecam::keep_in_frame::{FrameCorrection, GuardOptions, GuardReport, guard_camera};
 use cinecam::limits::check_emotion;
 use cinecam::kernels::Isa;
 use cinecam::nn::defaults::{default_generator, default_psi};
@@ -12,10 +11,11 @@ use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster, Placement, Scene};
 
 use crate::common::{CliResult, load_scene, write_text};
+use crate::keep_in_frame::{Guarded, annotate, guard_shot, summary_line};
 
 /// Generate a camera trajectory with the generator network G (after the aesthetic adjustment).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam generate examples/walking_past.json --emotion 1.5 --out traj.json\n  cinecam generate examples/sitting.json --seed 3 --no-adjust --json\n  cinecam generate examples/lying.json --model models/variants/g_pretrain.safetensors --out pre.json")]
+#[command(after_help = "Examples:\n  cinecam generate examples/walking_past.json --emotion 1.5 --out traj.json\n  cinecam generate examples/sitting.json --seed 3 --no-adjust --json\n  cinecam generate examples/walking_past.json --keep-in-frame --out guarded.json\n  cinecam generate examples/lying.json --model models/variants/g_pretrain.safetensors --out pre.json")]
 pub struct GenerateArgs {
     scene: PathBuf,
     #[command(flatten)]
@@ -23,6 +23,9 @@ pub struct GenerateArgs {
     /// Use the scene's camera as the start instead of adjusting it onto a third.
     #[arg(long)]
     no_adjust: bool,
+    /// Run the keep-in-frame guard over G's trajectory (as `cinecam shoot` does by default).
+    #[arg(long)]
+    keep_in_frame: bool,
     /// Print the trajectory JSON to stdout.
     #[arg(long, conflicts_with = "out")]
     json: bool,
@@ -97,13 +100,7 @@ fn scene_with_emotion(path: &Path, emotion: Option<f32>) -> Result<Scene, String
 fn emit(scene: &Scene, cameras: &[Placement], source: &str, guard: Option<&Guarded>, json: bool, out: Option<&Path>) -> Result<serde_json::Value, String> {
     let mut value = trajectory_value(scene, cameras, source, &CompositionParams::default()).map_err(|e| e.to_string())?;
     if let Some(g) = guard {
-        value["summary"]["guard"] = serde_json::json!({
-            "corrected_frames": g.report.corrected_frames,
-            "largest_correction_deg": g.report.largest_correction_deg,
-        });
-        for (metrics, c) in value["metrics"].as_array_mut().into_iter().flatten().zip(&g.per_frame) {
-            metrics["guard_correction_deg"] = serde_json::json!(c.angle_deg());
-        }
+        annotate(&mut value, g);
     }
     if json {
         println!("{value}");
@@ -115,14 +112,7 @@ fn emit(scene: &Scene, cameras: &[Placement], source: &str, guard: Option<&Guard
 
 fn summary(value: &serde_json::Value) -> String {
     let s = &value["summary"];
-    let guard = match s.get("guard") {
-        Some(g) => format!(
-            "; keep-in-frame guard turned {} frames, by at most {:.2}°",
-            g["corrected_frames"].as_u64().unwrap_or(0),
-            g["largest_correction_deg"].as_f64().unwrap_or(0.0)
-        ),
-        None => String::new(),
-    };
+    let guard = summary_line(value);
     format!(
         "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame{guard}",
         s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
@@ -131,36 +121,19 @@ fn summary(value: &serde_json::Value) -> String {
     )
 }
 
-/// What the keep-in-frame guard did, for the trajectory file.
-struct Guarded {
-    report: GuardReport,
-    per_frame: Vec<FrameCorrection>,
-}
-
-/// Runs the keep-in-frame guard over a shot in place.
-fn guard_shot(scene: &Scene, cameras: &mut [Placement]) -> Guarded {
-    let options = GuardOptions::default();
-    let mut guarded = Guarded { report: GuardReport::default(), per_frame: Vec::with_capacity(cameras.len()) };
-    for (t, camera) in cameras.iter_mut().enumerate() {
-        let (turned, correction) = guard_camera(scene.focused_pose(t), camera, &scene.intrinsics, &options);
-        *camera = turned;
-        guarded.report.add(correction);
-        guarded.per_frame.push(correction);
-    }
-    guarded
-}
-
 pub fn run_generate(args: GenerateArgs) -> CliResult {
     let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
     let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
     let psi = if args.no_adjust { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
-    let cameras = scene
+    let mut cameras = scene
         .shoot(
         |pose, rough| Ok(psi.as_ref().map_or(*rough, |p| p.adjust(Isa::active(), pose, rough, &scene.intrinsics))),
         |motion, e, start| g.generate(Isa::active(), motion, &Emotion::Constant(e), start, args.common.seed),
     )
     .map_err(|e| format!("{}: {e}", args.scene.display()))?;
-    let value = emit(&scene, &cameras, "generator", None, args.json, args.out.as_deref())?;
+    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras));
+    let source = if guard.is_some() { "generator+guard" } else { "generator" };
+    let value = emit(&scene, &cameras, source, guard.as_ref(), args.json, args.out.as_deref())?;
     if let Some(out) = &args.out {
         println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, summary(&value));
     }

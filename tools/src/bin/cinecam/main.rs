@@ -10,6 +10,7 @@ mod eval_adjust;
 mod examples;
 mod generate;
 mod import;
+mod keep_in_frame;
 mod motion;
 mod preview;
 
