@@ -210,6 +210,9 @@ pub enum LineRule {
 const ROLL_STEPS_DEG: [f32; 8] = [3.0, -3.0, 6.0, -6.0, 10.0, -10.0, 15.0, -15.0];
 const SECONDARY_STEPS_DEG: [f32; 12] = [1.0, -1.0, 2.0, -2.0, 4.0, -4.0, 8.0, -8.0, 16.0, -16.0, 30.0, -30.0];
 const TRANSLATION_STEPS_M: [f32; 9] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0];
+/// The zoom stage's walk along the line: 0.5° steps up to 30° each way.
+const MARCH_STEP_DEG: f32 = 0.5;
+const MARCH_STEPS: usize = 60;
 /// The zoom stage's focal-length ratios, as |ln(f / f0)|: 2 % first, up to 12× (e^2.5).
 const ZOOM_STEPS_LOG: [f32; 16] = [0.02, 0.05, 0.1, 0.15, 0.22, 0.3, 0.4, 0.52, 0.66, 0.82, 1.0, 1.2, 1.45, 1.75, 2.1, 2.5];
 
@@ -399,6 +402,9 @@ struct Problem<'a> {
     line_rule: LineRule,
     /// The start's body centre (for `LineRule::NearMiddle`).
     start_centre: Option<Vec2>,
+    /// Walk along the line densely (`MARCH_STEP_DEG` steps) rather than at `SECONDARY_STEPS_DEG`:
+    /// the zoom stage's search, where the feasible stretch of a tight shot can be narrow.
+    dense: bool,
 }
 
 #[derive(Clone, Copy)]
@@ -429,6 +435,7 @@ impl<'a> Problem<'a> {
             options,
             line_rule: LineRule::Both,
             start_centre: None,
+            dense: false,
         }
     }
 
@@ -436,10 +443,11 @@ impl<'a> Problem<'a> {
         Problem { line_rule, start_centre, ..self }
     }
 
-    /// The same problem through a lens of `focal_mm` (pixels computed as the composition does).
+    /// The same problem through a lens of `focal_mm` (pixels computed as the composition does),
+    /// walking along the line densely.
     fn with_focal(&self, focal_mm: f32) -> Self {
         let intrinsics = Intrinsics { focal_length_mm: focal_mm, ..self.intrinsics };
-        Problem { intrinsics, focal_px: intrinsics.focal_length_px(), ..*self }
+        Problem { intrinsics, focal_px: intrinsics.focal_length_px(), dense: true, ..*self }
     }
 
     fn world_to_camera(a: Angles) -> Mat3 {
@@ -519,12 +527,47 @@ impl<'a> Problem<'a> {
         if self.keeps_visibility(position, direct) {
             return Some(direct);
         }
+        if self.dense {
+            return self.march_on_line(position, direct, grad, line);
+        }
         let along = Vec2::new(-grad.y, grad.x).normalize_or_zero();
         SECONDARY_STEPS_DEG.iter().find_map(|s| {
             let shifted = Angles { yaw: direct.yaw + along.x * s, pitch: (direct.pitch + along.y * s).clamp(-89.0, 89.0), ..direct };
             let (a, _) = self.solve_pan_tilt(position, shifted, line)?;
             self.keeps_visibility(position, a).then_some(a)
         })
+    }
+
+    /// Follows the pan/tilt solutions of `line` from `direct` both ways at once, `MARCH_STEP_DEG`
+    /// at a time (each step re-solved onto the line from the last), up to `MARCH_STEPS` steps
+    /// each way; the first that keeps visibility, so the nearest along the line.
+    fn march_on_line(&self, position: Vec3, direct: Angles, grad: Vec2, line: &ThirdsLine) -> Option<Angles> {
+        let perp = |g: Vec2| Vec2::new(-g.y, g.x).normalize_or_zero();
+        let mut ends = [(direct, perp(grad)), (direct, -perp(grad))];
+        let mut alive = [true, true];
+        for _ in 0..MARCH_STEPS {
+            for k in 0..2 {
+                if !alive[k] {
+                    continue;
+                }
+                let (a, dir) = ends[k];
+                let shifted = Angles { yaw: a.yaw + dir.x * MARCH_STEP_DEG, pitch: (a.pitch + dir.y * MARCH_STEP_DEG).clamp(-89.0, 89.0), ..a };
+                let Some((b, g)) = self.solve_pan_tilt(position, shifted, line) else {
+                    alive[k] = false;
+                    continue;
+                };
+                if self.keeps_visibility(position, b) {
+                    return Some(b);
+                }
+                // Keep walking the same way along the (slowly turning) line.
+                let along = perp(g);
+                ends[k] = (b, if along.dot(dir) < 0.0 { -along } else { along });
+            }
+            if !alive[0] && !alive[1] {
+                break;
+            }
+        }
+        None
     }
 
     /// The candidate lines at a camera position: `lines[..n]`.
