@@ -109,6 +109,53 @@ pub fn editor_camera_draw(pose: &Pose, rng: &mut Rng) -> (Placement, Intrinsics)
     (Placement::new(position, yaw, pitch, 0.0), intrinsics)
 }
 
+/// The camera-operator distribution (issue 15): the editor distribution widened to what a
+/// camera operator frames, close-ups cut by the frame included. Each draw:
+/// - aim point: the 3-D body centre ([`body_centre_3d`]) with probability
+///   1 − [`OPERATOR_CLOSE_UP_SHARE`]; otherwise a close-up's aim, a point uniform on the
+///   segment Chest → Head;
+/// - azimuth, distance (log-uniform 1.5–8 m) and height: as [`editor_camera_draw`];
+/// - lens: focal length log-uniform in [`OPERATOR_FOCAL_MM`] (14–200 mm), the rest of
+///   `Intrinsics::default()`;
+/// - orientation: looking at the aim point, then off by a uniform yaw error in ±15° and a
+///   uniform pitch error in ±10° (as the editor's); with probability [`OPERATOR_ROLL_SHARE`]
+///   rolled by a uniform ±[`OPERATOR_ROLL_DEG`] (10°), otherwise level.
+///
+/// Draws are kept as the editor's are ([`valid_shot`]); [`operator_camera`] redraws until one is.
+pub const OPERATOR_FOCAL_MM: [f32; 2] = [14.0, 200.0];
+pub const OPERATOR_CLOSE_UP_SHARE: f32 = 0.35;
+pub const OPERATOR_ROLL_SHARE: f32 = 0.3;
+pub const OPERATOR_ROLL_DEG: f32 = 10.0;
+
+/// One draw of the camera-operator distribution, valid or not (see [`OPERATOR_FOCAL_MM`]).
+pub fn operator_camera_draw(pose: &Pose, rng: &mut Rng) -> (Placement, Intrinsics) {
+    let target = if rng.unit() < OPERATOR_CLOSE_UP_SHARE {
+        pose.position(Joint::Chest).lerp(pose.position(Joint::Head), rng.unit())
+    } else {
+        body_centre_3d(pose)
+    };
+    let azimuth = rng.range(0.0, 360.0).to_radians();
+    let [d0, d1] = EDITOR_DISTANCE_M;
+    let distance = (d0.ln() + rng.unit() * (d1.ln() - d0.ln())).exp();
+    let height = rng.range(EDITOR_HEIGHT_M[0], EDITOR_HEIGHT_M[1]);
+    let rise = (height - target.y).clamp(-0.8 * distance, 0.8 * distance);
+    let across = (distance * distance - rise * rise).sqrt();
+    let position = target + Vec3::new(azimuth.sin() * across, rise, azimuth.cos() * across);
+    let [f0, f1] = OPERATOR_FOCAL_MM;
+    let focal = (f0.ln() + rng.unit() * (f1.ln() - f0.ln())).exp();
+    let intrinsics = Intrinsics { focal_length_mm: focal, ..Intrinsics::default() };
+    let aim = Placement::looking_at(position, target);
+    let yaw = aim.yaw + rng.range(-EDITOR_YAW_ERROR_DEG, EDITOR_YAW_ERROR_DEG);
+    let pitch = aim.pitch + rng.range(-EDITOR_PITCH_ERROR_DEG, EDITOR_PITCH_ERROR_DEG);
+    let roll = if rng.unit() < OPERATOR_ROLL_SHARE { rng.range(-OPERATOR_ROLL_DEG, OPERATOR_ROLL_DEG) } else { 0.0 };
+    (Placement::new(position, yaw, pitch, roll), intrinsics)
+}
+
+/// A valid camera-operator camera for `pose` (redrawn up to [`EDITOR_TRIES`] times; `None` if none was valid).
+pub fn operator_camera(pose: &Pose, rng: &mut Rng) -> Option<(Placement, Intrinsics)> {
+    (0..EDITOR_TRIES).map(|_| operator_camera_draw(pose, rng)).find(|(c, i)| valid_shot(pose, c, i))
+}
+
 /// The validity filter every sampler applies: body centre inside the frame, camera clear of the actor.
 pub fn valid_shot(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> bool {
     let c = composition::evaluate(pose, camera, intrinsics, &CompositionParams::default());
@@ -199,6 +246,35 @@ mod tests {
         assert!(focal.iter().any(|f| *f < 30.0) && focal.iter().any(|f| *f > 78.0));
         let yaw_err: Vec<f32> = set.iter().map(|(p, c, _)| cinecam::placement::wrap_degrees(c.yaw - Placement::looking_at(c.position, body_centre_3d(p)).yaw)).collect();
         assert!(yaw_err.iter().any(|e| *e < -12.0) && yaw_err.iter().any(|e| *e > 12.0));
+    }
+
+    #[test]
+    fn operator_cameras_obey_their_documented_ranges() {
+        let mut rng = Rng::new(21);
+        let (mut rolled, mut close_ups, mut total) = (0usize, 0usize, 0usize);
+        let (mut short, mut long) = (false, false);
+        for (_, pose) in pose_bank() {
+            for _ in 0..8 {
+                let (camera, intrinsics) = operator_camera(&pose, &mut rng).expect("a valid operator camera");
+                let f = intrinsics.focal_length_mm;
+                assert!((OPERATOR_FOCAL_MM[0]..=OPERATOR_FOCAL_MM[1]).contains(&f), "focal {f}");
+                short |= f < 20.0;
+                long |= f > 150.0;
+                assert!(camera.roll.abs() <= OPERATOR_ROLL_DEG, "roll {}", camera.roll);
+                rolled += usize::from(camera.roll != 0.0);
+                assert!(valid_shot(&pose, &camera, &intrinsics));
+                let seen = composition::evaluate(&pose, &camera, &intrinsics, &CompositionParams::default());
+                close_ups += usize::from(!seen.visible[Joint::Hips.index()] && seen.visible[Joint::Head.index()]);
+                total += 1;
+            }
+        }
+        assert!(short && long, "the lens range is reached at both ends");
+        let share = rolled as f32 / total as f32;
+        assert!((share - OPERATOR_ROLL_SHARE).abs() < 0.1, "rolled share {share}");
+        assert!(close_ups * 20 > total, "close-ups cut by the frame: {close_ups} of {total}");
+        let (mut a, mut b) = (Rng::new(4), Rng::new(4));
+        let pose = pose_bank()[3].1;
+        assert_eq!(operator_camera(&pose, &mut a), operator_camera(&pose, &mut b), "reproducible");
     }
 
     #[test]

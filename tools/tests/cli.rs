@@ -59,6 +59,70 @@ fn adjust_json_puts_every_example_on_a_third() {
     }
 }
 
+/// A scene whose first frame is a trailing-cut close-up (85 mm): only a zoom reaches the third.
+fn close_up_scene(dir: &Path) -> PathBuf {
+    use cinecam::poses::{PoseKind, PoseParams, build_pose};
+    let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+    let mut scene = cinecam::Scene::from_motion("close_up", vec![pose; 2], 30.0, 1.0).unwrap();
+    scene.camera = cinecam::Placement::from_array([-0.57, 1.71, -1.92, 8.0, 11.0, 0.0]);
+    scene.intrinsics.focal_length_mm = 85.0;
+    let path = dir.join("close_up.json");
+    std::fs::write(&path, scene.to_json()).unwrap();
+    path
+}
+
+#[test]
+fn adjust_zooms_within_a_focal_range_and_reports_the_focal_length() {
+    let dir = temp_dir("zoom");
+    let scene = close_up_scene(&dir);
+    let scene = scene.to_str().unwrap();
+    let json = |args: &[&str]| -> serde_json::Value {
+        let o = cinecam(&[&["adjust", scene, "--json"], args].concat());
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    // Without a range: the lens stays, and no turn or move keeps the shot.
+    let plain = json(&[]);
+    assert_eq!(plain["after"]["focal_length_mm"].as_f64(), Some(85.0), "{plain}");
+    assert_eq!(plain["before"]["focal_length_mm"].as_f64(), Some(85.0));
+    assert_eq!((plain["solved"].as_bool(), plain["method"].as_str()), (Some(false), Some("partial")), "{plain}");
+    assert!(plain["focal_range_mm"].is_null());
+    // With 18–135 mm: a longer lens from the same place, on the third, every joint's visibility kept.
+    let zoomed = json(&["--focal-range", "18,135"]);
+    let focal = zoomed["after"]["focal_length_mm"].as_f64().unwrap();
+    assert!(focal > 85.0 && focal <= 135.0, "{zoomed}");
+    assert_eq!((zoomed["solved"].as_bool(), zoomed["method"].as_str()), (Some(true), Some("zoom + pan/tilt")), "{zoomed}");
+    assert_eq!(zoomed["after"]["visacc_pct"].as_f64(), Some(100.0));
+    assert_eq!(zoomed["after"]["adjdis_m"].as_f64(), Some(0.0));
+    assert!(zoomed["after"]["rotsft_px"].as_f64().unwrap() <= 0.5);
+    assert_eq!(zoomed["focal_range_mm"], serde_json::json!([18.0, 135.0]));
+    // The examples pan onto their thirds with or without a range, and keep their lens.
+    let o = cinecam(&["adjust", "examples/standing_talk.json", "--json", "--focal-range", "18,135"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!((v["method"].as_str(), v["after"]["focal_length_mm"].as_f64()), (Some("pan/tilt"), v["before"]["focal_length_mm"].as_f64()), "{v}");
+    // The table names the zoom, and an unsolved shot points at the flag.
+    let text = String::from_utf8(cinecam(&["adjust", scene, "--focal-range", "18,135"]).stdout).unwrap();
+    assert!(text.contains("focal length  85 mm -> ") && text.contains("(zoom)"), "{text}");
+    let text = String::from_utf8(cinecam(&["adjust", scene]).stdout).unwrap();
+    assert!(text.contains("--focal-range MIN,MAX lets it zoom too"), "{text}");
+    // Bad ranges: exit 2, saying what is wrong and what is expected.
+    for (range, needle) in [
+        ("135,18", "the range is [135, 18] mm (min is larger than max); expected focal lengths in mm with 1 <= min <= max <= 2000"),
+        ("0,50", "each must be within 1..=2000 mm"),
+        ("18", "expected MIN,MAX in mm (two numbers and a comma, e.g. 18,135), got 1 value(s)"),
+        ("18,wide", "'wide' is not a number; expected MIN,MAX in mm, e.g. 18,135"),
+        ("NaN,50", "both must be finite"),
+    ] {
+        let o = cinecam(&["adjust", scene, "--focal-range", range]);
+        assert_eq!(o.status.code(), Some(2), "{range}");
+        let err = stderr(&o);
+        assert!(err.contains(&format!("invalid value '{range}' for '--focal-range <MIN,MAX>'")) && err.contains(needle), "{range}: {err}");
+    }
+    let help = String::from_utf8(cinecam(&["adjust", "--help"]).stdout).unwrap();
+    assert!(help.contains("cinecam adjust examples/standing_talk.json --focal-range 18,135") && help.contains("after.focal_length_mm"), "{help}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn bad_input_fails_with_a_message_that_names_the_place() {
     let o = cinecam(&["adjust", "no/such/scene.json"]);

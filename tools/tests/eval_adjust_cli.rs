@@ -53,9 +53,59 @@ fn editor_and_sphere_cameras_and_the_json_per_case() {
 }
 
 #[test]
+fn operator_cameras_procedural_families_and_zoom_with_its_guarantees_in_the_json() {
+    let dir = std::env::temp_dir().join(format!("cinecam-eval-adjust-zoom-{}", std::process::id()));
+    let json = dir.join("cases.json");
+    let o = cinecam(&[
+        "eval", "adjust", CLIP, "--families", "kneel,stumble_and_fall", "--cameras", "operator", "--frames", "6", "--focal-range", "18,135", "--no-psi", "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = stdout(&o);
+    assert!(out.contains("3 clips") && out.contains("cameras `operator`: 18 cases"), "{out}");
+    assert!(out.contains("| exact, zoom 18–135 mm | camera-operator cameras | all | 18 |") && !out.contains("| ψ |"), "{out}");
+    assert!(out.contains("The exact adjuster's guarantees") && out.contains("| exact, zoom 18–135 mm | 18 | "), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 18);
+    assert!(cases.iter().any(|c| c["clip"] == "procedural:kneel"));
+    for c in cases {
+        assert_eq!(c["pose"].as_array().unwrap().len(), 126);
+        assert_eq!(c["before_visible"].as_array().unwrap().len(), 21);
+        let f = c["intrinsics"]["focal_length_mm"].as_f64().unwrap();
+        assert!((14.0..=200.0).contains(&f), "{f}");
+        for name in ["exact", "exact, zoom 18–135 mm"] {
+            let a = &c["adjustors"][name];
+            assert_eq!(a["visibility_kept"], true, "{c}");
+            assert!(a["method"].is_string() && a["camera_after"].as_array().unwrap().len() == 6, "{a}");
+            let after = a["focal_mm_after"].as_f64().unwrap();
+            if a["method"] == "zoom + pan/tilt" {
+                assert!((18.0..=135.0).contains(&after) && name != "exact", "{a}");
+            } else {
+                assert_eq!(after, f);
+            }
+            if a["kept_start"] == false {
+                assert!(a["edge_margin_px"].as_f64().unwrap_or(f64::INFINITY) >= 0.5, "{a}");
+            }
+        }
+    }
+    // Bad values are refused with the reason.
+    for (args, needle) in [
+        (vec!["eval", "adjust", CLIP, "--focal-range", "135,18"], "min is larger than max"),
+        (vec!["eval", "adjust", CLIP, "--families", "juggle"], "unknown action family 'juggle'"),
+        (vec!["eval", "adjust", CLIP, "--no-psi", "--no-exact"], "nothing to evaluate"),
+    ] {
+        let o = cinecam(&args);
+        assert!(!o.status.success(), "{args:?}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains(needle), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn bad_arguments_are_refused_with_a_reason() {
     for (args, needle) in [
-        (vec!["eval", "adjust", CLIP, "--cameras", "drone"], "unknown --cameras 'drone'"),
+        (vec!["eval", "adjust", CLIP, "--cameras", "drone"], "unknown --cameras 'drone'; expected full-shot, editor, sphere or operator"),
         (vec!["eval", "adjust", CLIP, "--frames", "0"], "invalid value '0' for '--frames <FRAMES>': 0 is not in 1..=108000"),
         (vec!["eval", "adjust", "no/such.bvh"], "no such file or folder"),
         (vec!["eval", "adjust", CLIP, "--adjustor", "no/such.safetensors"], "cannot read no/such.safetensors"),

@@ -19,7 +19,8 @@ pub struct ExactReport {
     pub visacc_mean: f32,
     pub adjdis_mean: f32,
     pub adjdis_moved_share: f32,
-    pub methods: [usize; 5],
+    /// Pairs per method, in `AdjustMethod::ALL` order.
+    pub methods: [usize; 6],
     /// Unsolved pairs by posture, in `PoseKind::ALL` order.
     pub unsolved_by_kind: [usize; 6],
     pub errors: usize,
@@ -83,7 +84,7 @@ pub fn evaluate_exact(adjuster: &ExactAdjuster, set: &[Situation], mut progress:
             r.unsolved_by_kind[k] += 1;
             diagnose(adjuster, s, &a.before.visible, &mut r);
         }
-        r.methods[a.method as usize] += 1;
+        r.methods[a.method.index()] += 1;
         visacc += a.metrics.visacc_pct as f64;
         adjdis += a.metrics.adjdis_m as f64;
         if a.metrics.adjdis_m > 0.0 {
@@ -120,11 +121,10 @@ impl ExactReport {
         s += &format!("| median solve time (µs, one core) | {:.1} | – |\n", self.median_solve_us);
         s += &format!("| p90 solve time (µs) | {:.1} | – |\n", self.p90_solve_us);
         s += "\nMethod used: ";
-        let names: Vec<String> = (0..5)
-            .map(|m| {
-                let method = [AdjustMethod::Unchanged, AdjustMethod::Rotation, AdjustMethod::RotationAndRoll, AdjustMethod::Translation, AdjustMethod::Partial][m];
-                format!("{} {:.2} %", method.name(), pct(self.methods[m]))
-            })
+        let names: Vec<String> = AdjustMethod::ALL
+            .iter()
+            .filter(|m| **m != AdjustMethod::Zoom || self.methods[m.index()] > 0)
+            .map(|m| format!("{} {:.2} %", m.name(), pct(self.methods[m.index()])))
             .collect();
         s += &names.join(", ");
         s += ".\n\nUnsolved by posture: ";
@@ -159,6 +159,8 @@ pub enum CameraDistribution {
     Editor,
     /// The ψ set's sphere-mesh cameras (`dataset::sphere_camera`, default mesh).
     Sphere,
+    /// The camera-operator distribution (`sampling::operator_camera`: 14–200 mm, close-ups, some roll).
+    Operator,
 }
 
 impl CameraDistribution {
@@ -167,6 +169,7 @@ impl CameraDistribution {
             "full-shot" => Some(CameraDistribution::FullShot),
             "editor" => Some(CameraDistribution::Editor),
             "sphere" => Some(CameraDistribution::Sphere),
+            "operator" => Some(CameraDistribution::Operator),
             _ => None,
         }
     }
@@ -175,6 +178,7 @@ impl CameraDistribution {
             CameraDistribution::FullShot => "full-shot",
             CameraDistribution::Editor => "editor",
             CameraDistribution::Sphere => "sphere",
+            CameraDistribution::Operator => "operator",
         }
     }
 }
@@ -187,6 +191,7 @@ pub enum CaseGroup {
     FullShotAnyAzimuth,
     Editor,
     Sphere,
+    Operator,
 }
 
 impl CaseGroup {
@@ -196,6 +201,7 @@ impl CaseGroup {
             CaseGroup::FullShotAnyAzimuth => "full shot, random azimuth",
             CaseGroup::Editor => "editor cameras",
             CaseGroup::Sphere => "sphere-mesh cameras",
+            CaseGroup::Operator => "camera-operator cameras",
         }
     }
     pub fn key(self) -> &'static str {
@@ -204,6 +210,7 @@ impl CaseGroup {
             CaseGroup::FullShotAnyAzimuth => "full_shot_any_azimuth",
             CaseGroup::Editor => "editor",
             CaseGroup::Sphere => "sphere",
+            CaseGroup::Operator => "operator",
         }
     }
 }
@@ -219,6 +226,20 @@ pub struct RealClip {
 pub fn import_real_clip(name: &str, bytes: &[u8], options: &cinecam::bvh::ImportOptions) -> cinecam::error::Result<RealClip> {
     let clip = cinecam::bvh::import_bvh(bytes, options)?;
     Ok(RealClip { name: name.to_string(), frames: clip.grounded_frames() })
+}
+
+/// One clip per procedural family (`motion::generate_clip`, 5 s at 30 fps, neutral emotion, a
+/// seed from `seed` and the family), named `procedural:<family>`, to sit beside imported clips.
+pub fn procedural_clips(families: &[crate::motion::ActionFamily], seed: u64) -> cinecam::error::Result<Vec<RealClip>> {
+    families
+        .iter()
+        .map(|&family| {
+            let name = format!("procedural:{}", family.name());
+            let clip_seed = crate::dataset::split::mix(seed, crate::dataset::split::name_hash(&name));
+            let clip = crate::motion::generate_clip(&crate::motion::ClipParams::new(family, clip_seed))?;
+            Ok(RealClip { name, frames: clip.frames })
+        })
+        .collect()
 }
 
 /// One (real pose, rough camera) pair.
@@ -260,7 +281,7 @@ const SPHERE_TRIES: usize = 200;
 /// joint) are dropped (editor and sphere redraw first) and counted. A pure function of the inputs.
 pub fn real_cases(clips: &[RealClip], cameras: CameraDistribution, frames_per_clip: usize, seed: u64) -> (Vec<RealCase>, usize) {
     use cinecam::rng::Rng;
-    use crate::sampling::{editor_camera, valid_shot};
+    use crate::sampling::{editor_camera, operator_camera, valid_shot};
     let (mut cases, mut dropped) = (Vec::new(), 0usize);
     let sphere = crate::dataset::PsiSetConfig::default();
     for (k, clip) in clips.iter().enumerate() {
@@ -283,6 +304,10 @@ pub fn real_cases(clips: &[RealClip], cameras: CameraDistribution, frames_per_cl
                 }
                 CameraDistribution::Editor => match editor_camera(&pose, &mut rng) {
                     Some((camera, intrinsics)) => cases.push(RealCase { clip: k, frame, group: CaseGroup::Editor, pose, camera, intrinsics }),
+                    None => dropped += 1,
+                },
+                CameraDistribution::Operator => match operator_camera(&pose, &mut rng) {
+                    Some((camera, intrinsics)) => cases.push(RealCase { clip: k, frame, group: CaseGroup::Operator, pose, camera, intrinsics }),
                     None => dropped += 1,
                 },
                 CameraDistribution::Sphere => {
@@ -313,15 +338,60 @@ pub struct CaseResult {
     pub no_centre: bool,
     /// The adjustor refused the case (exact: an error; ψ: a non-finite output); C0 is kept.
     pub error: bool,
+    /// The adjusted camera and its focal length (mm; the case's unless the adjustor zoomed).
+    pub camera: cinecam::placement::Placement,
+    pub focal_mm: f32,
+    /// The exact adjuster's stage (`None` for ψ).
+    pub method: Option<AdjustMethod>,
+    /// Every joint's on-frame state is C0's.
+    pub visibility_kept: bool,
+    /// The adjusted camera is C0 itself, lens included.
+    pub kept_start: bool,
+    /// How far the adjusted camera is from changing C0's visibility (`adjust::visibility_margins`).
+    pub margins: cinecam::adjust::VisibilityMargins,
+    /// C0 has a trailing cut: a joint beyond the frame edge the body centre must move away from
+    /// to reach its nearer line (what needs a zoom; see [`trailing_cut`]).
+    pub trailing_cut: bool,
+    /// The adjustor's call, microseconds (one core; set by [`evaluate_real`], 0 otherwise).
+    pub solve_us: f32,
+}
+
+/// What an adjustor returned for a case.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    pub camera: cinecam::placement::Placement,
+    pub focal_mm: f32,
+    pub method: Option<AdjustMethod>,
+}
+
+/// Whether C0 has a *trailing cut*: a joint that is off frame beyond the edge (left/right for a
+/// vertical line, top/bottom for a horizontal one) on the side the body centre must move away
+/// from to reach its nearer candidate line.
+pub fn trailing_cut(case: &RealCase) -> bool {
+    let params = cinecam::composition::CompositionParams::default();
+    let before = composition::evaluate(&case.pose, &case.camera, &case.intrinsics, &params);
+    let (Some(centre), Some(candidates)) = (before.body_centre, before.candidates()) else { return false };
+    let target = if (candidates[0] - centre).length() <= (candidates[1] - centre).length() { candidates[0] } else { candidates[1] };
+    let shift = target - centre;
+    let cam = cinecam::projection::Camera::new(&case.camera, &case.intrinsics);
+    let size = cam.size();
+    case.pose.joints.iter().zip(before.visible).any(|(j, shown)| {
+        let p = cam.project(j.position);
+        !shown && p.depth > case.intrinsics.near_clip_m && {
+            // Moving right (shift > 0) the centre leaves the left edge behind: a joint beyond it trails.
+            (shift.x > 0.5 && p.uv.x < 0.0) || (shift.x < -0.5 && p.uv.x > size.x) || (shift.y > 0.5 && p.uv.y < 0.0) || (shift.y < -0.5 && p.uv.y > size.y)
+        }
+    })
 }
 
 /// Measures the adjusted camera `after` of a case (`None`: refused, C0 kept).
-pub fn measure_case(case: &RealCase, after: Option<&cinecam::placement::Placement>) -> CaseResult {
+pub fn measure_case(case: &RealCase, after: Option<Outcome>) -> CaseResult {
     let params = cinecam::composition::CompositionParams::default();
     let before = composition::evaluate(&case.pose, &case.camera, &case.intrinsics, &params);
-    let placement = after.copied().unwrap_or(case.camera);
-    let ac = composition::evaluate(&case.pose, &placement, &case.intrinsics, &params);
-    let m = cinecam::metrics::adjustment_metrics(&case.camera, &before, &placement, &ac, case.intrinsics.width_px);
+    let outcome = after.unwrap_or(Outcome { camera: case.camera, focal_mm: case.intrinsics.focal_length_mm, method: None });
+    let lens = cinecam::intrinsics::Intrinsics { focal_length_mm: outcome.focal_mm, ..case.intrinsics };
+    let ac = composition::evaluate(&case.pose, &outcome.camera, &lens, &params);
+    let m = cinecam::metrics::adjustment_metrics(&case.camera, &before, &outcome.camera, &ac, case.intrinsics.width_px);
     CaseResult {
         before_px: m.rotsft_before_px.unwrap_or(case.intrinsics.width_px as f32),
         after_px: m.rotsft_after_px.unwrap_or(case.intrinsics.width_px as f32),
@@ -329,6 +399,14 @@ pub fn measure_case(case: &RealCase, after: Option<&cinecam::placement::Placemen
         adjdis_m: m.adjdis_m,
         no_centre: m.rotsft_after_px.is_none(),
         error: after.is_none(),
+        camera: outcome.camera,
+        focal_mm: outcome.focal_mm,
+        method: outcome.method,
+        visibility_kept: ac.visible == before.visible,
+        kept_start: outcome.camera == case.camera && outcome.focal_mm == case.intrinsics.focal_length_mm,
+        margins: cinecam::adjust::visibility_margins(&case.pose, &outcome.camera, &lens, &before.visible),
+        trailing_cut: trailing_cut(case),
+        solve_us: 0.0,
     }
 }
 
@@ -339,10 +417,16 @@ pub enum Adjustor<'a> {
 }
 
 impl Adjustor<'_> {
-    pub fn adjust(&self, case: &RealCase) -> Option<cinecam::placement::Placement> {
+    pub fn adjust(&self, case: &RealCase) -> Option<Outcome> {
         match self {
-            Adjustor::Psi(p) => p.adjust_checked(cinecam::kernels::Isa::active(), &case.pose, &case.camera, &case.intrinsics).ok(),
-            Adjustor::Exact(e) => e.adjust(&case.pose, &case.camera, &case.intrinsics).ok().map(|a| a.placement),
+            Adjustor::Psi(p) => p
+                .adjust_checked(cinecam::kernels::Isa::active(), &case.pose, &case.camera, &case.intrinsics)
+                .ok()
+                .map(|camera| Outcome { camera, focal_mm: case.intrinsics.focal_length_mm, method: None }),
+            Adjustor::Exact(e) => e
+                .adjust(&case.pose, &case.camera, &case.intrinsics)
+                .ok()
+                .map(|a| Outcome { camera: a.placement, focal_mm: a.focal_length_mm, method: Some(a.method) }),
         }
     }
 }
@@ -352,7 +436,10 @@ pub fn evaluate_real(cases: &[RealCase], adjustors: &[Adjustor], mut progress: i
     let mut out = vec![Vec::with_capacity(cases.len()); adjustors.len()];
     for (i, case) in cases.iter().enumerate() {
         for (a, results) in adjustors.iter().zip(out.iter_mut()) {
-            results.push(measure_case(case, a.adjust(case).as_ref()));
+            let clock = Instant::now();
+            let outcome = a.adjust(case);
+            let solve_us = clock.elapsed().as_secs_f32() * 1e6;
+            results.push(CaseResult { solve_us, ..measure_case(case, outcome) });
         }
         progress(i + 1);
     }
@@ -451,6 +538,147 @@ pub fn real_rows(cases: &[RealCase], names: &[String], results: &[Vec<CaseResult
     rows
 }
 
+/// The exact adjuster's guarantees over a set of cases (issue 15): what it solved, whether any
+/// returned camera changes a joint's visibility, and how far partial results keep from the edges.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GuaranteeRow {
+    pub adjustor: String,
+    pub cases: usize,
+    /// RoTSft ≤ 1 px with every joint's visibility kept.
+    pub solved: usize,
+    /// Returned cameras whose visibility differs from C0's (the guarantee: 0).
+    pub changed_visibility: usize,
+    /// Per `AdjustMethod::ALL`.
+    pub methods: [usize; 6],
+    /// Partial results that turned, and those that returned C0 itself.
+    pub partial_turned: usize,
+    pub partial_start: usize,
+    /// The smallest edge margin (px) of a partial result that turned (the guarantee: ≥ 0.5), and
+    /// of any returned camera other than C0 (+∞ when there is none).
+    pub min_partial_edge_px: f32,
+    pub min_moved_edge_px: f32,
+    /// The smallest near-clip margin (m) of any returned camera other than C0.
+    pub min_moved_near_m: f32,
+    /// Not solved, and C0 has a trailing cut.
+    pub unsolved_trailing_cut: usize,
+    /// Zoomed results: the median focal-length ratio (adjusted / C0's, > 1: zoomed in) and the
+    /// largest change as a ratio ≥ 1 (in or out).
+    pub zoom_ratio_median: f64,
+    pub zoom_ratio_max: f64,
+    /// Solve time per call (µs): median over all cases, and median and largest over the unsolved.
+    pub solve_us_median: f64,
+    pub unsolved_us_median: f64,
+    pub unsolved_us_max: f64,
+}
+
+/// One [`GuaranteeRow`] per exact adjustor (results with a method); ψ rows are left out.
+pub fn guarantee_rows(cases: &[RealCase], names: &[String], results: &[Vec<CaseResult>]) -> Vec<GuaranteeRow> {
+    names
+        .iter()
+        .zip(results)
+        .filter(|(_, res)| res.iter().any(|r| r.method.is_some()))
+        .map(|(name, res)| {
+            let mut row = GuaranteeRow {
+                adjustor: name.clone(),
+                cases: res.len(),
+                solved: 0,
+                changed_visibility: 0,
+                methods: [0; 6],
+                partial_turned: 0,
+                partial_start: 0,
+                min_partial_edge_px: f32::INFINITY,
+                min_moved_edge_px: f32::INFINITY,
+                min_moved_near_m: f32::INFINITY,
+                unsolved_trailing_cut: 0,
+                zoom_ratio_median: f64::NAN,
+                zoom_ratio_max: f64::NAN,
+                solve_us_median: summarise(&res.iter().map(|r| r.solve_us).collect::<Vec<_>>()).median,
+                unsolved_us_median: f64::NAN,
+                unsolved_us_max: f64::NAN,
+            };
+            let unsolved: Vec<f32> = res.iter().filter(|r| !(r.after_px <= 1.0 && r.visibility_kept)).map(|r| r.solve_us).collect();
+            if !unsolved.is_empty() {
+                row.unsolved_us_median = summarise(&unsolved).median;
+                row.unsolved_us_max = unsolved.iter().copied().fold(0.0f32, f32::max).into();
+            }
+            let mut ratios = Vec::new();
+            for (case, r) in cases.iter().zip(res) {
+                let solved = r.after_px <= 1.0 && r.visibility_kept;
+                row.solved += usize::from(solved);
+                row.changed_visibility += usize::from(!r.visibility_kept);
+                if !solved && r.trailing_cut {
+                    row.unsolved_trailing_cut += 1;
+                }
+                if let Some(m) = r.method {
+                    row.methods[m.index()] += 1;
+                    if m == AdjustMethod::Zoom {
+                        ratios.push(f64::from(r.focal_mm) / f64::from(case.intrinsics.focal_length_mm));
+                    }
+                    if m == AdjustMethod::Partial {
+                        if r.kept_start {
+                            row.partial_start += 1;
+                        } else {
+                            row.partial_turned += 1;
+                            row.min_partial_edge_px = row.min_partial_edge_px.min(r.margins.edge_px);
+                        }
+                    }
+                }
+                if !r.kept_start {
+                    row.min_moved_edge_px = row.min_moved_edge_px.min(r.margins.edge_px);
+                    row.min_moved_near_m = row.min_moved_near_m.min(r.margins.near_m);
+                }
+            }
+            if !ratios.is_empty() {
+                ratios.sort_by(f64::total_cmp);
+                row.zoom_ratio_median = ratios[ratios.len() / 2];
+                row.zoom_ratio_max = ratios.iter().copied().fold(f64::NEG_INFINITY, |a, b| a.max(if b >= 1.0 { b } else { 1.0 / b }));
+            }
+            row
+        })
+        .collect()
+}
+
+impl GuaranteeRow {
+    pub fn to_markdown(rows: &[GuaranteeRow]) -> String {
+        if rows.is_empty() {
+            return String::new();
+        }
+        let mut s = String::from(
+            "\nThe exact adjuster's guarantees (issue 15): solved = RoTSft ≤ 1 px with every joint's visibility kept; \
+             a returned camera never changes a joint's visibility; a partial result keeps every joint ≥ 0.5 px from the \
+             frame edges (`adjust::visibility_margins`: inside for shown joints, outside for cut ones) and ≥ 1 mm from the near clip.\n\n\
+             | adjustor | cases | solved | changes visibility | methods | partial: turned / start camera | min edge margin, partial (px) | min edge margin, any moved camera (px) | min near-clip margin (m) | zoom ratio median / max | unsolved with a trailing cut | solve µs: median / unsolved median / unsolved max |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        );
+        let num = |v: f32, digits: usize| if v.is_finite() { format!("{v:.digits$}") } else { "–".to_string() };
+        for r in rows {
+            let methods: Vec<String> =
+                AdjustMethod::ALL.iter().filter(|m| r.methods[m.index()] > 0).map(|m| format!("{} {}", m.name(), r.methods[m.index()])).collect();
+            let zoom = if r.zoom_ratio_median.is_nan() { "–".to_string() } else { format!("{:.3} / {:.2}", r.zoom_ratio_median, r.zoom_ratio_max) };
+            s += &format!(
+                "| {} | {} | {} ({:.2} %) | {} | {} | {} / {} | {} | {} | {} | {} | {} | {:.0} / {:.0} / {:.0} |\n",
+                r.adjustor,
+                r.cases,
+                r.solved,
+                100.0 * r.solved as f64 / r.cases.max(1) as f64,
+                r.changed_visibility,
+                methods.join(", "),
+                r.partial_turned,
+                r.partial_start,
+                num(r.min_partial_edge_px, 3),
+                num(r.min_moved_edge_px, 3),
+                num(r.min_moved_near_m, 4),
+                zoom,
+                r.unsolved_trailing_cut,
+                r.solve_us_median,
+                r.unsolved_us_median,
+                r.unsolved_us_max
+            );
+        }
+        s
+    }
+}
+
 /// The whole `eval adjust` run on real poses, for printing.
 #[derive(Clone, Debug)]
 pub struct RealReport {
@@ -467,6 +695,8 @@ pub struct RealReport {
     pub rows: Vec<RealRow>,
     /// Per adjustor: clips whose frame-0 import full shot ends above 120 px (full-shot only).
     pub frame0_above_120: Vec<(String, usize, usize)>,
+    /// The exact adjusters' guarantees.
+    pub guarantees: Vec<GuaranteeRow>,
     pub wall_s: f64,
 }
 
@@ -531,6 +761,7 @@ impl RealReport {
         if !self.frame0_above_120.is_empty() {
             s += "\n";
         }
+        s += &GuaranteeRow::to_markdown(&self.guarantees);
         s
     }
 }
@@ -650,6 +881,52 @@ mod tests {
                 assert!(r.after.median <= 1.0 && r.before.median > 50.0, "{r:?}");
             }
         }
+    }
+
+    #[test]
+    fn operator_cases_with_procedural_clips_keep_the_guarantees_with_and_without_zoom() {
+        use crate::motion::ActionFamily;
+        let clips = procedural_clips(&[ActionFamily::Bow, ActionFamily::Kneel, ActionFamily::StumbleFall], 5).unwrap();
+        assert_eq!(clips.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["procedural:bow", "procedural:kneel", "procedural:stumble_and_fall"]);
+        assert_eq!(procedural_clips(&[ActionFamily::Bow], 5).unwrap()[0].frames, clips[0].frames, "seeded");
+        let (cases, _) = real_cases(&clips, CameraDistribution::Operator, 40, 2);
+        assert!(cases.len() >= 100 && cases.iter().all(|c| c.group == CaseGroup::Operator));
+        let plain = ExactAdjuster::default();
+        let zoom = ExactAdjuster::new(cinecam::AdjustOptions { focal_range_mm: Some([18.0, 135.0]), ..Default::default() }).unwrap();
+        let names = ["exact".to_string(), "zoom".to_string()];
+        let results = evaluate_real(&cases, &[Adjustor::Exact(&plain), Adjustor::Exact(&zoom)], |_| {});
+        let rows = guarantee_rows(&cases, &names, &results);
+        assert_eq!(rows.len(), 2);
+        for r in &rows {
+            assert_eq!(r.changed_visibility, 0, "{r:?}");
+            assert!(r.min_moved_edge_px >= cinecam::adjust::EDGE_MARGIN_PX && r.min_moved_near_m >= cinecam::adjust::NEAR_MARGIN_M, "{r:?}");
+            assert!(!r.min_partial_edge_px.is_finite() || r.min_partial_edge_px >= cinecam::adjust::EDGE_MARGIN_PX, "{r:?}");
+            assert_eq!(r.methods.iter().sum::<usize>(), cases.len());
+            assert!(r.unsolved_trailing_cut <= r.cases - r.solved);
+        }
+        assert_eq!(rows[0].methods[AdjustMethod::Zoom.index()], 0);
+        assert!(rows[1].solved >= rows[0].solved);
+        for (case, r) in cases.iter().zip(&results[1]) {
+            if r.method == Some(AdjustMethod::Zoom) {
+                assert!((18.0..=135.0).contains(&r.focal_mm) && r.camera.position == case.camera.position, "{r:?}");
+            } else {
+                assert_eq!(r.focal_mm, case.intrinsics.focal_length_mm);
+            }
+        }
+        let md = GuaranteeRow::to_markdown(&rows);
+        assert!(md.contains("| exact | ") && md.contains("| zoom | ") && md.contains("changes visibility"), "{md}");
+    }
+
+    #[test]
+    fn a_trailing_cut_is_a_joint_beyond_the_edge_the_centre_leaves() {
+        use cinecam::poses::{PoseKind, PoseParams, build_pose};
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let intrinsics = cinecam::intrinsics::Intrinsics { focal_length_mm: 85.0, ..Default::default() };
+        let close_up = RealCase { clip: 0, frame: 0, group: CaseGroup::Operator, pose, camera: cinecam::Placement::from_array([-0.57, 1.71, -1.92, 8.0, 11.0, 0.0]), intrinsics };
+        assert!(trailing_cut(&close_up));
+        // A full shot aimed at the Spine cuts nothing.
+        let full = RealCase { camera: cinecam::Placement::looking_at(glam::Vec3::new(0.3, 1.4, 6.0), pose.position(cinecam::skeleton::Joint::Spine)), intrinsics: Default::default(), ..close_up };
+        assert!(!trailing_cut(&full));
     }
 
     #[test]

@@ -9,7 +9,12 @@ use crate::common::{CliResult, load_scene};
 
 /// Adjust a scene's initial camera so the actor sits on a rule-of-thirds line.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/sitting.json --frame 30 --json")]
+#[command(after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/sitting.json --frame 30 --json\n  cinecam adjust examples/standing_talk.json --focal-range 18,135\n\n\
+The adjuster tries, in order: pan/tilt, pan/tilt + roll, zoom + pan/tilt (only with --focal-range:\n\
+the focal length in MIN–MAX mm nearest the scene's that keeps every joint's visibility), then a\n\
+dolly/truck/crane of up to 2 m; if none reaches the line it turns part of the way (\"partial\").\n\
+It never changes which joints are on frame, and keeps them at least 0.5 px from the frame edges.\n\
+--json prints the adjusted focal length as after.focal_length_mm (the scene's when it did not zoom).")]
 pub struct Args {
     /// Scene JSON (docs/SCENE_FORMAT.md).
     scene: PathBuf,
@@ -19,6 +24,9 @@ pub struct Args {
     /// Print one JSON object with `before` and `after` blocks instead of a table.
     #[arg(long)]
     json: bool,
+    /// Let the adjuster zoom: focal lengths from MIN to MAX mm (e.g. 18,135), tried when pan/tilt and roll cannot keep the shot.
+    #[arg(long, value_name = "MIN,MAX", value_parser = crate::common::focal_range)]
+    focal_range: Option<[f32; 2]>,
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -26,7 +34,7 @@ pub fn run(args: Args) -> CliResult {
     let pose = scene.frames.get(args.frame).ok_or_else(|| {
         format!("{}: --frame {} is out of range; the scene has {} frames", args.scene.display(), args.frame, scene.frames.len())
     })?;
-    let adjuster = ExactAdjuster::new(AdjustOptions::default()).map_err(|e| e.to_string())?;
+    let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: args.focal_range, ..AdjustOptions::default() }).map_err(|e| e.to_string())?;
     let a = adjuster
         .adjust(pose, &scene.camera, &scene.intrinsics)
         .map_err(|e| format!("{}: {e}", args.scene.display()))?;
@@ -37,8 +45,9 @@ pub fn run(args: Args) -> CliResult {
             "frame": args.frame,
             "method": a.method.name(),
             "solved": a.solved,
-            "before": { "rotsft_px": m.rotsft_before_px, "visacc_pct": 100.0, "adjdis_m": 0.0, "camera": placement_json(&scene.camera) },
-            "after": { "rotsft_px": m.rotsft_after_px, "visacc_pct": m.visacc_pct, "adjdis_m": m.adjdis_m, "camera": placement_json(&a.placement) },
+            "focal_range_mm": args.focal_range,
+            "before": { "rotsft_px": m.rotsft_before_px, "visacc_pct": 100.0, "adjdis_m": 0.0, "camera": placement_json(&scene.camera), "focal_length_mm": scene.intrinsics.focal_length_mm },
+            "after": { "rotsft_px": m.rotsft_after_px, "visacc_pct": m.visacc_pct, "adjdis_m": m.adjdis_m, "camera": placement_json(&a.placement), "focal_length_mm": a.focal_length_mm },
             "aesthetic_loss_after": { "l_aes": m.l_aes, "l_cmp": m.l_cmp, "l_adj": m.l_adj, "l_vis": m.l_vis },
         });
         println!("{}", serde_json::to_string_pretty(&out).expect("a Value serialises"));
@@ -56,6 +65,14 @@ pub fn run(args: Args) -> CliResult {
     println!("{:<12}{:>14}{:>14.3}", "AdjDis (m)", "-", m.adjdis_m);
     println!("camera before {}", cam(&scene.camera));
     println!("camera after  {}", cam(&a.placement));
-    println!("shot: {} side, {:?}; method: {}{}", a.after.side.name(), a.after.stance, a.method.name(), if a.solved { "" } else { " (not fully solved: no move keeps every joint's visibility)" });
+    if a.focal_length_mm != scene.intrinsics.focal_length_mm {
+        println!("focal length  {} mm -> {:.2} mm (zoom)", scene.intrinsics.focal_length_mm, a.focal_length_mm);
+    }
+    let unsolved = match (a.solved, args.focal_range) {
+        (true, _) => String::new(),
+        (false, Some([min, max])) => format!(" (not fully solved: no turn, zoom within {min}–{max} mm or move of up to 2 m keeps every joint's visibility)"),
+        (false, None) => " (not fully solved: no turn or move of up to 2 m keeps every joint's visibility; --focal-range MIN,MAX lets it zoom too)".to_string(),
+    };
+    println!("shot: {} side, {:?}; method: {}{unsolved}", a.after.side.name(), a.after.stance, a.method.name());
     Ok(())
 }

@@ -27,6 +27,19 @@ pub fn exit_quietly_on_broken_pipe() {
     }));
 }
 
+/// The parser of `--focal-range MIN,MAX` (mm): two numbers and a comma, checked as the adjuster
+/// checks `AdjustOptions::focal_range_mm`.
+pub fn focal_range(text: &str) -> Result<[f32; 2], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [min, max] = parts[..] else {
+        return Err(format!("expected MIN,MAX in mm (two numbers and a comma, e.g. 18,135), got {} value(s)", parts.len()));
+    };
+    let number = |t: &str| t.parse::<f32>().map_err(|_| format!("'{t}' is not a number; expected MIN,MAX in mm, e.g. 18,135"));
+    let range = [number(min)?, number(max)?];
+    cinecam::adjust::check_focal_range(range, "the range").map_err(|e| e.message)?;
+    Ok(range)
+}
+
 pub fn read_text(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }

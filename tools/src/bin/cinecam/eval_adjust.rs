@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use cinecam_tools::eval::adjustment::{self, Adjustor, CameraDistribution, RealReport, evaluate_real, frame0_above, import_real_clip, real_cases, real_rows};
+use cinecam_tools::eval::adjustment::{self, Adjustor, CameraDistribution, RealReport, evaluate_real, frame0_above, guarantee_rows, import_real_clip, real_cases, real_rows};
+use cinecam_tools::motion::ActionFamily;
 use cinecam::{AdjustOptions, ExactAdjuster};
 
 use crate::common::{CliResult, progress_bar};
@@ -12,7 +13,8 @@ use crate::common::{CliResult, progress_bar};
 /// The exact adjustment on a seeded benchmark set of (pose, camera) pairs; with BVH clips, ψ and the
 /// exact adjuster on their real poses under the rough cameras users give (`--cameras`).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval adjust ../shared/mocap/bandai-1/data --cameras full-shot\n  cinecam eval adjust ../shared/mocap/bandai-1/data --cameras editor --frames 10 --json editor.json\n  cinecam eval adjust ../shared/mocap/cmu --held-out --cameras sphere\n  cinecam eval adjust --psi-set /work/data/psi --limit 20000 --adjustor default\n  cinecam eval adjust take.bvh --map my_rig_map.json --adjustor default --adjustor /work/runs/psi-r3/psi_distill/psi_distill.safetensors\n\n\
+#[command(after_help = "Examples:\n  cinecam eval adjust --pairs 10000 --seed 1\n  cinecam eval adjust ../shared/mocap/bandai-1/data --cameras full-shot\n  cinecam eval adjust ../shared/mocap/bandai-1/data --cameras editor --frames 10 --json editor.json\n  cinecam eval adjust ../shared/mocap/cmu --held-out --cameras sphere\n  cinecam eval adjust --psi-set /work/data/psi --limit 20000 --adjustor default\n  cinecam eval adjust take.bvh --map my_rig_map.json --adjustor default --adjustor /work/runs/psi-r3/psi_distill/psi_distill.safetensors\n  \
+cinecam eval adjust ../shared/mocap/cmu --families sit_down,kneel,stand_to_lie,stumble_and_fall --cameras operator --focal-range 18,135 --no-psi\n\n\
 Without clips: the exact adjuster on --pairs synthetic pairs (sampling::situations), as before.\n\
 With clips (files, or folders searched recursively for *.bvh): each is imported as `cinecam import`\n\
 imports it (import_bvh, floor moved to y = 0); frame 0 and --frames − 1 seeded random frames of each\n\
@@ -23,6 +25,12 @@ get rough cameras from --cameras:\n\
   editor     hand-placed editor cameras (sampling::editor_camera: any azimuth, 1.5–8 m from the body\n\
              centre, 24–85 mm, 0.3–2.5 m high, aimed at the body then off by ±15° yaw / ±10° pitch)\n\
   sphere     the ψ training set's sphere-mesh cameras (dataset::sphere_camera, default mesh)\n\
+  operator   a camera operator's framing (sampling::operator_camera: as editor, but 14–200 mm log-uniform,\n\
+             35 % close-ups aimed between the chest and the head, 30 % rolled by up to ±10°)\n\
+--families adds one procedural clip per action family (motion::generate_clip, 5 s) beside the BVH clips.\n\
+--focal-range MIN,MAX (repeatable) adds the exact adjuster allowed to zoom within MIN–MAX mm (\"exact, zoom MIN–MAX mm\"),\n\
+and a second table gives each exact adjuster's guarantees: solved (≤ 1 px, visibility kept), cameras that\n\
+change a joint's visibility (0), how far partial results keep from the frame edges (≥ 0.5 px).\n\
 Cameras with the body centre off frame or nearer than 0.25 m to a joint are dropped and counted.\n\
 ψ (the embedded default, or each --adjustor) and the exact adjuster adjust every case; the table\n\
 gives RoTSft before/after (mean, median, p90), VisAcc, AdjDis and counts per camera group, for all\n\
@@ -37,7 +45,7 @@ pub struct AdjustArgs {
     /// Seed of the benchmark pairs, or of the sampled frames and cameras.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Rough-camera distribution for the clips: full-shot, editor or sphere.
+    /// Rough-camera distribution for the clips: full-shot, editor, sphere or operator.
     #[arg(long, default_value = "full-shot")]
     cameras: String,
     /// Frames per clip: frame 0 plus this many − 1 drawn at random (all frames of shorter clips).
@@ -49,6 +57,15 @@ pub struct AdjustArgs {
     /// Leave the exact adjuster out.
     #[arg(long)]
     no_exact: bool,
+    /// Leave ψ out (only the exact adjusters run).
+    #[arg(long, conflicts_with = "adjustor")]
+    no_psi: bool,
+    /// Procedural action families to add as clips, comma-separated (`cinecam motion --help` lists them).
+    #[arg(long, value_delimiter = ',', value_parser = family)]
+    families: Vec<ActionFamily>,
+    /// Also evaluate the exact adjuster allowed to zoom within MIN,MAX mm (e.g. 18,135); repeatable.
+    #[arg(long, value_name = "MIN,MAX", value_parser = crate::common::focal_range)]
+    focal_range: Vec<[f32; 2]>,
     /// Also evaluate the exact adjuster with `LineRule::NearMiddle { band }` (ψ's round-3 teacher), per band given.
     #[arg(long, value_delimiter = ',')]
     near_middle_band: Vec<f32>,
@@ -72,16 +89,20 @@ pub struct AdjustArgs {
     json: Option<PathBuf>,
 }
 
+fn family(name: &str) -> Result<ActionFamily, String> {
+    ActionFamily::from_name(name).map_err(|e| e.message)
+}
+
 pub fn run(a: AdjustArgs) -> CliResult {
-    if a.inputs.is_empty() && a.psi_set.is_none() {
+    if a.inputs.is_empty() && a.psi_set.is_none() && a.families.is_empty() {
         return benchmark(a.pairs, a.seed);
     }
     let clock = Instant::now();
-    let cameras = CameraDistribution::from_name(&a.cameras).ok_or_else(|| format!("unknown --cameras '{}'; expected full-shot, editor or sphere", a.cameras))?;
+    let cameras = CameraDistribution::from_name(&a.cameras).ok_or_else(|| format!("unknown --cameras '{}'; expected full-shot, editor, sphere or operator", a.cameras))?;
     let (clips, skipped, cases, dropped) = match &a.psi_set {
         Some(dir) => {
-            if !a.inputs.is_empty() {
-                return Err("give BVH clips or --psi-set, not both".into());
+            if !a.inputs.is_empty() || !a.families.is_empty() {
+                return Err("give BVH clips (and --families) or --psi-set, not both".into());
             }
             let cases = adjustment::psi_set_cases(dir, a.limit).map_err(|e| format!("{}: {e}", dir.display()))?;
             (Vec::new(), Vec::new(), cases, 0)
@@ -112,7 +133,7 @@ fn clip_cases(a: &AdjustArgs, cameras: CameraDistribution) -> Result<Cases, Stri
     if a.held_out {
         files.retain(|(name, _)| cinecam_tools::eval::shots::held_out_of_training(name));
     }
-    if files.is_empty() {
+    if files.is_empty() && a.families.is_empty() {
         return Err("no BVH clips to evaluate".into());
     }
     let mapping = match &a.map {
@@ -120,7 +141,12 @@ fn clip_cases(a: &AdjustArgs, cameras: CameraDistribution) -> Result<Cases, Stri
         None => None,
     };
     let options = cinecam::bvh::ImportOptions { target_fps: a.fps, mapping, ..Default::default() };
-    let (clips, skipped) = crate::common::import_each(&files, |name, _, b| import_real_clip(name, b, &options).map_err(|e| e.to_string()))?;
+    let (mut clips, skipped) = if files.is_empty() {
+        (Vec::new(), Vec::new())
+    } else {
+        crate::common::import_each(&files, |name, _, b| import_real_clip(name, b, &options).map_err(|e| e.to_string()))?
+    };
+    clips.extend(adjustment::procedural_clips(&a.families, a.seed).map_err(|e| e.to_string())?);
     let (cases, dropped) = real_cases(&clips, cameras, a.frames, a.seed);
     Ok((clips, skipped, cases, dropped))
 }
@@ -135,7 +161,13 @@ fn evaluate(
     clock: Instant,
 ) -> CliResult {
     // The adjustors: ψ weight files (or the embedded default), then the exact adjuster.
-    let specs = if a.adjustor.is_empty() { vec!["default".to_string()] } else { a.adjustor.clone() };
+    let specs = if a.no_psi {
+        Vec::new()
+    } else if a.adjustor.is_empty() {
+        vec!["default".to_string()]
+    } else {
+        a.adjustor.clone()
+    };
     let mut psis = Vec::new();
     let mut described = Vec::new();
     for (k, spec) in specs.iter().enumerate() {
@@ -151,10 +183,22 @@ fn evaluate(
         .iter()
         .map(|&band| exact.with_line_rule(cinecam::LineRule::NearMiddle { band }).map_err(|e| e.to_string()))
         .collect::<Result<Vec<_>, _>>()?;
+    let zooms = a
+        .focal_range
+        .iter()
+        .map(|&range| ExactAdjuster::new(AdjustOptions { focal_range_mm: Some(range), ..AdjustOptions::default() }).map_err(|e| e.to_string()))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut adjustors: Vec<Adjustor> = psis.iter().map(Adjustor::Psi).collect();
     if !a.no_exact {
         adjustors.push(Adjustor::Exact(&exact));
         described.push(("exact".to_string(), "ExactAdjuster (src/adjust.rs), default options".to_string()));
+    }
+    for (z, [min, max]) in zooms.iter().zip(&a.focal_range) {
+        adjustors.push(Adjustor::Exact(z));
+        described.push((format!("exact, zoom {min}–{max} mm"), format!("ExactAdjuster with focal_range_mm = [{min}, {max}]")));
+    }
+    if adjustors.is_empty() && a.near_middle_band.is_empty() {
+        return Err("nothing to evaluate: --no-psi and --no-exact leave no adjustor (add --focal-range or --near-middle-band, or drop one)".into());
     }
     for (r, band) in ruled.iter().zip(&a.near_middle_band) {
         adjustors.push(Adjustor::Exact(r));
@@ -179,6 +223,7 @@ fn evaluate(
         adjustors: described,
         rows: real_rows(&cases, &names, &results, a.psi_set.is_none()),
         frame0_above_120: frame0_above(&cases, &names, &results, 120.0),
+        guarantees: guarantee_rows(&cases, &names, &results),
         wall_s: clock.elapsed().as_secs_f64(),
     };
     println!("{}", report.to_markdown());
@@ -192,12 +237,29 @@ fn evaluate(
                     .zip(&results)
                     .map(|(n, r)| {
                         let r = r[i];
-                        (n.clone(), serde_json::json!({"after_px": r.after_px, "visacc_pct": r.visacc_pct, "adjdis_m": r.adjdis_m, "no_centre": r.no_centre, "refused": r.error}))
+                        let finite = |v: f32| if v.is_finite() { serde_json::json!(v) } else { serde_json::Value::Null };
+                        (
+                            n.clone(),
+                            serde_json::json!({
+                                "after_px": r.after_px, "visacc_pct": r.visacc_pct, "adjdis_m": r.adjdis_m, "no_centre": r.no_centre, "refused": r.error,
+                                "camera_after": r.camera.to_array(), "focal_mm_after": r.focal_mm, "method": r.method.map(|m| m.name()),
+                                "visibility_kept": r.visibility_kept, "kept_start": r.kept_start,
+                                "edge_margin_px": finite(r.margins.edge_px), "near_margin_m": finite(r.margins.near_m),
+                            }),
+                        )
                     })
                     .collect();
+                let before = cinecam::composition::evaluate(&c.pose, &c.camera, &c.intrinsics, &Default::default());
+                let mut pose = vec![0.0f32; cinecam::pose::POSE_FLOATS];
+                c.pose.write_flat(&mut pose);
+                let lens = &c.intrinsics;
                 serde_json::json!({
-                    "clip": clips.get(c.clip).map(|c| c.name.clone()), "frame": c.frame, "cameras": c.group.key(), "focal_mm": c.intrinsics.focal_length_mm,
-                    "camera": c.camera.to_array(), "before_px": results.first().map(|r| r[i].before_px), "adjustors": by,
+                    "clip": clips.get(c.clip).map(|c| c.name.clone()), "frame": c.frame, "cameras": c.group.key(), "focal_mm": lens.focal_length_mm,
+                    "intrinsics": {"focal_length_mm": lens.focal_length_mm, "sensor_width_mm": lens.sensor_width_mm, "sensor_height_mm": lens.sensor_height_mm,
+                                   "width_px": lens.width_px, "height_px": lens.height_px, "gate_fit": lens.gate_fit as u32, "near_clip_m": lens.near_clip_m},
+                    "camera": c.camera.to_array(), "before_px": results.first().map(|r| r[i].before_px), "before_visible": before.visible,
+                    "lines": before.lines[..before.line_count].iter().map(|l| serde_json::json!({"axis": if l.axis == cinecam::composition::LineAxis::U { "u" } else { "v" }, "value": l.value})).collect::<Vec<_>>(),
+                    "trailing_cut": results.first().is_some_and(|r| r[i].trailing_cut), "pose": pose, "adjustors": by,
                 })
             })
             .collect();
