@@ -120,6 +120,32 @@ public:
         return adjust(intrinsics, camera, pose.data(), pose.size(), report);
     }
 
+    /// What `adjust_zoom` returns: the camera and the focal length (mm) to give it.
+    struct zoomed {
+        placement camera;
+        float focal_length_mm;
+    };
+
+    /// As `adjust`, and when pan/tilt and roll cannot keep every joint's visibility the adjuster may
+    /// zoom: the focal length in [`focal_min_mm`, `focal_max_mm`] (1 <= min <= max <= 2000) nearest
+    /// `intrinsics.focal_length_mm`, tried before any dolly/truck/crane. `focal_length_mm` is the
+    /// intrinsics' own unless it zoomed (then `report->method` is CINECAM_ADJUST_METHOD_ZOOM).
+    /// `report` may be null. Example: `auto z = adjustor.adjust_zoom(intr, c0, pose, 18, 135);`
+    zoomed adjust_zoom(const cinecam_intrinsics& intrinsics, const placement& camera, const float* pose,
+                       std::size_t pose_len, float focal_min_mm, float focal_max_mm,
+                       cinecam_adjust_report* report = nullptr) const {
+        zoomed out{};
+        detail::check(cinecam_exact_adjust_zoom(handle_.get(), &intrinsics, camera.data(), camera.size(), pose, pose_len,
+                                                focal_min_mm, focal_max_mm, out.camera.data(), out.camera.size(),
+                                                &out.focal_length_mm, report));
+        return out;
+    }
+
+    zoomed adjust_zoom(const cinecam_intrinsics& intrinsics, const placement& camera, const std::vector<float>& pose,
+                       float focal_min_mm, float focal_max_mm, cinecam_adjust_report* report = nullptr) const {
+        return adjust_zoom(intrinsics, camera, pose.data(), pose.size(), focal_min_mm, focal_max_mm, report);
+    }
+
     const cinecam_exact_adjustor* get() const noexcept { return handle_.get(); }
 
 private:

@@ -120,6 +120,13 @@ fn adjust_zooms_within_a_focal_range_and_reports_the_focal_length() {
     }
     let help = String::from_utf8(cinecam(&["adjust", "--help"]).stdout).unwrap();
     assert!(help.contains("cinecam adjust examples/standing_talk.json --focal-range 18,135") && help.contains("after.focal_length_mm"), "{help}");
+    // bindings/testdata/close_up.json, which the bindings' zoom tests load, is this scene.
+    let fixture = root().join("bindings/testdata/close_up.json");
+    if std::env::var_os("CINECAM_BLESS").is_some() {
+        std::fs::copy(dir.join("close_up.json"), &fixture).unwrap();
+    }
+    let (ours, theirs) = (std::fs::read_to_string(dir.join("close_up.json")).unwrap(), std::fs::read_to_string(&fixture).unwrap());
+    assert_eq!(ours, theirs, "bindings/testdata/close_up.json is stale: rerun with CINECAM_BLESS=1");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -1,4 +1,5 @@
-// Tests of cinecam.hpp against the real library. Usage: test_cinecam EXAMPLE_SCENE.json
+// Tests of cinecam.hpp against the real library.
+// Usage: test_cinecam EXAMPLE_SCENE.json [CLOSE_UP_SCENE.json, default bindings/testdata/close_up.json]
 #include "cinecam.hpp"
 
 #include <algorithm>
@@ -32,7 +33,7 @@ static cinecam_status status_of(F&& f) {
 }
 
 int main(int argc, char** argv) {
-    if (argc != 2) return 2;
+    if (argc != 2 && argc != 3) return 2;
     std::ifstream in(argv[1], std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
@@ -78,6 +79,35 @@ int main(int argc, char** argv) {
     CHECK(status_of([&] { adjustor.adjust(intr, scene.camera(), pose.data(), 125); }) == CINECAM_STATUS_INVALID_LENGTH);
     options.body_sigma_m = -1;
     CHECK(status_of([&] { cinecam::exact_adjustor a(&options); }) == CINECAM_STATUS_INVALID_ARGUMENT);
+
+    // Zoom: a scene pan/tilt solves keeps its lens; a trailing-cut close-up (85 mm) needs a longer one.
+    {
+        const auto same = adjustor.adjust_zoom(scene.intrinsics(), scene.camera(), pose, 18.0f, 135.0f, &report);
+        CHECK(same.camera == after && same.focal_length_mm == scene.intrinsics().focal_length_mm && report.method == 1);
+        std::ifstream close_in(argc == 3 ? argv[2] : "bindings/testdata/close_up.json", std::ios::binary);
+        std::stringstream close_text;
+        close_text << close_in.rdbuf();
+        const cinecam::scene close_up(close_text.str());
+        const std::vector<float> c_frames = close_up.frames();
+        const std::vector<float> c_pose(c_frames.begin(), c_frames.begin() + CINECAM_POSE_FLOATS);
+        cinecam_adjust_report zr;
+        const auto z = adjustor.adjust_zoom(close_up.intrinsics(), close_up.camera(), c_pose, 18.0f, 135.0f, &zr);
+        CHECK(zr.method == CINECAM_ADJUST_METHOD_ZOOM && zr.solved == 1 && zr.adjdis_m == 0.0f);
+        CHECK(z.focal_length_mm > 85.0f && z.focal_length_mm <= 135.0f);
+        cinecam_intrinsics zoomed_lens = close_up.intrinsics();
+        zoomed_lens.focal_length_mm = z.focal_length_mm;
+        const cinecam_composition c0 = cinecam::evaluate_composition(close_up.intrinsics(), close_up.camera(), c_pose.data(), c_pose.size());
+        const cinecam_composition c1 = cinecam::evaluate_composition(zoomed_lens, z.camera, c_pose.data(), c_pose.size());
+        CHECK(std::memcmp(c0.visible, c1.visible, sizeof c0.visible) == 0 && c1.rotsft_px <= 0.5f);
+        adjustor.adjust(close_up.intrinsics(), close_up.camera(), c_pose, &zr);
+        CHECK(zr.solved == 0 && zr.method == 4);
+        try {
+            adjustor.adjust_zoom(intr, scene.camera(), pose, 135.0f, 18.0f);
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "min is larger than max") != nullptr);
+        }
+    }
 
     std::vector<float> cameras;
     for (std::size_t t = 0; t < scene.frame_count(); t++) cameras.insert(cameras.end(), after.begin(), after.end());

@@ -90,8 +90,9 @@ class AdjustMethod(enum.IntEnum):
     PAN_TILT = 1
     PAN_TILT_ROLL = 2
     MOVE_AND_PAN_TILT = 3
-    PARTIAL = 4
+    PARTIAL = 4  # turned part of the way, or the start camera itself
     NETWORK = _n.CINECAM_ADJUST_METHOD_NETWORK  # ψ (Adjustor.adjust)
+    ZOOM = _n.CINECAM_ADJUST_METHOD_ZOOM  # a focal length from the range (ExactAdjustor.adjust_zoom)
 
 
 def version() -> str:
@@ -218,6 +219,11 @@ class AdjustReport:
     solved: bool
 
 
+def _report(r: Any) -> AdjustReport:
+    return AdjustReport(r.rotsft_before_px, r.rotsft_after_px, r.adjdis_m, r.visacc_pct, r.aesthetic_loss,
+                        AdjustMethod(r.method), bool(r.solved))
+
+
 def project_pose(intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
     """Projects a pose: returns ``uv`` (21, 2) pixels (u right, v down) and ``visible`` (21,) bool."""
     c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
@@ -300,8 +306,28 @@ class ExactAdjustor(_Handle):
         r = _n.cinecam_adjust_report()
         _lib.cinecam_exact_adjust(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
                                   _ptr(out), out.size, byref(r))
-        return out, AdjustReport(r.rotsft_before_px, r.rotsft_after_px, r.adjdis_m, r.visacc_pct,
-                                 r.aesthetic_loss, AdjustMethod(r.method), bool(r.solved))
+        return out, _report(r)
+
+    def adjust_zoom(self, intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike,
+                    focal_range_mm: Tuple[float, float]) -> Tuple[np.ndarray, float, AdjustReport]:
+        """As :meth:`adjust`, and when pan/tilt and roll cannot keep every joint's visibility the adjuster may
+        zoom: the focal length in ``focal_range_mm = (min, max)`` (1 <= min <= max <= 2000) nearest
+        ``intrinsics.focal_length_mm``, tried before any dolly, truck or crane. Returns the adjusted camera
+        (6,) float32, its focal length in mm (``intrinsics.focal_length_mm`` unless it zoomed, and then the
+        report's method is :attr:`AdjustMethod.ZOOM`) and the report. Give the camera that focal length.
+
+        Example::
+
+            camera, focal_mm, report = adjustor.adjust_zoom(Intrinsics(focal_length_mm=85), c0, pose, (18, 135))
+        """
+        lo, hi = (float(v) for v in focal_range_mm)
+        c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+        out = np.zeros(PLACEMENT_FLOATS, np.float32)
+        focal = c_float()
+        r = _n.cinecam_adjust_report()
+        _lib.cinecam_exact_adjust_zoom(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size,
+                                       lo, hi, _ptr(out), out.size, byref(focal), byref(r))
+        return out, float(focal.value), _report(r)
 
 
 class Scene(_Handle):

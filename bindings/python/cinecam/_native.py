@@ -24,6 +24,8 @@ CINECAM_ABI_VERSION = 1
 CINECAM_JOINT_COUNT = 21
 CINECAM_POSE_FLOATS = 126
 CINECAM_PLACEMENT_FLOATS = 6
+#: cinecam_adjust_report.method when cinecam_exact_adjust_zoom changed the focal length.
+CINECAM_ADJUST_METHOD_ZOOM = 6
 
 #: enum cinecam_status, name -> value.
 cinecam_status: Dict[str, int] = {
@@ -139,6 +141,11 @@ FUNCTIONS: Dict[str, Tuple[Any, List[Any]]] = {
         _STATUS,
         [POINTER(cinecam_exact_adjustor), POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, _f32p,
          c_size_t, POINTER(cinecam_adjust_report)],
+    ),
+    "cinecam_exact_adjust_zoom": (
+        _STATUS,
+        [POINTER(cinecam_exact_adjustor), POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, c_float,
+         c_float, _f32p, c_size_t, _f32p, POINTER(cinecam_adjust_report)],
     ),
     "cinecam_scene_from_json": (_STATUS, [c_char_p, c_size_t, POINTER(POINTER(cinecam_scene))]),
     "cinecam_scene_free": (None, [POINTER(cinecam_scene)]),

@@ -45,6 +45,38 @@ def test_adjust_matches_the_cli(name, repo, target):
     assert report.aesthetic_loss == pytest.approx(cli["aesthetic_loss_after"]["l_aes"], abs=1e-5)
 
 
+def test_exact_adjust_zoom_matches_the_cli_and_only_zooms_when_it_must(repo, target):
+    scene_path = repo / "bindings" / "testdata" / "close_up.json"  # a trailing-cut close-up at 85 mm
+    cli = json.loads(subprocess.run([str(target / "cinecam"), "adjust", str(scene_path), "--json", "--focal-range", "18,135"],
+                                    check=True, capture_output=True, text=True).stdout)
+    with Scene.load(scene_path) as scene, ExactAdjustor() as adjustor:
+        pose = scene.frames()[0]
+        camera, focal, report = adjustor.adjust_zoom(scene.intrinsics, scene.camera, pose, (18, 135))
+        assert report.method == cinecam.AdjustMethod.ZOOM and report.solved and report.adjdis_m == 0.0
+        assert 85.0 < focal <= 135.0 and focal == pytest.approx(cli["after"]["focal_length_mm"], abs=1e-3)
+        np.testing.assert_allclose(camera, cli["after"]["camera"], atol=1e-4)
+        # The zoomed camera through its own lens: on the third, every joint's visibility kept.
+        before = cinecam.evaluate_composition(scene.intrinsics, scene.camera, pose)
+        after = cinecam.evaluate_composition(Intrinsics(focal_length_mm=focal), camera, pose)
+        np.testing.assert_array_equal(after.visible, before.visible)
+        assert after.rotsft_px <= 0.5
+        # Without zoom the shot cannot be solved; with a range it need not use, the lens stays.
+        _, plain = adjustor.adjust(scene.intrinsics, scene.camera, pose)
+        assert not plain.solved and plain.method == cinecam.AdjustMethod.PARTIAL
+        _, focal, short = adjustor.adjust_zoom(scene.intrinsics, scene.camera, pose, (18, 86))
+        assert focal == 85.0 and not short.solved
+    with Scene.load(repo / "examples" / "standing_talk.json") as scene, ExactAdjustor() as adjustor:
+        expected, _ = adjustor.adjust(scene.intrinsics, scene.camera, scene.frames()[0])
+        camera, focal, report = adjustor.adjust_zoom(scene.intrinsics, scene.camera, scene.frames()[0], (18, 135))
+        np.testing.assert_array_equal(camera, expected)
+        assert focal == scene.intrinsics.focal_length_mm and report.method == cinecam.AdjustMethod.PAN_TILT
+        for bad, what in [((135, 18), "min is larger than max"), ((0, 50), "within 1..=2000 mm"), ((float("nan"), 50), "finite")]:
+            with pytest.raises(CinecamError) as e:
+                adjustor.adjust_zoom(scene.intrinsics, scene.camera, scene.frames()[0], bad)
+            assert e.value.status == Status.INVALID_ARGUMENT and what in e.value.native_message
+            assert "cinecam_exact_adjust_zoom: the focal range [focal_min_mm, focal_max_mm]" in e.value.native_message
+
+
 def test_any_dtype_and_layout_is_converted(repo):
     with Scene.load(repo / "examples" / "sitting.json") as scene, ExactAdjustor() as adjustor:
         pose = scene.frames()[3]
