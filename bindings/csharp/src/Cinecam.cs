@@ -267,10 +267,14 @@ namespace Cinecam
         PanTiltRoll = 2,
         /// <summary>Moved (dolly, truck or crane, within MaxTranslationM) and turned.</summary>
         MoveAndPanTilt = 3,
-        /// <summary>No exact solution: the best partial turn that keeps every joint's visibility (Solved is false).</summary>
+        /// <summary>No exact solution: the best partial turn that keeps every joint's visibility, or the start camera
+        /// itself when no turn keeps it (Solved is false).</summary>
         Partial = 4,
         /// <summary>Adjusted by the network ψ (<see cref="Adjustor"/>).</summary>
         Network = (int)NativeMethods.CINECAM_ADJUST_METHOD_NETWORK,
+        /// <summary>Zoomed to a focal length from the range (<see cref="ExactAdjustor.AdjustZoom(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, float, float, Span{float}, out float)"/>)
+        /// and turned in place.</summary>
+        Zoom = (int)NativeMethods.CINECAM_ADJUST_METHOD_ZOOM,
     }
 
     /// <summary>What one adjustment achieved (the paper's Table I metrics).</summary>
@@ -433,6 +437,37 @@ namespace Cinecam
         {
             var result = new float[CinecamLibrary.PlacementFloats];
             report = Adjust(intrinsics, camera, pose, result);
+            return result;
+        }
+
+        /// <summary>As <see cref="Adjust(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, Span{float})"/>, and when
+        /// pan/tilt and roll cannot keep every joint's visibility the adjuster may zoom: the focal length in
+        /// [<paramref name="focalMinMm"/>, <paramref name="focalMaxMm"/>] (1 ≤ min ≤ max ≤ 2000) nearest
+        /// intrinsics.FocalLengthMm, tried before any dolly, truck or crane. Give the camera
+        /// <paramref name="focalLengthMm"/>: the intrinsics' own unless it zoomed (the report's Method is then
+        /// <see cref="AdjustMethod.Zoom"/>). Example: <c>adjustor.AdjustZoom(intr, c0, pose, 18, 135, c1, out focal)</c>.</summary>
+        /// <exception cref="CinecamException">InvalidArgument for a range outside 1–2000 mm, min &gt; max or NaN; otherwise as Adjust.</exception>
+        public AdjustReport AdjustZoom(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, float focalMinMm, float focalMaxMm,
+            Span<float> outCamera, out float focalLengthMm)
+        {
+            cinecam_intrinsics n = intrinsics.ToNative();
+            cinecam_adjust_report report;
+            float focal;
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_exact_adjust_zoom(handle, &n, c, CinecamLibrary.Len(camera.Length),
+                    p, CinecamLibrary.Len(pose.Length), focalMinMm, focalMaxMm, o, CinecamLibrary.Len(outCamera.Length), &focal, &report));
+            focalLengthMm = focal;
+            return AdjustReport.FromNative(report);
+        }
+
+        /// <summary>As the Span overload of AdjustZoom, returning the adjusted camera as a new 6-float array.</summary>
+        public float[] AdjustZoom(Intrinsics intrinsics, float[] camera, float[] pose, float focalMinMm, float focalMaxMm,
+            out float focalLengthMm, out AdjustReport report)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            report = AdjustZoom(intrinsics, camera, pose, focalMinMm, focalMaxMm, result, out focalLengthMm);
             return result;
         }
 

@@ -348,6 +348,8 @@ namespace Cinecam.Native
         public const uint CINECAM_POSE_FLOATS = 126;
         /// <summary>Floats in one placement (a camera): [x, y, z, yaw, pitch, roll], metres and degrees.</summary>
         public const uint CINECAM_PLACEMENT_FLOATS = 6;
+        /// <summary><c>method</c> of a report from <c>cinecam_exact_adjust_zoom</c> when it changed the focal length.</summary>
+        public const uint CINECAM_ADJUST_METHOD_ZOOM = 6;
         /// <summary>Floats per baked key: time, x, y, z, yaw, pitch, roll, then the six slopes per second.</summary>
         public const uint CINECAM_BAKED_KEY_FLOATS = 13;
         // --- networks (ψ, G, streams): constants ---
@@ -428,6 +430,17 @@ namespace Cinecam.Native
         public static extern cinecam_status cinecam_exact_adjust(cinecam_exact_adjustor adjustor, cinecam_intrinsics* intrinsics,
             float* camera, UIntPtr camera_len, float* pose, UIntPtr pose_len, float* out_camera, UIntPtr out_camera_len,
             cinecam_adjust_report* out_report);
+
+        /// <summary>As <see cref="cinecam_exact_adjust"/>, and when pan/tilt and roll cannot keep every joint's visibility the
+        /// adjuster may zoom: the focal length in [<paramref name="focal_min_mm"/>, <paramref name="focal_max_mm"/>]
+        /// (1 &lt;= min &lt;= max &lt;= 2000, else INVALID_ARGUMENT) nearest the intrinsics' one, tried before any
+        /// dolly/truck/crane. Writes the camera to <paramref name="out_camera"/> (6 floats) and its focal length (mm) to
+        /// <paramref name="out_focal_length_mm"/> (the intrinsics' own unless it zoomed; then the report's <c>method</c> is
+        /// <see cref="CINECAM_ADJUST_METHOD_ZOOM"/>); <paramref name="out_report"/> may be NULL.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_exact_adjust_zoom(cinecam_exact_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            float* camera, UIntPtr camera_len, float* pose, UIntPtr pose_len, float focal_min_mm, float focal_max_mm,
+            float* out_camera, UIntPtr out_camera_len, float* out_focal_length_mm, cinecam_adjust_report* out_report);
 
         // Scenes and trajectories as JSON
         /// <summary>Parses a scene (docs/SCENE_FORMAT.md) from <paramref name="json_len"/> bytes of UTF-8, no terminator

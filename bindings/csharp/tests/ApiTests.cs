@@ -99,6 +99,40 @@ namespace Cinecam.Tests
         }
 
         [Test]
+        static void AdjustZoomLengthensTheLensOnlyWhenItMust()
+        {
+            using (var adjustor = new ExactAdjustor())
+            using (var closeUp = Scene.FromJson(File.ReadAllText(Path.Combine(Paths.Repo, "bindings/testdata/close_up.json"))))
+            using (var scene = Load("standing_talk"))
+            {
+                // A trailing-cut close-up at 85 mm: no turn or move keeps the shot, a longer lens does.
+                var pose = Pose(closeUp.GetFrames(), 0);
+                AdjustReport r;
+                float focal;
+                var camera = adjustor.AdjustZoom(closeUp.Intrinsics, closeUp.Camera, pose, 18, 135, out focal, out r);
+                Assert.Equal(AdjustMethod.Zoom, r.Method, "zoomed");
+                Assert.True(r.Solved && r.AdjDisM == 0f, "solved without moving");
+                Assert.True(focal > 85f && focal <= 135f, "a longer lens within the range: " + focal);
+                var lens = closeUp.Intrinsics;
+                lens.FocalLengthMm = focal;
+                var before = CinecamLibrary.EvaluateComposition(closeUp.Intrinsics, closeUp.Camera, pose);
+                var after = CinecamLibrary.EvaluateComposition(lens, camera, pose);
+                Assert.True(before.Visible.SequenceEqual(after.Visible), "every joint's visibility kept");
+                Assert.True(after.RotsftPx.Value <= 0.5f, "on the third");
+                adjustor.Adjust(closeUp.Intrinsics, closeUp.Camera, pose, out r);
+                Assert.True(!r.Solved && r.Method == AdjustMethod.Partial, "without zoom: partial");
+                // A scene pan/tilt solves keeps its lens and gets the same camera as Adjust.
+                var sPose = Pose(scene.GetFrames(), 0);
+                var expected = adjustor.Adjust(scene.Intrinsics, scene.Camera, sPose, out r);
+                var same = adjustor.AdjustZoom(scene.Intrinsics, scene.Camera, sPose, 18, 135, out focal, out r);
+                Assert.True(expected.SequenceEqual(same) && focal == scene.Intrinsics.FocalLengthMm, "lens kept");
+                var e = Assert.Throws<CinecamException>(() => adjustor.AdjustZoom(scene.Intrinsics, scene.Camera, sPose, 135, 18, out focal, out r), "min > max");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("min is larger than max"), e.NativeMessage);
+            }
+        }
+
+        [Test]
         static void AdjustAcceptsSpansAndInPlaceOutput()
         {
             using (var adjustor = new ExactAdjustor(AdjustOptions.Default))
