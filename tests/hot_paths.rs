@@ -1,6 +1,7 @@
 //! The C ABI's hot paths allocate nothing once warm (docs/PERFORMANCE.md, "Allocation"):
 //! after a first call of a given size on a handle or stream, generate, generate_batch,
-//! adjust, adjust_batch, a G stream push and both live-stream pushes make no heap allocation.
+//! adjust, adjust_batch, exact_adjust, exact_adjust_zoom, a G stream push and both live-stream
+//! pushes make no heap allocation.
 //! A counting global allocator counts every allocation this thread makes during a call.
 
 use cinecam::ffi::cinecam_status::{self, *};
@@ -136,6 +137,33 @@ fn adjust_and_adjust_batch_allocate_nothing_when_warm() {
     assert_warm_call_allocates_nothing("cinecam_adjust_batch", || unsafe {
         cinecam_adjust_batch(s.psi, &s.intr, count, cameras.as_ptr(), cameras.len(), poses.as_ptr(), poses.len(), out.as_mut_ptr(), out.len())
     });
+}
+
+#[test]
+fn exact_adjust_and_exact_adjust_zoom_allocate_nothing_when_warm() {
+    let s = setup();
+    let mut a = std::ptr::null_mut();
+    assert_eq!(unsafe { cinecam_exact_adjustor_new(std::ptr::null(), &mut a) }, CINECAM_STATUS_OK);
+    let mut cam = [0.0f32; 6];
+    assert_warm_call_allocates_nothing("cinecam_exact_adjust", || unsafe {
+        cinecam_exact_adjust(a, &s.intr, s.camera.as_ptr(), 6, s.motion.as_ptr(), 126, cam.as_mut_ptr(), 6, std::ptr::null_mut())
+    });
+    // A trailing-cut close-up runs every stage (pan/tilt, roll, zoom with its dense walk, and without a
+    // range translation and the partial turn); none allocates.
+    let pose = cinecam::poses::build_pose(&cinecam::poses::PoseParams::neutral(cinecam::poses::PoseKind::Standing)).to_flat();
+    let close_up = [-0.57f32, 1.71, -1.92, 8.0, 11.0, 0.0];
+    let lens = cinecam_intrinsics { focal_length_mm: 85.0, ..s.intr };
+    let mut focal = 0.0f32;
+    let mut report: cinecam_adjust_report = unsafe { std::mem::zeroed() };
+    assert_warm_call_allocates_nothing("cinecam_exact_adjust_zoom", || unsafe {
+        cinecam_exact_adjust_zoom(a, &lens, close_up.as_ptr(), 6, pose.as_ptr(), 126, 18.0, 135.0, cam.as_mut_ptr(), 6, &mut focal, &mut report)
+    });
+    assert_eq!(report.method, CINECAM_ADJUST_METHOD_ZOOM);
+    assert_warm_call_allocates_nothing("cinecam_exact_adjust (a partial result)", || unsafe {
+        cinecam_exact_adjust(a, &lens, close_up.as_ptr(), 6, pose.as_ptr(), 126, cam.as_mut_ptr(), 6, &mut report)
+    });
+    assert_eq!(report.solved, 0);
+    unsafe { cinecam_exact_adjustor_free(a) };
 }
 
 #[test]
