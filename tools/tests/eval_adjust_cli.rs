@@ -126,5 +126,10 @@ fn help_has_examples_and_the_synthetic_benchmark_still_runs() {
     let o = cinecam(&["eval", "adjust", "--pairs", "20", "--seed", "2"]);
     assert!(o.status.success());
     assert!(stdout(&o).contains("Benchmark set: 20 seeded (pose, camera) pairs, seed 2"));
+    // With a focal range the benchmark runs twice: default options, then zoom allowed.
+    let o = cinecam(&["eval", "adjust", "--pairs", "20", "--seed", "2", "--focal-range", "18,135"]);
+    let out = stdout(&o);
+    assert!(o.status.success() && out.matches("Benchmark set: 20 seeded").count() == 2, "{out}");
+    assert!(out.contains("With zoom: focal_range_mm = [18, 135].") && out.contains("zoom (18–135 mm) or translation"), "{out}");
     assert!(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).join(CLIP).is_file());
 }

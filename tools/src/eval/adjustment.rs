@@ -32,6 +32,8 @@ pub struct ExactReport {
     pub unsolved_other: usize,
     pub median_solve_us: f64,
     pub p90_solve_us: f64,
+    /// The adjuster's zoom range, if it had one.
+    pub focal_range_mm: Option<[f32; 2]>,
 }
 
 /// Why a pair is unsolved: what the visibility-blind pan/tilt would do to the shot.
@@ -58,7 +60,7 @@ fn median(v: &mut [f32]) -> f32 {
 }
 
 pub fn evaluate_exact(adjuster: &ExactAdjuster, set: &[Situation], mut progress: impl FnMut(usize)) -> ExactReport {
-    let mut r = ExactReport { pairs: set.len(), ..Default::default() };
+    let mut r = ExactReport { pairs: set.len(), focal_range_mm: adjuster.options().focal_range_mm, ..Default::default() };
     let (mut before, mut after, mut times) = (Vec::new(), Vec::new(), Vec::new());
     let (mut visacc, mut adjdis, mut moved) = (0.0f64, 0.0f64, 0usize);
     for (i, s) in set.iter().enumerate() {
@@ -133,9 +135,13 @@ impl ExactReport {
         s += &format!(". Errors: {}.\n", self.errors);
         s += &format!(
             "\nWhy the unsolved pairs are unsolved — what a pan/tilt straight onto the line would do to the shot: \
-             bring a cut-off joint into frame {}, push a visible joint out {}, both {}, other {}. No roll (≤ 15°) \
+             bring a cut-off joint into frame {}, push a visible joint out {}, both {}, other {}. No roll (≤ 15°){} \
              or translation (≤ 2 m along the camera axes and their diagonals) found keeps every joint's visibility.\n",
-            self.unsolved_reveals, self.unsolved_cuts, self.unsolved_both, self.unsolved_other
+            self.unsolved_reveals,
+            self.unsolved_cuts,
+            self.unsolved_both,
+            self.unsolved_other,
+            self.focal_range_mm.map_or(String::new(), |[min, max]| format!(", zoom ({min}–{max} mm)"))
         );
         s
     }

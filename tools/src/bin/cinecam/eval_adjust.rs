@@ -95,7 +95,7 @@ fn family(name: &str) -> Result<ActionFamily, String> {
 
 pub fn run(a: AdjustArgs) -> CliResult {
     if a.inputs.is_empty() && a.psi_set.is_none() && a.families.is_empty() {
-        return benchmark(a.pairs, a.seed);
+        return benchmark(a.pairs, a.seed, &a.focal_range);
     }
     let clock = Instant::now();
     let cameras = CameraDistribution::from_name(&a.cameras).ok_or_else(|| format!("unknown --cameras '{}'; expected full-shot, editor, sphere or operator", a.cameras))?;
@@ -274,16 +274,22 @@ fn evaluate(
     Ok(())
 }
 
-fn benchmark(pairs: usize, seed: u64) -> CliResult {
+/// The synthetic benchmark with default options, then once more per `--focal-range`.
+fn benchmark(pairs: usize, seed: u64, ranges: &[[f32; 2]]) -> CliResult {
     let set = adjustment::benchmark_set(pairs, seed);
-    let adjuster = ExactAdjuster::new(AdjustOptions::default()).map_err(|e| e.to_string())?;
-    let bar = progress_bar(pairs as u64, "adjusting");
-    let report = adjustment::evaluate_exact(&adjuster, &set, |i| {
-        if i % 64 == 0 {
-            bar.set_position(i as u64);
+    for range in std::iter::once(None).chain(ranges.iter().copied().map(Some)) {
+        let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: range, ..AdjustOptions::default() }).map_err(|e| e.to_string())?;
+        let bar = progress_bar(pairs as u64, "adjusting");
+        let report = adjustment::evaluate_exact(&adjuster, &set, |i| {
+            if i % 64 == 0 {
+                bar.set_position(i as u64);
+            }
+        });
+        bar.finish_and_clear();
+        if let Some([min, max]) = range {
+            println!("With zoom: focal_range_mm = [{min}, {max}].\n");
         }
-    });
-    bar.finish_and_clear();
-    println!("{}", report.to_markdown(seed));
+        println!("{}", report.to_markdown(seed));
+    }
     Ok(())
 }
