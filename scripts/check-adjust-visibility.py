@@ -13,6 +13,9 @@ For each exact adjustor in the file (its cases carry a `method`), per precision:
   visibility (`before_visible`, cinecam's float32 composition);
 - the smallest edge margin (px) and near-clip margin (m) over partial results that turned, and
   over every returned camera other than the start (the guarantee: >= 0.5 px and >= 1 mm).
+Then, per exact adjustor, the unsolved cases (RoTSft > 1 px or visibility changed): how many show
+at most 3 joints, have their body centre within 200 px of a frame edge, or start with a trailing
+cut (`trailing_cut` in the file).
 Exits 1 if any returned camera other than the start changes visibility in either precision.
 Projection as docs/CONVENTIONS.md: R = Ry(yaw) Rx(pitch) Rz(roll), camera = R^T (p - c),
 u = W/2 + f_px x/z, v = H/2 - f_px y/z, on frame when z > near and (u, v) in [0, W] x [0, H].
@@ -71,6 +74,17 @@ def margins(pose, camera, intr, focal, shown, dt, behind=1e-3):
     return edge, depth
 
 
+def centre_edge_px(case, sigma=0.35):
+    """Distance of the start's body centre (docs/CONVENTIONS.md: shown joints weighted by their
+    distance to the Spine, sigma 0.35 m) from the nearest frame edge, pixels."""
+    intr = case["intrinsics"]
+    joints = np.asarray(case["pose"], np.float64).reshape(21, 6)[:, :3]
+    w = np.exp(-((joints - joints[1]) ** 2).sum(1) / (2 * sigma**2)) * np.array(case["before_visible"])
+    u, v, *_ = project(case["pose"], case["camera"], intr, intr["focal_length_mm"], np.float64)
+    cu, cv = float((u * w).sum() / w.sum()), float((v * w).sum() / w.sum())
+    return min(cu, intr["width_px"] - cu, cv, intr["height_px"] - cv)
+
+
 def main(path):
     data = json.load(open(path))
     cases = data["cases"]
@@ -101,6 +115,15 @@ def main(path):
                         min_partial = min(min_partial, edge)
             bad += changed_moved
             print(f"| {name} | {np.dtype(dt).name} | {starts} | {changed} ({changed_moved}) | {disagree} | {min_partial:.3f} | {min_moved:.3f} | {min_near:.4f} |")
+    print()
+    print("| adjustor | unsolved | of them: <= 3 joints shown | body centre < 200 px from an edge | trailing cut |")
+    print("|---|---|---|---|---|")
+    for name in exact:
+        unsolved = [c for c in cases if not (c["adjustors"][name]["after_px"] <= 1 and c["adjustors"][name]["visibility_kept"])]
+        few = sum(1 for c in unsolved if sum(c["before_visible"]) <= 3)
+        near_edge = sum(1 for c in unsolved if centre_edge_px(c) < 200)
+        trailing = sum(1 for c in unsolved if c["trailing_cut"])
+        print(f"| {name} | {len(unsolved)} | {few} | {near_edge} | {trailing} |")
     if bad:
         print(f"FAIL: {bad} returned cameras other than the start change a joint's visibility")
         return 1

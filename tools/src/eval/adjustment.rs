@@ -662,7 +662,7 @@ impl GuaranteeRow {
                 AdjustMethod::ALL.iter().filter(|m| r.methods[m.index()] > 0).map(|m| format!("{} {}", m.name(), r.methods[m.index()])).collect();
             let zoom = if r.zoom_ratio_median.is_nan() { "–".to_string() } else { format!("{:.3} / {:.2}", r.zoom_ratio_median, r.zoom_ratio_max) };
             s += &format!(
-                "| {} | {} | {} ({:.2} %) | {} | {} | {} / {} | {} | {} | {} | {} | {} | {:.0} / {:.0} / {:.0} |\n",
+                "| {} | {} | {} ({:.2} %) | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} / {} / {} |\n",
                 r.adjustor,
                 r.cases,
                 r.solved,
@@ -676,9 +676,9 @@ impl GuaranteeRow {
                 num(r.min_moved_near_m, 4),
                 zoom,
                 r.unsolved_trailing_cut,
-                r.solve_us_median,
-                r.unsolved_us_median,
-                r.unsolved_us_max
+                num(r.solve_us_median as f32, 0),
+                num(r.unsolved_us_median as f32, 0),
+                num(r.unsolved_us_max as f32, 0)
             );
         }
         s
