@@ -21,6 +21,8 @@ pub mod viewfinder {
     use super::Rgb;
     pub const BACKGROUND: Rgb = Rgb(28, 30, 36);
     pub const THIRDS: Rgb = Rgb(84, 88, 102);
+    /// The keep-in-frame guard's safe area (`cinecam::keep_in_frame`).
+    pub const SAFE_AREA: Rgb = Rgb(46, 108, 92);
     pub const TARGET: Rgb = Rgb(255, 176, 0);
     pub const BONE_MIDDLE: Rgb = Rgb(235, 235, 240);
     pub const BONE_LEFT: Rgb = Rgb(90, 190, 255);
@@ -29,7 +31,7 @@ pub mod viewfinder {
     pub const LABEL_BACK: Rgb = Rgb(0, 0, 0);
     pub const LABEL_TEXT: Rgb = Rgb(255, 255, 255);
     /// Every colour a view uses: the animated GIF's global palette.
-    pub const PALETTE: [Rgb; 9] = [BACKGROUND, THIRDS, TARGET, BONE_MIDDLE, BONE_LEFT, BONE_RIGHT, BODY_CENTRE, LABEL_BACK, LABEL_TEXT];
+    pub const PALETTE: [Rgb; 10] = [BACKGROUND, THIRDS, SAFE_AREA, TARGET, BONE_MIDDLE, BONE_LEFT, BONE_RIGHT, BODY_CENTRE, LABEL_BACK, LABEL_TEXT];
 }
 
 /// Colours of sheets and charts around the views.

@@ -11,6 +11,7 @@ use super::{MAX_CELL_SIDE, PreviewOptions};
 use cinecam::composition::{self, LineAxis};
 use cinecam::error::Result;
 use cinecam::intrinsics::Intrinsics;
+use cinecam::keep_in_frame::GuardOptions;
 use cinecam::placement::Placement;
 use cinecam::pose::Pose;
 use cinecam::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint, PARENTS};
@@ -76,6 +77,12 @@ pub fn render_view(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, fra
     for f in [1.0 / 3.0, 2.0 / 3.0] {
         draw::vline(&mut p, wf * f, 0.0, hf, 1.0, viewfinder::THIRDS);
         draw::hline(&mut p, hf * f, 0.0, wf, 1.0, viewfinder::THIRDS);
+    }
+    // The safe area the keep-in-frame guard holds the head and body centre in.
+    let margin = GuardOptions::default().margin;
+    for f in [margin, 1.0 - margin] {
+        draw::vline(&mut p, wf * f, hf * margin, hf * (1.0 - margin), 1.0, viewfinder::SAFE_AREA);
+        draw::hline(&mut p, hf * f, wf * margin, wf * (1.0 - margin), 1.0, viewfinder::SAFE_AREA);
     }
     let c = composition::evaluate(pose, camera, intrinsics, &options.composition);
     for line in &c.lines[..c.line_count] {
