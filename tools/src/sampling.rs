@@ -92,16 +92,23 @@ pub fn body_centre_3d(pose: &Pose) -> Vec3 {
     pose.joints.iter().zip(w).map(|(j, w)| j.position * w).sum::<Vec3>() / total.max(1e-9)
 }
 
-/// One draw of the editor distribution, valid or not (see [`EDITOR_DISTANCE_M`]).
-pub fn editor_camera_draw(pose: &Pose, rng: &mut Rng) -> (Placement, Intrinsics) {
-    let target = body_centre_3d(pose);
+/// Where an editor (or operator) stands to film `target`: any azimuth, a log-uniform distance
+/// in [`EDITOR_DISTANCE_M`], a height in [`EDITOR_HEIGHT_M`] kept within ±0.8 × the distance of
+/// the target's height.
+fn editor_position(target: Vec3, rng: &mut Rng) -> Vec3 {
     let azimuth = rng.range(0.0, 360.0).to_radians();
     let [d0, d1] = EDITOR_DISTANCE_M;
     let distance = (d0.ln() + rng.unit() * (d1.ln() - d0.ln())).exp();
     let height = rng.range(EDITOR_HEIGHT_M[0], EDITOR_HEIGHT_M[1]);
     let rise = (height - target.y).clamp(-0.8 * distance, 0.8 * distance);
     let across = (distance * distance - rise * rise).sqrt();
-    let position = target + Vec3::new(azimuth.sin() * across, rise, azimuth.cos() * across);
+    target + Vec3::new(azimuth.sin() * across, rise, azimuth.cos() * across)
+}
+
+/// One draw of the editor distribution, valid or not (see [`EDITOR_DISTANCE_M`]).
+pub fn editor_camera_draw(pose: &Pose, rng: &mut Rng) -> (Placement, Intrinsics) {
+    let target = body_centre_3d(pose);
+    let position = editor_position(target, rng);
     let intrinsics = Intrinsics { focal_length_mm: rng.range(EDITOR_FOCAL_MM[0], EDITOR_FOCAL_MM[1]), ..Intrinsics::default() };
     let aim = Placement::looking_at(position, target);
     let yaw = aim.yaw + rng.range(-EDITOR_YAW_ERROR_DEG, EDITOR_YAW_ERROR_DEG);
@@ -134,13 +141,7 @@ pub fn operator_camera_draw(pose: &Pose, rng: &mut Rng) -> (Placement, Intrinsic
     } else {
         body_centre_3d(pose)
     };
-    let azimuth = rng.range(0.0, 360.0).to_radians();
-    let [d0, d1] = EDITOR_DISTANCE_M;
-    let distance = (d0.ln() + rng.unit() * (d1.ln() - d0.ln())).exp();
-    let height = rng.range(EDITOR_HEIGHT_M[0], EDITOR_HEIGHT_M[1]);
-    let rise = (height - target.y).clamp(-0.8 * distance, 0.8 * distance);
-    let across = (distance * distance - rise * rise).sqrt();
-    let position = target + Vec3::new(azimuth.sin() * across, rise, azimuth.cos() * across);
+    let position = editor_position(target, rng);
     let [f0, f1] = OPERATOR_FOCAL_MM;
     let focal = (f0.ln() + rng.unit() * (f1.ln() - f0.ln())).exp();
     let intrinsics = Intrinsics { focal_length_mm: focal, ..Intrinsics::default() };
