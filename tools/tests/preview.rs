@@ -4,6 +4,7 @@
 use cinecam::composition::{self, CompositionParams};
 use cinecam_tools::demo::demo_scene;
 use cinecam::director::{DirectorSettings, Emotion, direct};
+use cinecam::keep_in_frame::GuardOptions;
 use cinecam::placement::Placement;
 use cinecam::pose::Pose;
 use cinecam::poses::{PoseKind, PoseParams, build_pose};
@@ -64,14 +65,20 @@ fn thirds_lines_sit_at_a_third_and_the_target_is_highlighted() {
     assert_eq!(rgb(&view, 2.0 * w / 3.0, h / 2.0), viewfinder::THIRDS);
     assert_eq!(rgb(&view, w / 2.0, h / 3.0), viewfinder::THIRDS);
     assert_eq!(rgb(&view, w / 2.0, 2.0 * h / 3.0), viewfinder::THIRDS);
-    let near = |v: f32, lines: [f32; 2]| lines.iter().any(|l| (v - l.floor()).abs() <= 1.0);
+    // The keep-in-frame guard's safe area: a rectangle 5 % inside every edge.
+    let m = GuardOptions::default().margin;
+    assert_eq!(rgb(&view, m * w, h / 2.0), viewfinder::SAFE_AREA);
+    assert_eq!(rgb(&view, (1.0 - m) * w, h / 2.0), viewfinder::SAFE_AREA);
+    assert_eq!(rgb(&view, 0.9 * w, m * h), viewfinder::SAFE_AREA, "right of the frame label");
+    assert_eq!(rgb(&view, w / 2.0, (1.0 - m) * h), viewfinder::SAFE_AREA);
+    let near = |v: f32, lines: &[f32]| lines.iter().any(|l| (v - l.floor()).abs() <= 1.0);
     for x in 0..view.width() {
         let on_line = rgb(&view, x as f32, h / 2.0) != viewfinder::BACKGROUND;
-        assert!(!on_line || near(x as f32, [w / 3.0, 2.0 * w / 3.0]), "stray ink at x = {x}");
+        assert!(!on_line || near(x as f32, &[m * w, w / 3.0, 2.0 * w / 3.0, (1.0 - m) * w]), "stray ink at x = {x}");
     }
     for y in 30..view.height() {
         let on_line = rgb(&view, w / 2.0, y as f32) != viewfinder::BACKGROUND;
-        assert!(!on_line || near(y as f32, [h / 3.0, 2.0 * h / 3.0]), "stray ink at y = {y}");
+        assert!(!on_line || near(y as f32, &[m * h, h / 3.0, 2.0 * h / 3.0, (1.0 - m) * h]), "stray ink at y = {y}");
     }
 }
 
