@@ -19,7 +19,7 @@ set(CINECAM_SONAME_MAJOR 0)
 set(CINECAM_LIBRARY "" CACHE FILEPATH "A prebuilt libcinecam shared library to use instead of building one with cargo")
 set(CINECAM_CARGO_PROFILE release CACHE STRING "cargo profile the library is built with (release or dev)")
 set(CINECAM_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo" CACHE PATH "CARGO_TARGET_DIR for the cargo build")
-option(CINECAM_SPLIT_DEBUG "Install the library stripped, its debug info in LIBDIR/.debug (needs objcopy)" ON)
+option(CINECAM_SPLIT_DEBUG "Install the library stripped, its debug info in LIBDIR/.debug (needs bash and objcopy)" ON)
 
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
   message(WARNING "cinecam: this CMake project is tested on Linux only; Windows and macOS builds are in docs/BINDINGS.md")
@@ -91,18 +91,18 @@ if(CINECAM_SONAME)
   install(FILES "${_cinecam_links}/${CINECAM_SONAME}" "${_cinecam_links}/${_cinecam_file}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   set(CINECAM_INSTALLED_LIBRARY "${_cinecam_real}")
   if(CINECAM_SPLIT_DEBUG)
-    find_program(CINECAM_OBJCOPY objcopy)
-    if(NOT CINECAM_OBJCOPY)
-      message(FATAL_ERROR "cinecam: objcopy not found (Debian: binutils); install it or pass -DCINECAM_SPLIT_DEBUG=OFF")
+    find_program(CINECAM_BASH bash)
+    if(NOT CINECAM_BASH)
+      message(FATAL_ERROR "cinecam: bash not found (scripts/split-debug.sh splits the debug info); install it or pass -DCINECAM_SPLIT_DEBUG=OFF")
     endif()
-    # What scripts/split-debug.sh does, on a copy in the build tree after every cargo build; the
+    # scripts/split-debug.sh on a fresh copy in the build tree after every cargo build; the
     # debuglink names the file gdb then finds in LIBDIR/.debug/ by itself.
     set(_cinecam_dist "${CMAKE_CURRENT_BINARY_DIR}/dist")
     add_custom_command(TARGET cinecam_cargo POST_BUILD
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${_cinecam_dist}"
-      COMMAND "${CINECAM_OBJCOPY}" --only-keep-debug "${_cinecam_built}" "${_cinecam_dist}/${_cinecam_real}.debug"
-      COMMAND "${CINECAM_OBJCOPY}" --strip-unneeded --remove-section=.comment
-              "--add-gnu-debuglink=${_cinecam_dist}/${_cinecam_real}.debug" "${_cinecam_built}" "${_cinecam_dist}/${_cinecam_real}"
+      COMMAND "${CMAKE_COMMAND}" -E remove -f "${_cinecam_dist}/${_cinecam_real}.debug"
+      COMMAND "${CMAKE_COMMAND}" -E copy "${_cinecam_built}" "${_cinecam_dist}/${_cinecam_real}"
+      COMMAND "${CINECAM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/scripts/split-debug.sh" "${_cinecam_dist}/${_cinecam_real}"
       COMMENT "split debug info: ${_cinecam_dist}/${_cinecam_real}{,.debug}")
     install(PROGRAMS "${_cinecam_dist}/${_cinecam_real}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
     install(FILES "${_cinecam_dist}/${_cinecam_real}.debug" DESTINATION "${CMAKE_INSTALL_LIBDIR}/.debug")

@@ -75,19 +75,15 @@ unity_copy_bindings "$pkg"
 unity_copy_sample_take "$pkg"
 
 # ---- native plugins --------------------------------------------------------------------------------
-is_split() { objdump -h "$1" 2>/dev/null | grep -q '\.gnu_debuglink'; }  # already stripped by split-debug.sh
-
 add_plugin() {  # add_plugin SOURCE DEST_IN_PACKAGE OBJCOPY: copy, strip, debug info aside
   local from=$1 rel=$2 objcopy=$3
   mkdir -p "$pkg/$(dirname "$rel")" "$symbols/$(dirname "$rel")"
   cp "$from" "$pkg/$rel"
-  if is_split "$from" && [ -f "$from.debug" ]; then
-    # scripts/build-windows.sh strips its DLL in place and keeps the debug info beside it.
-    cp "$from.debug" "$symbols/$rel.debug"
-  else
-    scripts/split-debug.sh "$pkg/$rel" "$objcopy" >/dev/null
-    mv "$pkg/$rel.debug" "$symbols/$rel.debug"
-  fi
+  # A library split already (build-windows.sh leaves its DLL so) brings its debug file, and
+  # split-debug.sh then leaves both as they are.
+  if [ -f "$from.debug" ]; then cp "$from.debug" "$pkg/$rel.debug"; fi
+  scripts/split-debug.sh "$pkg/$rel" "$objcopy" >/dev/null
+  mv "$pkg/$rel.debug" "$symbols/$rel.debug"
 }
 
 built=()

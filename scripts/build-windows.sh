@@ -30,11 +30,9 @@ if ! rustup target list --installed | grep -qx $triple; then
 fi
 
 echo "== cargo build --release -p cinecam --lib --target $triple"
-# An earlier run left the DLL stripped; cargo does not relink an up-to-date DLL, so the copy in
-# deps/ (never stripped) is what gets split again.
 CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=${CINECAM_MINGW_CC:-$prefix-gcc} \
   cargo build --locked --release -p cinecam --lib --target $triple
-cp -f "$out/deps/cinecam.dll" "$dll.tmp" && mv -f "$dll.tmp" "$dll"
+# A DLL cargo did not relink is still split from the last run; split-debug.sh leaves it so.
 scripts/split-debug.sh "$dll" $prefix-objcopy
 
 # Exports: every cinecam_ function the header declares, and nothing else named cinecam_.

@@ -118,6 +118,14 @@ pub fn body_weights(pose: &Pose, sigma_m: f32) -> [f32; JOINT_COUNT] {
     std::array::from_fn(|j| (-(pose.joints[j].position - torso).length_squared() * inv).exp())
 }
 
+/// The 3-D body centre: the joints' mean with the [`body_weights`] the image body centre uses,
+/// so it does not depend on the camera (where a camera aims, what the keep-in-frame guard holds).
+pub fn body_centre_3d(pose: &Pose, sigma_m: f32) -> Vec3 {
+    let w = body_weights(pose, sigma_m);
+    let total: f32 = w.iter().sum();
+    pose.joints.iter().zip(w).map(|(j, w)| j.position * w).sum::<Vec3>() / total.max(1e-9)
+}
+
 /// Weighted mean of the projections of the joints in `mask`; `None` if the mask is empty.
 pub fn weighted_centre(projected: &[Projected; JOINT_COUNT], weights: &[f32; JOINT_COUNT], mask: &[bool; JOINT_COUNT]) -> Option<Vec2> {
     let mut sum = Vec2::ZERO;

@@ -111,10 +111,7 @@ fn knee(excess: f32, width: f32) -> f32 {
 /// The two points the guard keeps inside: the head joint and the body centre (the 3-D mean
 /// with the weights the image body centre uses, so it does not depend on the camera).
 fn guarded_points(pose: &Pose) -> [Vec3; 2] {
-    let weights = composition::body_weights(pose, CompositionParams::default().body_sigma_m);
-    let total: f32 = weights.iter().sum();
-    let centre = pose.joints.iter().zip(weights).map(|(j, w)| j.position * w).sum::<Vec3>() / total;
-    [pose.position(Joint::Head), centre]
+    [pose.position(Joint::Head), composition::body_centre_3d(pose, CompositionParams::default().body_sigma_m)]
 }
 
 /// Signed turn about one axis that brings every point's angle inside ±`limit` (radians): the
@@ -168,12 +165,14 @@ pub fn guard_camera(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, op
     (Placement::from_position_rotation(camera.position, rotation), correction)
 }
 
-/// Guards every frame of a trajectory in place; `pose(t)` is the actor the frame `t` shows.
+/// Guards every frame of a trajectory in place; `pose(t)` is the actor the frame `t` shows, and
+/// `each(t, correction)` hears what was done to frame `t` (for per-frame figures).
 pub fn guard_trajectory<'p>(
     pose: impl Fn(usize) -> &'p Pose,
     cameras: &mut [Placement],
     intrinsics: &Intrinsics,
     options: &GuardOptions,
+    mut each: impl FnMut(usize, FrameCorrection),
 ) -> Result<GuardReport> {
     options.validate()?;
     intrinsics.validate()?;
@@ -181,6 +180,7 @@ pub fn guard_trajectory<'p>(
     for (t, camera) in cameras.iter_mut().enumerate() {
         let (guarded, correction) = guard_camera(pose(t), camera, intrinsics, options);
         report.add(correction);
+        each(t, correction);
         *camera = guarded;
     }
     Ok(report)
@@ -271,7 +271,7 @@ mod tests {
         let i = Intrinsics::default();
         let aimed = Placement::looking_at(Vec3::new(0.0, 1.4, 4.0), pose.position(Joint::Spine));
         let mut cameras: Vec<Placement> = (0..30).map(|k| Placement { yaw: aimed.yaw + k as f32 * 2.0, ..aimed }).collect();
-        let report = guard_trajectory(|_| &pose, &mut cameras, &i, &GuardOptions::default()).unwrap();
+        let report = guard_trajectory(|_| &pose, &mut cameras, &i, &GuardOptions::default(), |_, _| {}).unwrap();
         assert_eq!(report.frames, 30);
         assert!(report.corrected_frames > 5 && report.corrected_frames < 30, "{report:?}");
         assert!(report.largest_correction_deg > 20.0, "{report:?}");
@@ -283,7 +283,7 @@ mod tests {
         let pose = standing();
         let mut cameras = [Placement::default()];
         for o in [GuardOptions { margin: -0.1, knee: 0.0 }, GuardOptions { margin: 0.5, knee: 0.0 }, GuardOptions { margin: 0.1, knee: f32::NAN }] {
-            let e = guard_trajectory(|_| &pose, &mut cameras, &Intrinsics::default(), &o).unwrap_err();
+            let e = guard_trajectory(|_| &pose, &mut cameras, &Intrinsics::default(), &o, |_, _| {}).unwrap_err();
             assert!(e.message.starts_with("keep-in-frame options."), "{}", e.message);
         }
     }

@@ -11,7 +11,6 @@ use crate::intrinsics::{GateFit, Intrinsics};
 use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN, MAX_FRAMES, emotion_in_range, fps_in_range};
 use crate::placement::Placement;
 use crate::pose::Pose;
-use crate::projection::Camera;
 use crate::screenplay::{self, Segment, Transition};
 use crate::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint};
 
@@ -386,7 +385,7 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
         }
         // The head joint's pixel, on frame or not (null behind the camera): what a
         // keep-in-frame check needs beside the body centre, which is on frame by construction.
-        let head = Camera::new(cam, &scene.intrinsics).project(scene.focused_pose(t).position(Joint::Head));
+        let head = c.projected[Joint::Head.index()];
         metrics.push(json!({
             "frame": t,
             "rotsft_px": c.rotsft_px.map(rounded),

@@ -85,11 +85,9 @@ pub const CLEARANCE_M: f32 = 0.25;
 /// Draws per call of [`editor_camera`] before it gives up.
 pub const EDITOR_TRIES: usize = 200;
 
-/// The 3-D body centre: the joints' mean weighted as the on-frame body centre weights them.
+/// The 3-D body centre the samplers aim at ([`composition::body_centre_3d`], default σ).
 pub fn body_centre_3d(pose: &Pose) -> Vec3 {
-    let w = composition::body_weights(pose, CompositionParams::default().body_sigma_m);
-    let total: f32 = w.iter().sum();
-    pose.joints.iter().zip(w).map(|(j, w)| j.position * w).sum::<Vec3>() / total.max(1e-9)
+    composition::body_centre_3d(pose, CompositionParams::default().body_sigma_m)
 }
 
 /// Where an editor (or operator) stands to film `target`: any azimuth, a log-uniform distance

@@ -374,15 +374,16 @@ pub struct Outcome {
 /// vertical line, top/bottom for a horizontal one) on the side the body centre must move away
 /// from to reach its nearer candidate line.
 pub fn trailing_cut(case: &RealCase) -> bool {
-    let params = cinecam::composition::CompositionParams::default();
-    let before = composition::evaluate(&case.pose, &case.camera, &case.intrinsics, &params);
+    trailing_cut_of(case, &composition::evaluate(&case.pose, &case.camera, &case.intrinsics, &Default::default()))
+}
+
+/// [`trailing_cut`] from C0's composition `before`, already evaluated.
+fn trailing_cut_of(case: &RealCase, before: &composition::Composition) -> bool {
     let (Some(centre), Some(candidates)) = (before.body_centre, before.candidates()) else { return false };
     let target = if (candidates[0] - centre).length() <= (candidates[1] - centre).length() { candidates[0] } else { candidates[1] };
     let shift = target - centre;
-    let cam = cinecam::projection::Camera::new(&case.camera, &case.intrinsics);
-    let size = cam.size();
-    case.pose.joints.iter().zip(before.visible).any(|(j, shown)| {
-        let p = cam.project(j.position);
+    let size = glam::Vec2::new(case.intrinsics.width_px as f32, case.intrinsics.height_px as f32);
+    before.projected.iter().zip(before.visible).any(|(p, shown)| {
         !shown && p.depth > case.intrinsics.near_clip_m && {
             // Moving right (shift > 0) the centre leaves the left edge behind: a joint beyond it trails.
             (shift.x > 0.5 && p.uv.x < 0.0) || (shift.x < -0.5 && p.uv.x > size.x) || (shift.y > 0.5 && p.uv.y < 0.0) || (shift.y < -0.5 && p.uv.y > size.y)
@@ -411,7 +412,7 @@ pub fn measure_case(case: &RealCase, after: Option<Outcome>) -> CaseResult {
         visibility_kept: ac.visible == before.visible,
         kept_start: outcome.camera == case.camera && outcome.focal_mm == case.intrinsics.focal_length_mm,
         margins: cinecam::adjust::visibility_margins(&case.pose, &outcome.camera, &lens, &before.visible),
-        trailing_cut: trailing_cut(case),
+        trailing_cut: trailing_cut_of(case, &before),
         solve_us: 0.0,
     }
 }

@@ -64,7 +64,7 @@ pub fn run(args: Args) -> CliResult {
         Some("yu") => (scene.shoot(adjust, |m, _, s| yu(m, s, i, &YuSettings::default())).map_err(place)?, "yu".to_string()),
         Some(other) => return Err(format!("unknown baseline '{other}'; expected burelli or yu")),
     };
-    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras));
+    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras)).transpose()?;
     if guard.is_some() {
         source.push_str("+guard");
     }

@@ -250,8 +250,7 @@ fn evaluate(
                     })
                     .collect();
                 let before = cinecam::composition::evaluate(&c.pose, &c.camera, &c.intrinsics, &Default::default());
-                let mut pose = vec![0.0f32; cinecam::pose::POSE_FLOATS];
-                c.pose.write_flat(&mut pose);
+                let pose = c.pose.to_flat();
                 let lens = &c.intrinsics;
                 serde_json::json!({
                     "clip": clips.get(c.clip).map(|c| c.name.clone()), "frame": c.frame, "cameras": c.group.key(), "focal_mm": lens.focal_length_mm,

@@ -131,7 +131,7 @@ pub fn run_generate(args: GenerateArgs) -> CliResult {
         |motion, e, start| g.generate(Isa::active(), motion, &Emotion::Constant(e), start, args.common.seed),
     )
     .map_err(|e| format!("{}: {e}", args.scene.display()))?;
-    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras));
+    let guard = args.keep_in_frame.then(|| guard_shot(&scene, &mut cameras)).transpose()?;
     let source = if guard.is_some() { "generator+guard" } else { "generator" };
     let value = emit(&scene, &cameras, source, guard.as_ref(), args.json, args.out.as_deref())?;
     if let Some(out) = &args.out {
@@ -161,7 +161,7 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
         let shoot = |m: &[cinecam::Pose], e: f32, s: &Placement| g.generate(Isa::active(), m, &Emotion::Constant(e), s, args.common.seed);
         (scene.shoot(adjust, shoot).map_err(place)?, "generator")
     };
-    let guard = (!args.no_guard).then(|| guard_shot(&scene, &mut cameras));
+    let guard = (!args.no_guard).then(|| guard_shot(&scene, &mut cameras)).transpose()?;
     let source = format!("{adjusted_by}+{moved_by}{}", if guard.is_some() { "+guard" } else { "" });
     let Some(dir) = args.out.as_deref() else {
         emit(&scene, &cameras, &source, guard.as_ref(), true, None)?;

@@ -1,7 +1,7 @@
 //! The keep-in-frame guard as the commands run it (`shoot` by default, `generate` and `direct`
 //! with `--keep-in-frame`), and what it adds to a trajectory file.
 
-use cinecam::keep_in_frame::{FrameCorrection, GuardOptions, GuardReport, guard_camera};
+use cinecam::keep_in_frame::{FrameCorrection, GuardOptions, GuardReport, guard_trajectory};
 use cinecam::{Placement, Scene};
 
 /// What the guard did to a shot.
@@ -11,16 +11,11 @@ pub struct Guarded {
 }
 
 /// Runs the guard over a shot's cameras in place.
-pub fn guard_shot(scene: &Scene, cameras: &mut [Placement]) -> Guarded {
-    let options = GuardOptions::default();
-    let mut guarded = Guarded { report: GuardReport::default(), per_frame: Vec::with_capacity(cameras.len()) };
-    for (t, camera) in cameras.iter_mut().enumerate() {
-        let (turned, correction) = guard_camera(scene.focused_pose(t), camera, &scene.intrinsics, &options);
-        *camera = turned;
-        guarded.report.add(correction);
-        guarded.per_frame.push(correction);
-    }
-    guarded
+pub fn guard_shot(scene: &Scene, cameras: &mut [Placement]) -> Result<Guarded, String> {
+    let mut per_frame = Vec::with_capacity(cameras.len());
+    let report = guard_trajectory(|t| scene.focused_pose(t), cameras, &scene.intrinsics, &GuardOptions::default(), |_, c| per_frame.push(c))
+        .map_err(|e| e.to_string())?;
+    Ok(Guarded { report, per_frame })
 }
 
 /// `summary.guard` (frames turned, the largest turn) and each frame's `guard_correction_deg`.
