@@ -27,6 +27,7 @@ pub mod projection;
 pub mod rng;
 pub mod scene;
 pub mod screenplay;
+pub mod shot_size;
 pub mod skeleton;
 
 pub use adjust::{AdjustMethod, AdjustOptions, Adjustment, ExactAdjuster, LineRule};
