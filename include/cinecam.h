@@ -37,6 +37,11 @@
 #define CINECAM_ADJUST_METHOD_ZOOM 6
 
 /**
+ * Share of the frame height a joint line must stay away from the bottom edge.
+ */
+#define JOINT_LINE_CLEARANCE 0.05
+
+/**
  * Floats per baked key: [time, x, y, z, yaw, pitch, roll, then the 6 slopes per second].
  */
 #define CINECAM_BAKED_KEY_FLOATS 13
@@ -62,6 +67,42 @@
  * `method` of a report from `cinecam_adjust`: the network ψ.
  */
 #define CINECAM_ADJUST_METHOD_NETWORK 5
+
+/**
+ * `size` for `cinecam_frame_shot`: keep the camera's own size (the camera is returned as given).
+ * In `cinecam_framing.size`: no size applies (the eyes are off frame, or a lying actor is cut).
+ */
+#define CINECAM_SHOT_KEEP 0
+
+/**
+ * The whole body with room around it.
+ */
+#define CINECAM_SHOT_LONG 1
+
+/**
+ * Head to feet with a little room.
+ */
+#define CINECAM_SHOT_FULL 2
+
+/**
+ * Cut above the knees.
+ */
+#define CINECAM_SHOT_MEDIUM_LONG 3
+
+/**
+ * Cut just above the waist.
+ */
+#define CINECAM_SHOT_MEDIUM 4
+
+/**
+ * Cut at mid-chest.
+ */
+#define CINECAM_SHOT_MEDIUM_CLOSE 5
+
+/**
+ * Head and shoulders.
+ */
+#define CINECAM_SHOT_CLOSE_UP 6
 
 typedef enum cinecam_status {
   CINECAM_STATUS_OK = 0,
@@ -300,6 +341,39 @@ typedef struct cinecam_keep_in_frame_report {
    */
   float largest_correction_deg;
 } cinecam_keep_in_frame_report;
+
+/**
+ * How a camera frames the actor (`cinecam_measure_framing`).
+ */
+typedef struct cinecam_framing {
+  /**
+   * `CINECAM_SHOT_*`, or `CINECAM_SHOT_KEEP` (0) when no size applies.
+   */
+  uint32_t size;
+  /**
+   * 1 when `headroom` applies (an upright actor whose crown is in front of the camera).
+   */
+  uint8_t has_headroom;
+  /**
+   * Room above the crown as a share of the frame height; negative when the crown is cut.
+   */
+  float headroom;
+  /**
+   * 1 when `lead_room` applies (the actor faces more than 20° off the camera's axis).
+   */
+  uint8_t has_lead_room;
+  /**
+   * Room ahead of the actor (the way it faces), body centre to frame edge, share of the width.
+   */
+  float lead_room;
+  /**
+   * The joint (pose index) whose line — ankle, knee, waist (Hips), elbow — the bottom edge
+   * cuts at within 5 % of the frame height, or -1.
+   */
+  int32_t cut_at_joint;
+} cinecam_framing;
+
+
 
 #ifdef __cplusplus
 extern "C" {
@@ -976,6 +1050,48 @@ enum cinecam_status cinecam_stream_reset(struct cinecam_stream *stream);
  * `stream` must come from `cinecam_stream_new` and not be used afterwards.
  */
 void cinecam_stream_free(struct cinecam_stream *stream);
+
+/**
+ * Frames `camera` (6 floats) to shot `size` for `pose` (126 floats): dollies it along its line
+ * to the framed part of the body and tilts it, so the frame's edges fall where the size puts
+ * them (docs/CONVENTIONS.md, "Shot sizes"), never on a joint line. Its pan keeps the actor
+ * where `camera` had it horizontally; run an adjuster after it to put the body on a third.
+ * `focal_range_mm` is NULL (dolly only, the focal length kept) or 2 floats [min, max] (mm,
+ * 1–2000): it zooms within them first and dollies for the rest. Writes the camera to
+ * `out_camera` (6 floats; may equal `camera`), the focal length to `out_focal_length_mm`
+ * (NULL allowed) and what the camera gives to `out_framing` (NULL allowed).
+ * `CINECAM_SHOT_KEEP` returns the camera as given. When no camera can make the shot (it
+ * would come closer than the near clip + 0.15 m, or a very wide lens this close reads as
+ * another size) the status is `INVALID_ARGUMENT` with what to change, and nothing is written.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_frame_shot(const struct cinecam_intrinsics *intrinsics,
+                                       const float *pose,
+                                       size_t pose_len,
+                                       const float *camera,
+                                       size_t camera_len,
+                                       uint32_t size,
+                                       const float *focal_range_mm,
+                                       float *out_camera,
+                                       size_t out_camera_len,
+                                       float *out_focal_length_mm,
+                                       struct cinecam_framing *out_framing);
+
+/**
+ * What `camera` (6 floats) shows of `pose` (126 floats): the shot size, headroom, lead room
+ * and any joint-line cut, written to `out_framing`.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_measure_framing(const struct cinecam_intrinsics *intrinsics,
+                                            const float *pose,
+                                            size_t pose_len,
+                                            const float *camera,
+                                            size_t camera_len,
+                                            struct cinecam_framing *out_framing);
 
 /**
  * A scene from BVH bytes (any rig the built-in maps know: Unity, Mixamo, CMU, Daz, Bandai,

@@ -282,7 +282,8 @@ step "C++ wrapper and shoot (g++)" cpp_tests
 # --- networks (ψ, G, streams) ---
 cpp_networks() {
   "${CXX[@]}" -pthread -Iinclude -Ibindings/cpp bindings/cpp/tests/test_networks.cpp -L"$target" -lcinecam -o "$work/test_networks" &&
-  "$work/test_networks" examples/standing_talk.json "$CINECAM_TEST_WEIGHTS/g.safetensors" "$CINECAM_TEST_WEIGHTS/psi.safetensors"
+  # A full shot: an untrained ψ turns a close shot (standing_talk is medium-close) off the actor.
+  "$work/test_networks" examples/walking_past.json "$CINECAM_TEST_WEIGHTS/g.safetensors" "$CINECAM_TEST_WEIGHTS/psi.safetensors"
 }
 step "C++ networks: adjustor, generator, stream (g++)" cpp_networks
 cpp_packages() {  # the top-level CMakeLists.txt, on the library already built (cargo sees nothing to do)

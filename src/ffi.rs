@@ -62,10 +62,12 @@ pub mod keep_in_frame;
 pub mod live_loop;
 pub mod models;
 mod scratch;
+pub mod shot_size;
 pub mod shots;
 pub use keep_in_frame::*;
 pub use live_loop::*;
 pub use models::*;
+pub use shot_size::*;
 pub use shots::*;
 
 impl From<ErrorKind> for cinecam_status {

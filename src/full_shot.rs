@@ -7,12 +7,13 @@ use glam::Vec3;
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
+use crate::shot_size::{ShotOptions, ShotSize, frame_shot};
 use crate::skeleton::Joint;
 
 /// A full-shot camera for a pose: `azimuth_deg` around the actor from its facing
-/// (0 = front, 90 = its right), at a distance where the body fills about
-/// 60 % of the frame height, at eye level, looking at the body. What
-/// `cinecam import` and `cinecam motion` put in a scene as the rough C0.
+/// (0 = front, 90 = its right), at eye level, dollied to a full shot by the rule
+/// ([`ShotSize::Full`]: the crown 7 % below the top, the soles 7 % above the bottom).
+/// What `cinecam import` and `cinecam motion` put in a scene as the rough C0.
 pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) -> Placement {
     let ys = pose.positions().map(|p| p.y);
     let (lo, hi) = ys.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), y| (a.min(*y), b.max(*y)));
@@ -23,7 +24,9 @@ pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) 
     let facing = pose.facing();
     let heading = facing.x.atan2(facing.z) + azimuth_deg.to_radians();
     let position = Vec3::new(centre.x + heading.sin() * distance, (lo + 1.5).max(1.0), centre.z + heading.cos() * distance);
-    Placement::looking_at(position, centre)
+    let start = Placement::looking_at(position, centre);
+    // A pose the rule cannot frame from here (none of the library's) keeps the loose start.
+    frame_shot(pose, &start, intrinsics, ShotSize::Full, &ShotOptions::default()).map_or(start, |s| s.placement)
 }
 
 #[cfg(test)]
@@ -41,5 +44,16 @@ mod tests {
         let u = c.body_centre.unwrap().x;
         assert!((u - 960.0).abs() < 40.0, "centre at u = {u}");
         assert_eq!(c.line_count, 2);
+    }
+
+    #[test]
+    fn the_full_shot_is_a_full_shot_by_the_rule() {
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let intrinsics = Intrinsics::default();
+        for azimuth in [0.0, 30.0, 90.0, 200.0] {
+            let f = crate::shot_size::measure(&pose, &full_shot_camera(&pose, &intrinsics, azimuth), &intrinsics);
+            assert_eq!(f.size, Some(ShotSize::Full), "{azimuth}°");
+            assert!((f.headroom.unwrap() - 0.07).abs() < 0.01, "{azimuth}°: {f:?}");
+        }
     }
 }

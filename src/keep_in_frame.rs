@@ -108,10 +108,21 @@ fn knee(excess: f32, width: f32) -> f32 {
     }
 }
 
+/// Share of the safe area's half height the head-to-body line may take: a close shot holds a
+/// point partway down it, so the guard does not pull a close-up down to the waist.
+const BODY_REACH: f32 = 0.45;
+
 /// The two points the guard keeps inside: the head joint and the body centre (the 3-D mean
-/// with the weights the image body centre uses, so it does not depend on the camera).
-fn guarded_points(pose: &Pose) -> [Vec3; 2] {
-    [pose.position(Joint::Head), composition::body_centre_3d(pose, CompositionParams::default().body_sigma_m)]
+/// with the weights the image body centre uses, so it does not depend on the camera) or, when
+/// the shot is too close to show both, the point on the way from the head to it that is
+/// `BODY_REACH` of the safe half height away. Both vary continuously with pose and camera.
+fn guarded_points(pose: &Pose, camera: Vec3, limit_v: f32) -> [Vec3; 2] {
+    let head = pose.position(Joint::Head);
+    let centre = composition::body_centre_3d(pose, CompositionParams::default().body_sigma_m);
+    let (a, b) = ((head - camera).normalize_or_zero(), (centre - camera).normalize_or_zero());
+    let apart = a.dot(b).clamp(-1.0, 1.0).acos();
+    let reach = if apart > 1e-6 { (BODY_REACH * limit_v / apart).min(1.0) } else { 1.0 };
+    [head, head.lerp(centre, reach)]
 }
 
 /// Signed turn about one axis that brings every point's angle inside ±`limit` (radians): the
@@ -135,7 +146,7 @@ pub fn guard_camera(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, op
     let limit_v = ((0.5 - options.margin) * h / f).atan();
     let knee_u = limit_u - ((0.5 - options.margin - options.knee) * w / f).atan();
     let knee_v = limit_v - ((0.5 - options.margin - options.knee) * h / f).atan();
-    let points = guarded_points(pose);
+    let points = guarded_points(pose, camera.position, limit_v);
     let mut rotation = camera.rotation();
     let (mut pan, mut tilt) = (0.0f32, 0.0f32);
     // The first pass turns by the knee of where the points are; the later ones only take out
@@ -199,7 +210,8 @@ mod tests {
     /// Image positions of the two guarded points.
     fn projected(pose: &Pose, camera: &Placement, i: &Intrinsics) -> [glam::Vec2; 2] {
         let cam = Camera::new(camera, i);
-        guarded_points(pose).map(|p| cam.project(p).uv)
+        let limit_v = ((0.5 - GuardOptions::default().margin) * i.height_px as f32 / i.focal_length_px()).atan();
+        guarded_points(pose, camera.position, limit_v).map(|p| cam.project(p).uv)
     }
 
     fn inside_safe_area(pose: &Pose, camera: &Placement, i: &Intrinsics, margin: f32, slack_px: f32) -> bool {
@@ -285,6 +297,19 @@ mod tests {
         for o in [GuardOptions { margin: -0.1, knee: 0.0 }, GuardOptions { margin: 0.5, knee: 0.0 }, GuardOptions { margin: 0.1, knee: f32::NAN }] {
             let e = guard_trajectory(|_| &pose, &mut cameras, &Intrinsics::default(), &o, |_, _| {}).unwrap_err();
             assert!(e.message.starts_with("keep-in-frame options."), "{}", e.message);
+        }
+    }
+
+    #[test]
+    fn a_close_up_is_left_a_close_up() {
+        // The body centre is below a close-up's frame by design: the guard must not tilt to it.
+        let pose = standing();
+        let i = Intrinsics::default();
+        let rough = Placement::looking_at(Vec3::new(1.0, 1.5, 3.0), pose.position(Joint::Spine));
+        for size in crate::shot_size::ShotSize::ALL {
+            let shot = crate::shot_size::frame_shot(&pose, &rough, &i, size, &Default::default()).unwrap();
+            let (_, correction) = guard_camera(&pose, &shot.placement, &i, &GuardOptions::default());
+            assert_eq!(correction, FrameCorrection::default(), "{size:?}");
         }
     }
 }

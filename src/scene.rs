@@ -12,6 +12,7 @@ use crate::limits::{EMOTION_MAX, EMOTION_MIN, FPS_MAX, FPS_MIN, MAX_FRAMES, emot
 use crate::placement::Placement;
 use crate::pose::Pose;
 use crate::screenplay::{self, Segment, Transition};
+use crate::shot_size::{self, ShotSize};
 use crate::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint};
 
 pub const SCENE_FORMAT: &str = "cinecam-scene";
@@ -26,6 +27,8 @@ pub struct Scene {
     /// 0.05 <= E <= 3 (`limits`): below 1 relaxed, above 1 tense.
     pub emotion: f32,
     pub camera: Placement,
+    /// The shot size to frame (`shot` in the file; absent or "keep": the camera's own).
+    pub shot: Option<ShotSize>,
     pub actor_name: String,
     pub frames: Vec<Pose>,
     /// Further actors on the same timeline (`actors` in the file), for screenplays.
@@ -164,7 +167,18 @@ fn emotion_value(v: &Value, path: &str) -> Result<f32> {
     }
 }
 
-fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
+/// A `shot` field: a size name or "keep"; absent gives `default`.
+fn shot_value(o: &Map<String, Value>, place: &str, default: Option<ShotSize>) -> Result<Option<ShotSize>> {
+    match optional(o, "shot") {
+        None => Ok(default),
+        Some(v) => {
+            let name = v.as_str().ok_or_else(|| Error::parse(format!("{place}: expected a shot name (long, full, medium-long, medium, medium-close, close-up or keep), got {}", kind(v))))?;
+            ShotSize::parse(name, place).map_err(|e| Error::parse(e.message))
+        }
+    }
+}
+
+fn parse_segments(v: &Value, default_emotion: f32, default_shot: Option<ShotSize>) -> Result<Vec<Segment>> {
     let list = v.as_array().ok_or_else(|| Error::parse(format!("segments: expected an array of segments, got {}", kind(v))))?;
     list.iter()
         .enumerate()
@@ -184,7 +198,8 @@ fn parse_segments(v: &Value, default_emotion: f32) -> Result<Vec<Segment>> {
                 other => return Err(Error::parse(format!("{place}.transition: expected \"continue\" or \"cut\", got \"{other}\""))),
             };
             let camera = optional(o, "camera").map(|c| numbers::<6>(c, &format!("{place}.camera")).map(Placement::from_array)).transpose()?;
-            Ok(Segment { actor, start: start as usize, end: end as usize, emotion, transition, camera })
+            let shot = shot_value(o, &format!("{place}.shot"), default_shot)?;
+            Ok(Segment { actor, start: start as usize, end: end as usize, emotion, transition, camera, shot })
         })
         .collect()
 }
@@ -229,13 +244,14 @@ impl Scene {
                 other_actors.push((n, f));
             }
         }
+        let shot = shot_value(root, "shot", None)?;
         let segments = match optional(root, "segments") {
-            Some(v) => parse_segments(v, emotion)?,
+            Some(v) => parse_segments(v, emotion, shot)?,
             None => Vec::new(),
         };
         screenplay::validate(&segments, if segments.is_empty() { 0 } else { frames.len() }, 1 + other_actors.len())
             .map_err(|e| Error::parse(e.message))?;
-        Ok(Scene { name, fps, intrinsics, emotion, camera, actor_name, frames, other_actors, segments })
+        Ok(Scene { name, fps, intrinsics, emotion, camera, shot, actor_name, frames, other_actors, segments })
     }
 
     /// A scene for `frames` at `fps` with the default intrinsics and a rough three-quarter
@@ -249,7 +265,7 @@ impl Scene {
         }
         let intrinsics = Intrinsics::default();
         let camera = full_shot_camera(first, &intrinsics, 30.0);
-        Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, actor_name: name.to_string(), frames, other_actors: Vec::new(), segments: Vec::new() })
+        Ok(Scene { name: name.to_string(), fps, intrinsics, emotion, camera, shot: None, actor_name: name.to_string(), frames, other_actors: Vec::new(), segments: Vec::new() })
     }
 
     pub fn to_value(&self) -> Value {
@@ -264,6 +280,9 @@ impl Scene {
             "camera": placement_json(&self.camera),
             "actor": { "name": self.actor_name, "joints": JOINT_NAMES, "frames": frames },
         });
+        if let Some(size) = self.shot {
+            v["shot"] = json!(size.name());
+        }
         if !self.other_actors.is_empty() {
             v["actors"] = self
                 .other_actors
@@ -280,6 +299,9 @@ impl Scene {
                     if let Some(c) = &s.camera {
                         o["camera"] = placement_json(c);
                     }
+                    if s.shot != self.shot {
+                        o["shot"] = json!(ShotSize::name_or_keep(s.shot));
+                    }
                     o
                 })
                 .collect();
@@ -295,7 +317,7 @@ impl Scene {
     /// The segments to shoot: the screenplay's, or one continuous shot of the first actor.
     pub fn shot_segments(&self) -> Vec<Segment> {
         if self.segments.is_empty() {
-            vec![Segment { actor: 0, start: 0, end: self.frames.len(), emotion: self.emotion, transition: Transition::Cut, camera: Some(self.camera) }]
+            vec![Segment { actor: 0, start: 0, end: self.frames.len(), emotion: self.emotion, transition: Transition::Cut, camera: Some(self.camera), shot: self.shot }]
         } else {
             self.segments.clone()
         }
@@ -309,14 +331,22 @@ impl Scene {
 
     /// [`screenplay::shoot_segments`] over the scene's segments (one continuous shot when it
     /// has none): the first cut starts from the scene's camera, later cuts without a camera
-    /// from a full shot of their focused actor.
+    /// from a full shot of their focused actor. A cut with a shot size is dollied to it
+    /// ([`shot_size::frame_shot`], the scene's lens kept) before `adjust` puts it on a third.
     pub fn shoot(
         &self,
-        adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
+        mut adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
         shoot: impl FnMut(&[Pose], f32, &Placement) -> Result<Vec<Placement>>,
     ) -> Result<Vec<Placement>> {
         let rough = |i: usize, pose: &Pose| if i == 0 { self.camera } else { full_shot_camera(pose, &self.intrinsics, 30.0) };
-        screenplay::shoot_segments(&self.shot_segments(), &self.actors(), rough, adjust, shoot)
+        let sized = |pose: &Pose, rough: &Placement, shot: Option<ShotSize>| match shot {
+            None => adjust(pose, rough),
+            Some(size) => {
+                let framed = shot_size::frame_shot(pose, rough, &self.intrinsics, size, &shot_size::ShotOptions::default())?;
+                adjust(pose, &framed.placement)
+            }
+        };
+        screenplay::shoot_segments(&self.shot_segments(), &self.actors(), rough, sized, shoot)
     }
 
     pub fn to_json(&self) -> String {
@@ -374,6 +404,8 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
     let mut metrics = Vec::with_capacity(cameras.len());
     let (mut on_third, mut full, mut rotsft_sum, mut counted) = (0usize, 0usize, 0.0f64, 0usize);
     let tolerance = 0.03 * scene.intrinsics.width_px as f32;
+    let mut sizes = std::collections::BTreeMap::new();
+    let (mut joint_line_cuts, mut headroom_sum, mut headroom_count) = (0usize, 0.0f64, 0usize);
     for (t, cam) in cameras.iter().enumerate() {
         let c = composition::evaluate(scene.focused_pose(t), cam, &scene.intrinsics, params);
         let all_visible = c.visible.iter().all(|v| *v);
@@ -386,6 +418,12 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
         // The head joint's pixel, on frame or not (null behind the camera): what a
         // keep-in-frame check needs beside the body centre, which is on frame by construction.
         let head = c.projected[Joint::Head.index()];
+        let framing = shot_size::measure(scene.focused_pose(t), cam, &scene.intrinsics);
+        *sizes.entry(ShotSize::name_or_none(framing.size)).or_insert(0usize) += 1;
+        joint_line_cuts += framing.cut_at.is_some() as usize;
+        if let Some(h) = framing.headroom {
+            (headroom_sum, headroom_count) = (headroom_sum + h as f64, headroom_count + 1);
+        }
         metrics.push(json!({
             "frame": t,
             "rotsft_px": c.rotsft_px.map(rounded),
@@ -393,6 +431,10 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
             "head_px": (head.depth > 0.0).then(|| [rounded(head.uv.x), rounded(head.uv.y)]),
             "visible_joints": c.visible_count(),
             "shot_side": c.side.name(),
+            "shot_size": framing.size.map(ShotSize::name),
+            "headroom": framing.headroom.map(rounded),
+            "lead_room": framing.lead_room.map(rounded),
+            "cut_at": framing.cut_at.map(shot_size::joint_line_name),
         }));
     }
     let n = cameras.len() as f64;
@@ -409,6 +451,9 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
             "mean_rotsft_px": if counted > 0 { Some(rotsft_sum / counted as f64) } else { None },
             "frames_within_3pct_of_third": on_third as f64 / n,
             "frames_actor_fully_on_frame": full as f64 / n,
+            "shot_sizes": sizes.iter().map(|(k, v)| (k.to_string(), json!(*v as f64 / n))).collect::<Map<String, Value>>(),
+            "frames_cut_at_joint_line": joint_line_cuts as f64 / n,
+            "mean_headroom": (headroom_count > 0).then(|| headroom_sum / headroom_count as f64),
         },
     }))
 }

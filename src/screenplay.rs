@@ -6,6 +6,7 @@
 use crate::error::{Error, Result};
 use crate::placement::Placement;
 use crate::pose::Pose;
+use crate::shot_size::ShotSize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Transition {
@@ -36,6 +37,9 @@ pub struct Segment {
     /// The rough camera a cut starts from; without one, the scene's camera for the
     /// first segment and a full shot of the focused actor for later cuts.
     pub camera: Option<Placement>,
+    /// The shot size a cut frames (dolly before the thirds adjustment); `None` keeps the
+    /// rough camera's. A continued segment keeps the camera it continues from.
+    pub shot: Option<ShotSize>,
 }
 
 /// Checks that segments tile `0..frames` in order and name existing actors.
@@ -61,13 +65,14 @@ pub fn validate(segments: &[Segment], frames: usize, actors: usize) -> Result<()
 }
 
 /// Shoots every segment in order and joins the cameras into one trajectory.
-/// `rough(i, pose)` gives the rough camera of cut `i`, `adjust` puts it on a
-/// third, and `shoot(motion, emotion, start)` moves the camera through a segment.
+/// `rough(i, pose)` gives the rough camera of cut `i`, `adjust(pose, rough, shot)` sizes
+/// it and puts it on a third, and `shoot(motion, emotion, start)` moves the camera
+/// through a segment.
 pub fn shoot_segments(
     segments: &[Segment],
     actors: &[&[Pose]],
     mut rough: impl FnMut(usize, &Pose) -> Placement,
-    mut adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
+    mut adjust: impl FnMut(&Pose, &Placement, Option<ShotSize>) -> Result<Placement>,
     mut shoot: impl FnMut(&[Pose], f32, &Placement) -> Result<Vec<Placement>>,
 ) -> Result<Vec<Placement>> {
     let mut out: Vec<Placement> = Vec::new();
@@ -77,7 +82,7 @@ pub fn shoot_segments(
             (Transition::Continue, Some(last)) => *last,
             _ => {
                 let r = s.camera.unwrap_or_else(|| rough(i, &motion[0]));
-                adjust(&motion[0], &r).map_err(|e| e.context(format!("segments[{i}]")))?
+                adjust(&motion[0], &r, s.shot).map_err(|e| e.context(format!("segments[{i}]")))?
             }
         };
         out.extend(shoot(motion, s.emotion, &start).map_err(|e| e.context(format!("segments[{i}]")))?);
@@ -90,7 +95,7 @@ mod tests {
     use super::*;
 
     fn seg(start: usize, end: usize, transition: Transition) -> Segment {
-        Segment { actor: 0, start, end, emotion: 1.0, transition, camera: None }
+        Segment { actor: 0, start, end, emotion: 1.0, transition, camera: None, shot: None }
     }
 
     #[test]
@@ -111,7 +116,7 @@ mod tests {
             &segments,
             &[&motion],
             |i, _| Placement::new(glam::Vec3::new(i as f32, 1.0, 3.0), 180.0, 0.0, 0.0),
-            |_, r| Ok(*r),
+            |_, r, _| Ok(*r),
             |m, _, s| {
                 starts.push(*s);
                 Ok((0..m.len()).map(|k| Placement { yaw: s.yaw + 1.0 + k as f32, ..*s }).collect())

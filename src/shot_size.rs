@@ -68,6 +68,11 @@ impl ShotSize {
         })
     }
 
+    /// A measured size's name, `none` where no size applies.
+    pub fn name_or_none(size: Option<ShotSize>) -> &'static str {
+        size.map_or("none", ShotSize::name)
+    }
+
     /// The shot's name, `keep` for `None`.
     pub fn name_or_keep(size: Option<ShotSize>) -> &'static str {
         size.map_or("keep", ShotSize::name)
@@ -133,6 +138,28 @@ enum Landmark {
 /// Crown and eyes above the Head joint, in hips-to-head lengths.
 const CROWN_ABOVE_HEAD: f32 = 0.42;
 const EYES_ABOVE_HEAD: f32 = 0.20;
+
+/// The top of the head (a point the skeleton does not have; see [`Landmark`]).
+pub fn crown(pose: &Pose) -> Vec3 {
+    landmark(pose, Landmark::Crown)
+}
+
+/// Each foot's sole: below its ankle or toe joint, whichever is lower. A stride puts one
+/// foot nearer the camera, lower in the image, so frame checks take both.
+pub fn soles(pose: &Pose) -> [Vec3; 2] {
+    [(Joint::LeftFoot, Joint::LeftToes), (Joint::RightFoot, Joint::RightToes)].map(|(ankle, toes)| {
+        let (a, t) = (pose.position(ankle), pose.position(toes));
+        Vec3::new(a.x, (a.y - 0.08).min(t.y - 0.02), a.z)
+    })
+}
+
+/// Whether both soles project inside the frame's bottom edge (and in front of the camera).
+fn soles_in(pose: &Pose, camera: &Camera) -> bool {
+    soles(pose).iter().all(|p| {
+        let q = camera.project(*p);
+        q.depth > 0.0 && q.uv.y <= camera.size().y
+    })
+}
 
 fn mid(pose: &Pose, a: Joint, b: Joint) -> Vec3 {
     (pose.position(a) + pose.position(b)) * 0.5
@@ -349,18 +376,22 @@ fn frame_lying(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size: Sh
 /// The joint line (ankle, knee, waist, elbow) the frame's bottom edge cuts at, if any: the
 /// edge crosses the body (the soles are below it) and a joint on frame horizontally, in
 /// front of the camera, is within 5 % of the frame height of it.
-pub fn joint_line_at_bottom(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> Option<&'static str> {
+pub fn joint_line_at_bottom(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> Option<Joint> {
     let camera = Camera::new(placement, intrinsics);
     let size = camera.size();
-    let soles = camera.project(landmark(pose, Landmark::Soles));
-    if soles.depth > 0.0 && soles.uv.y <= size.y {
+    if soles_in(pose, &camera) {
         return None;
     }
-    JOINT_LINES.iter().find_map(|(j, name)| {
+    JOINT_LINES.iter().find_map(|(j, _)| {
         let p = camera.project(pose.position(*j));
         let near_edge = p.depth > 0.0 && (0.0..=size.x).contains(&p.uv.x) && (p.uv.y - size.y).abs() < JOINT_LINE_CLEARANCE * size.y;
-        near_edge.then_some(*name)
+        near_edge.then_some(*j)
     })
+}
+
+/// A joint line's name ("left knee", "waist", ...) for the joint [`joint_line_at_bottom`] gives.
+pub fn joint_line_name(joint: Joint) -> &'static str {
+    JOINT_LINES.iter().find(|(j, _)| *j == joint).map_or("joint", |(_, name)| name)
 }
 
 /// How a camera frames the actor, as a camera operator would read it off the monitor.
@@ -376,8 +407,8 @@ pub struct Framing {
     /// the body centre to the frame edge ahead; `None` when it faces within 20° of the
     /// camera's axis (towards or away), where there is no side to lead.
     pub lead_room: Option<f32>,
-    /// The joint line the bottom edge cuts at, if it cuts at one.
-    pub cut_at: Option<&'static str>,
+    /// The joint whose line (ankle, knee, waist, elbow) the bottom edge cuts at, if any.
+    pub cut_at: Option<Joint>,
 }
 
 /// Reads [`Framing`] off a camera.
@@ -387,20 +418,30 @@ pub fn measure(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> F
     let params = CompositionParams::default();
     let project = |l: Landmark| camera.project(landmark(pose, l));
     let crown = project(Landmark::Crown);
-    let headroom = (crown.depth > 0.0).then(|| crown.uv.y / size_px.y);
     let composition = composition::evaluate(pose, placement, intrinsics, &params);
-    let size = match composition.stance {
-        Stance::Standing => standing_size(pose, &camera),
-        Stance::Lying => composition.visible.iter().all(|v| *v).then(|| whole_body_size(&composition.projected.map(|p| p.uv), size_px)),
+    let upright = composition.stance == Stance::Standing;
+    let headroom = (upright && crown.depth > 0.0).then(|| crown.uv.y / size_px.y);
+    let size = if upright {
+        standing_size(pose, &camera)
+    } else {
+        composition.visible.iter().all(|v| *v).then(|| lying_size(&composition.projected.map(|p| p.uv), size_px))
     };
     let lead_room = composition.body_centre.and_then(|centre| lead_room(pose, placement, &camera, centre));
     Framing { size, headroom, lead_room, cut_at: joint_line_at_bottom(pose, placement, intrinsics) }
 }
 
-/// Long or full by how much of the frame height the whole body fills.
+/// Long or full by how much of the frame height the whole upright body fills.
 fn whole_body_size(points: &[Vec2], size_px: Vec2) -> ShotSize {
     let (lo, hi) = points.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| (lo.min(p.y), hi.max(p.y)));
     if (hi - lo) / size_px.y >= 0.7 { ShotSize::Full } else { ShotSize::Long }
+}
+
+/// Long or full by how much of the frame the whole lying body fills, along whichever
+/// image axis it runs.
+fn lying_size(points: &[Vec2], size_px: Vec2) -> ShotSize {
+    let (lo, hi) = points.iter().fold((Vec2::INFINITY, Vec2::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+    let fill = (hi - lo) / size_px;
+    if fill.x.max(fill.y) >= 0.7 { ShotSize::Full } else { ShotSize::Long }
 }
 
 /// An upright actor's size from where the bottom edge crosses the body: between the
@@ -411,10 +452,9 @@ fn standing_size(pose: &Pose, camera: &Camera) -> Option<ShotSize> {
     if !eyes.on_frame {
         return None;
     }
-    let soles = camera.project(landmark(pose, Landmark::Soles));
-    if soles.depth > 0.0 && soles.uv.y <= h {
-        let crown = camera.project(landmark(pose, Landmark::Crown));
-        return Some(whole_body_size(&[crown.uv, soles.uv], camera.size()));
+    if soles_in(pose, camera) {
+        let points: Vec<Vec2> = [crown(pose)].into_iter().chain(soles(pose)).map(|p| camera.project(p).uv).collect();
+        return Some(whole_body_size(&points, camera.size()));
     }
     // The body's height at the bottom edge, by interpolating the landmarks' rows.
     let ladder = [Landmark::Soles, Landmark::Cut(ShotSize::MediumLong), Landmark::Cut(ShotSize::Medium), Landmark::Cut(ShotSize::MediumClose), Landmark::Cut(ShotSize::CloseUp), Landmark::Eyes];
@@ -546,7 +586,7 @@ mod tests {
         let c = Camera::new(&cam, &i);
         let (yaw, pitch) = aim(knee - cam.position, Vec2::new(c.project(knee).uv.x, 1080.0), 0.0, &i, cam.pitch).unwrap();
         let on_knee = Placement::new(cam.position, yaw, pitch, 0.0);
-        assert!(joint_line_at_bottom(&pose, &on_knee, &i).unwrap().contains("knee"));
+        assert!(joint_line_name(joint_line_at_bottom(&pose, &on_knee, &i).unwrap()).contains("knee"));
     }
 
     #[test]
@@ -567,6 +607,8 @@ mod tests {
         let i = Intrinsics::default();
         let r = Placement::looking_at(Vec3::new(2.5, 1.8, 2.5), pose.position(Joint::Spine));
         let shot = frame_shot(&pose, &r, &i, ShotSize::Full, &ShotOptions::default()).unwrap();
+        assert_eq!(shot.framing.size, Some(ShotSize::Full));
+        assert_eq!(shot.framing.headroom, None, "headroom is for upright bodies");
         assert!(composition::evaluate(&pose, &shot.placement, &i, &CompositionParams::default()).visible.iter().all(|v| *v));
         assert!(frame_shot(&pose, &r, &i, ShotSize::CloseUp, &ShotOptions::default()).is_ok());
     }

@@ -682,6 +682,9 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             ("cinecam_keep_in_frame_options_default", Box::new(|| { let mut o = std::mem::zeroed(); cinecam_keep_in_frame_options_default(&mut o) })),
             ("cinecam_keep_in_frame", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_keep_in_frame(&f.intr, std::ptr::null(), f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, o.as_mut_ptr(), 6, std::ptr::null_mut()) })),
             ("cinecam_keep_in_frame_trajectory", Box::new(|| { let mut c = f.camera.to_vec(); cinecam_keep_in_frame_trajectory(&f.intr, std::ptr::null(), f.pose.as_ptr(), 126, c.as_mut_ptr(), 6, std::ptr::null_mut()) })),
+            // Shot sizes (src/ffi/shot_size.rs).
+            ("cinecam_frame_shot", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_frame_shot(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, CINECAM_SHOT_FULL, std::ptr::null(), o.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) })),
+            ("cinecam_measure_framing", Box::new(|| { let mut o = std::mem::zeroed(); cinecam_measure_framing(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, &mut o) })),
             // The live loop (src/ffi.rs, src/ffi/live_generator.rs).
             ("cinecam_trajectory_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut h); assert!(h.is_null()); s })),
             ("cinecam_trajectory_duration", Box::new(|| { let mut d = 0.0; cinecam_trajectory_duration(traj, &mut d) })),
@@ -763,6 +766,43 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
         cinecam_stream_free(gs);
         cinecam_generator_live_stream_free(ls);
     }
+}
+
+/// Shot sizes through the C ABI: every size is framed and read back, keep returns the camera,
+/// a focal range zooms, and refused input names the problem and writes nothing.
+#[test]
+fn rows_shot_size() {
+    let f = fixture();
+    let frame = |size: u32, range: Option<[f32; 2]>, out: &mut [f32; 6], focal: &mut f32, framing: &mut cinecam_framing| unsafe {
+        let r = range.unwrap_or_default();
+        cinecam_frame_shot(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, size, if range.is_some() { r.as_ptr() } else { std::ptr::null() }, out.as_mut_ptr(), 6, focal, framing)
+    };
+    let (mut out, mut focal, mut framing) = ([0.0f32; 6], 0.0f32, cinecam_framing::default());
+    for size in [CINECAM_SHOT_LONG, CINECAM_SHOT_FULL, CINECAM_SHOT_MEDIUM_LONG, CINECAM_SHOT_MEDIUM, CINECAM_SHOT_MEDIUM_CLOSE, CINECAM_SHOT_CLOSE_UP] {
+        expect(frame(size, None, &mut out, &mut focal, &mut framing), CINECAM_STATUS_OK, "", "");
+        assert_eq!((framing.size, framing.cut_at_joint, focal), (size, -1, f.intr.focal_length_mm), "size {size}: {framing:?}");
+        let mut measured = cinecam_framing::default();
+        expect(unsafe { cinecam_measure_framing(&f.intr, f.pose.as_ptr(), 126, out.as_ptr(), 6, &mut measured) }, CINECAM_STATUS_OK, "", "");
+        assert_eq!((measured.size, measured.has_headroom), (size, 1));
+    }
+    expect(frame(CINECAM_SHOT_KEEP, None, &mut out, &mut focal, &mut framing), CINECAM_STATUS_OK, "", "");
+    assert_eq!(out, f.camera, "keep returns the camera as given");
+    expect(frame(CINECAM_SHOT_CLOSE_UP, Some([18.0, 135.0]), &mut out, &mut focal, &mut framing), CINECAM_STATUS_OK, "", "");
+    assert!(focal > f.intr.focal_length_mm && framing.size == CINECAM_SHOT_CLOSE_UP, "{focal} {framing:?}");
+    // Refused: nothing written.
+    let mut untouched = [7.0f32; 6];
+    let s = unsafe { cinecam_frame_shot(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, 9, std::ptr::null(), untouched.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) };
+    expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_frame_shot", "size is 9; expected CINECAM_SHOT_KEEP (0)");
+    let s = frame(CINECAM_SHOT_FULL, Some([135.0, 18.0]), &mut untouched, &mut focal, &mut framing);
+    expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_frame_shot", "focal range is [135, 18] mm (min is larger than max)");
+    let mut nan = f.pose.clone();
+    nan[9] = f32::NAN;
+    let s = unsafe { cinecam_frame_shot(&f.intr, nan.as_ptr(), 126, f.camera.as_ptr(), 6, CINECAM_SHOT_FULL, std::ptr::null(), untouched.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) };
+    assert_eq!(s, CINECAM_STATUS_NON_FINITE);
+    let wide = cinecam_intrinsics { focal_length_mm: 10.0, ..f.intr };
+    let s = unsafe { cinecam_frame_shot(&wide, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, CINECAM_SHOT_CLOSE_UP, std::ptr::null(), untouched.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) };
+    expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_frame_shot", "give a focal range");
+    assert_eq!(untouched, [7.0f32; 6], "refused calls write nothing");
 }
 
 /// The keep-in-frame guard through the C ABI: it turns a camera that lost the actor, its

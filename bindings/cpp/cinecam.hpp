@@ -513,6 +513,69 @@ inline cinecam_keep_in_frame_report keep_in_frame(const cinecam_intrinsics& intr
                                                    cameras.size(), &report));
     return report;
 }
+
+// --- shot sizes -------------------------------------------------------------------------------
+// Sizes are the C constants CINECAM_SHOT_KEEP (0) and CINECAM_SHOT_LONG (1) .. CINECAM_SHOT_CLOSE_UP (6).
+
+/// The size's name as scenes and the CLI write it ("long" .. "close-up", "keep" for 0).
+/// Throws error(CINECAM_STATUS_INVALID_ARGUMENT) for a value that is not a size.
+inline std::string_view shot_size_name(std::uint32_t size) {
+    static constexpr std::string_view names[] = {"keep", "long", "full", "medium-long", "medium", "medium-close", "close-up"};
+    if (size >= std::size(names)) throw error(CINECAM_STATUS_INVALID_ARGUMENT, "size is " + std::to_string(size) + "; expected CINECAM_SHOT_KEEP (0) or a CINECAM_SHOT_* size from 1 (long) to 6 (close-up)");
+    return names[size];
+}
+
+/// The CINECAM_SHOT_* size named `name` ("medium-close", "keep"). Throws
+/// error(CINECAM_STATUS_INVALID_ARGUMENT) naming an unknown one.
+inline std::uint32_t shot_size_from_name(std::string_view name) {
+    for (std::uint32_t s = CINECAM_SHOT_KEEP; s <= CINECAM_SHOT_CLOSE_UP; s++) {
+        if (shot_size_name(s) == name) return s;
+    }
+    throw error(CINECAM_STATUS_INVALID_ARGUMENT, "unknown shot '" + std::string(name) + "'; expected long, full, medium-long, medium, medium-close, close-up or keep");
+}
+
+/// A camera framed to a shot size: the camera, the focal length to give it (mm) and what it shows.
+struct framed_shot {
+    placement camera;
+    float focal_length_mm;
+    cinecam_framing framing;
+};
+
+namespace detail {
+inline framed_shot frame_shot(const cinecam_intrinsics& intrinsics, const float* pose, std::size_t pose_len,
+                              const placement& camera, std::uint32_t size, const float* focal_range_mm) {
+    framed_shot f{};
+    detail::check(cinecam_frame_shot(&intrinsics, pose, pose_len, camera.data(), camera.size(), size, focal_range_mm,
+                                     f.camera.data(), f.camera.size(), &f.focal_length_mm, &f.framing));
+    return f;
+}
+}  // namespace detail
+
+/// Frames `camera` to shot `size` (CINECAM_SHOT_*) for `pose` (126 floats) by a dolly: moves it along its
+/// line and tilts it so the frame's edges fall where the size puts them, never on a joint line; its pan
+/// keeps the actor where `camera` had it horizontally (run an adjuster after it for the thirds). The focal
+/// length is kept; CINECAM_SHOT_KEEP returns the camera as given. A shot no camera can make from here
+/// throws error(CINECAM_STATUS_INVALID_ARGUMENT) saying what to change.
+inline framed_shot frame_shot(const cinecam_intrinsics& intrinsics, const float* pose, std::size_t pose_len,
+                              const placement& camera, std::uint32_t size) {
+    return detail::frame_shot(intrinsics, pose, pose_len, camera, size, nullptr);
+}
+
+/// As above, zooming first within [focal_min_mm, focal_max_mm] (1 <= min <= max <= 2000) and dollying for
+/// what the range cannot reach. Give the camera the returned focal_length_mm.
+inline framed_shot frame_shot(const cinecam_intrinsics& intrinsics, const float* pose, std::size_t pose_len,
+                              const placement& camera, std::uint32_t size, float focal_min_mm, float focal_max_mm) {
+    const float range[2] = {focal_min_mm, focal_max_mm};
+    return detail::frame_shot(intrinsics, pose, pose_len, camera, size, range);
+}
+
+/// What `camera` shows of `pose` (126 floats): the shot size, headroom, lead room and any joint-line cut.
+inline cinecam_framing measure_framing(const cinecam_intrinsics& intrinsics, const float* pose, std::size_t pose_len,
+                                       const placement& camera) {
+    cinecam_framing f{};
+    detail::check(cinecam_measure_framing(&intrinsics, pose, pose_len, camera.data(), camera.size(), &f));
+    return f;
+}
 // --- end networks ---
 
 // --- live loop (docs/LIVE.md) -----------------------------------------------------------------

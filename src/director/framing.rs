@@ -39,6 +39,19 @@ pub fn aim(dir: Vec3, pixel: Vec2, roll_deg: f32, intrinsics: &Intrinsics, pitch
 /// that both sides share.
 const BOUNDARY_MARGIN_DEG: f32 = 12.0;
 
+/// How far ahead (seconds along the actor's velocity) the shot side is read.
+const LOOKAHEAD_S: f32 = 0.5;
+
+/// Screen-crossing speed (m/s along the camera's right axis) from which the travel picks the line.
+const TRAVEL_M_S: f32 = 0.6;
+
+/// How long (seconds) a new line must stay Algorithm 1's choice before the framing moves to
+/// it: a shot-side change that lasts, not a hip swing.
+pub const LINE_HOLD_S: f32 = 1.0;
+
+/// How long (seconds) a stance change (standing to lying or back) must last before the line follows.
+const STANCE_HOLD_S: f32 = 0.4;
+
 /// The smoothstep blend 3t² − 2t³ used for line transitions.
 fn smoothstep(t: f32) -> f32 {
     let t = t.clamp(0.0, 1.0);
@@ -56,6 +69,7 @@ pub struct LineTracker {
     pending: Option<(ThirdsLine, usize)>,
     transition: Option<(Vec2, usize)>,
     hold_frames: usize,
+    stance_hold_frames: usize,
     transition_frames: usize,
 }
 
@@ -68,9 +82,11 @@ impl LineTracker {
             .iter()
             .min_by(|a, b| a.signed_distance(centre).abs().total_cmp(&b.signed_distance(centre).abs()))
             .expect("Algorithm 1 gives at least one line");
+        // The start camera's framing along the line is kept as it is (the shot size decided
+        // it), short of the outer tenths.
         let along = match line.axis {
-            LineAxis::U => centre.y.clamp(0.3 * size.y, 0.7 * size.y),
-            LineAxis::V => centre.x.clamp(0.3 * size.x, 0.7 * size.x),
+            LineAxis::U => centre.y.clamp(0.1 * size.y, 0.9 * size.y),
+            LineAxis::V => centre.x.clamp(0.1 * size.x, 0.9 * size.x),
         };
         LineTracker {
             line,
@@ -78,7 +94,8 @@ impl LineTracker {
             size,
             pending: None,
             transition: None,
-            hold_frames: (0.4 * fps).round().max(1.0) as usize,
+            hold_frames: (LINE_HOLD_S * fps).round().max(1.0) as usize,
+            stance_hold_frames: (STANCE_HOLD_S * fps).round().max(1.0) as usize,
             transition_frames: (0.8 * fps).round().max(1.0) as usize,
         }
     }
@@ -94,10 +111,13 @@ impl LineTracker {
         self.point_on(&self.line, self.along)
     }
 
-    /// Advances one frame given the pose and the camera position; returns the
-    /// target pixel and whether a transition is under way.
-    pub fn update(&mut self, pose: &Pose, camera_position: Vec3, params: &CompositionParams) -> (Vec2, bool) {
-        let ra = composition::relative_angle_deg(pose, camera_position);
+    /// Advances one frame given the pose, the camera position, the actor's (smoothed) velocity
+    /// and the camera's right axis; returns the target pixel and whether a transition is under
+    /// way. The shot side is read `LOOKAHEAD_S` ahead along the velocity, so a runner passing
+    /// the camera gets the line with room ahead in time; an actor crossing the frame faster
+    /// than `TRAVEL_M_S` takes, of two lines, the one that leaves room where it is going.
+    pub fn update(&mut self, pose: &Pose, camera_position: Vec3, velocity: Vec3, camera_right: Vec3, params: &CompositionParams) -> (Vec2, bool) {
+        let ra = composition::relative_angle_deg(pose, camera_position - velocity * LOOKAHEAD_S);
         let stance = composition::stance(pose, params);
         let lines_at = |ra: f32| composition::target_lines(stance, ShotSide::from_relative_angle(ra.rem_euclid(360.0)), self.size);
         let (lines, n) = lines_at(ra);
@@ -116,8 +136,16 @@ impl LineTracker {
             }
         }
         let safe = &kept[..safe_count];
-        let settled = if safe.is_empty() { candidates.contains(&self.line) } else { safe.contains(&self.line) };
         let candidates: &[ThirdsLine] = if safe.is_empty() { candidates } else { safe };
+        // Crossing the frame: of two vertical lines keep only the one behind the travel.
+        let travel = velocity.dot(camera_right);
+        let behind = |l: &&ThirdsLine| l.axis == LineAxis::U && (l.value < 0.5 * self.size.x) == (travel > 0.0);
+        let led = candidates.iter().find(behind).copied();
+        let candidates: &[ThirdsLine] = match led {
+            Some(ref l) if candidates.len() == 2 && travel.abs() > TRAVEL_M_S => std::slice::from_ref(l),
+            _ => candidates,
+        };
+        let settled = candidates.contains(&self.line);
         if settled {
             self.pending = None;
         } else {
@@ -131,7 +159,10 @@ impl LineTracker {
                 _ => 1,
             };
             self.pending = Some((nearest, count));
-            if count >= self.hold_frames {
+            // A stance change (the line turns from vertical to horizontal) follows at once-ish;
+            // a shot-side change only once it has lasted LINE_HOLD_S.
+            let hold = if nearest.axis == self.line.axis { self.hold_frames } else { self.stance_hold_frames };
+            if count >= hold {
                 let from = self.transition.map_or(current, |(from, k)| from.lerp(current, smoothstep(k as f32 / self.transition_frames as f32)));
                 if nearest.axis != self.line.axis {
                     self.along = match nearest.axis {

@@ -62,7 +62,8 @@ pub struct DirectorSettings {
     pub seed: u64,
     pub fps: f32,
     pub composition: CompositionParams,
-    /// The camera never comes closer than this to any joint.
+    /// The camera never comes closer than this to any joint, nor than 80 % of how close the
+    /// start camera is (a close-up starts nearer than this).
     pub min_distance_m: f32,
     /// ... nor lower than this above the ground (y = 0).
     pub min_height_m: f32,
@@ -115,14 +116,14 @@ fn unwrap_near(angle: f32, prev: f32) -> f32 {
     angle + 360.0 * ((prev - angle) / 360.0).round()
 }
 
-/// Keeps the camera out of the actor and above the ground.
-fn clear(mut p: Vec3, pose: &Pose, settings: &DirectorSettings) -> Vec3 {
+/// Keeps the camera at least `min_distance` from every joint and above the ground.
+fn clear(mut p: Vec3, pose: &Pose, min_distance: f32, settings: &DirectorSettings) -> Vec3 {
     for j in &pose.joints {
         let d = p - j.position;
         let len = d.length();
-        if len < settings.min_distance_m {
+        if len < min_distance {
             let dir = if len > 1e-6 { d / len } else { Vec3::Z };
-            p = j.position + dir * settings.min_distance_m;
+            p = j.position + dir * min_distance;
         }
     }
     p.y = p.y.max(settings.min_height_m);

@@ -1,6 +1,8 @@
 //! Artist styles (the variety several camera operators would bring) and the
 //! emotional response g(E) that every style shares.
 
+use glam::Vec2;
+
 use crate::rng::Rng;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -59,6 +61,12 @@ pub struct Style {
     pub orbit_deg: f32,
     /// Crane: metres up (+) or down (−) over the shot.
     pub crane_m: f32,
+    /// Cinemachine's dead zone, as fractions of the frame (width, height): while the body
+    /// centre is this close to its target the camera does not turn (it stops chasing gestures).
+    pub dead_zone: Vec2,
+    /// Cinemachine's soft zone (width, height): beyond the dead zone the camera turns back with
+    /// a short lag; the body centre never leaves this zone (beyond it the turn is immediate).
+    pub soft_zone: Vec2,
 }
 
 impl Style {
@@ -73,6 +81,9 @@ impl Style {
             push_in: if kind == StyleKind::PushIn { 0.18 } else { 0.0 },
             orbit_deg: if kind == StyleKind::OrbitDrift { 20.0 } else { 0.0 },
             crane_m: if kind == StyleKind::Crane { 0.5 } else { 0.0 },
+            // A hand-held operator lets the actor drift further before correcting.
+            dead_zone: if kind == StyleKind::Handheld { Vec2::new(0.03, 0.08) } else { Vec2::new(0.03, 0.06) },
+            soft_zone: if kind == StyleKind::Handheld { Vec2::new(0.6, 0.6) } else { Vec2::new(0.5, 0.5) },
         }
     }
 

@@ -6,6 +6,7 @@ use glam::Vec3;
 
 use cinecam::intrinsics::Intrinsics;
 use cinecam::placement::Placement;
+use cinecam::shot_size::ShotSize;
 use cinecam::pose::Pose;
 use cinecam::poses::{PoseKind, PoseParams, build_pose};
 use cinecam::scene::Scene;
@@ -84,11 +85,13 @@ fn walking_past() -> (Vec<Pose>, Placement, f32) {
 }
 
 pub fn demo_scene(name: &str) -> Option<Scene> {
-    let (frames, camera, emotion) = match name {
-        "standing_talk" => standing_talk(),
-        "sitting" => sitting(),
-        "lying" => lying(),
-        "walking_past" => walking_past(),
+    // Each take names the size a camera operator would give it; the rough camera stays
+    // rough, and `cinecam shoot`/`adjust` frame the size before the thirds adjustment.
+    let ((frames, camera, emotion), shot) = match name {
+        "standing_talk" => (standing_talk(), ShotSize::MediumClose),
+        "sitting" => (sitting(), ShotSize::Full),
+        "lying" => (lying(), ShotSize::Full),
+        "walking_past" => (walking_past(), ShotSize::Full),
         _ => return None,
     };
     Some(Scene {
@@ -97,6 +100,7 @@ pub fn demo_scene(name: &str) -> Option<Scene> {
         intrinsics: Intrinsics::default(),
         emotion,
         camera,
+        shot: Some(shot),
         actor_name: "procedural actor".to_string(),
         frames,
         other_actors: Vec::new(),

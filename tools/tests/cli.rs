@@ -96,10 +96,16 @@ fn adjust_zooms_within_a_focal_range_and_reports_the_focal_length() {
     assert_eq!(zoomed["after"]["adjdis_m"].as_f64(), Some(0.0));
     assert!(zoomed["after"]["rotsft_px"].as_f64().unwrap() <= 0.5);
     assert_eq!(zoomed["focal_range_mm"], serde_json::json!([18.0, 135.0]));
-    // The examples pan onto their thirds with or without a range, and keep their lens.
-    let o = cinecam(&["adjust", "examples/standing_talk.json", "--json", "--focal-range", "18,135"]);
+    // Without a shot size the examples pan onto their thirds with or without a range, and keep
+    // their lens; with their own shot size the range frames it by zoom, from the same place.
+    let o = cinecam(&["adjust", "examples/standing_talk.json", "--json", "--focal-range", "18,135", "--shot", "keep"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!((v["method"].as_str(), v["after"]["focal_length_mm"].as_f64()), (Some("pan/tilt"), v["before"]["focal_length_mm"].as_f64()), "{v}");
+    let o = cinecam(&["adjust", "examples/standing_talk.json", "--json", "--focal-range", "18,135"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v["after"]["focal_length_mm"].as_f64().unwrap() > 35.0, "{v}");
+    assert_eq!((v["shot"]["requested"].as_str(), v["shot"]["size"].as_str(), v["shot"]["cut_at"].as_str()), (Some("medium-close"), Some("medium-close"), None), "{v}");
+    assert_eq!(&v["shot"]["sized_camera"].as_array().unwrap()[..3], &v["before"]["camera"].as_array().unwrap()[..3], "a zoom, not a dolly: {v}");
     // The table names the zoom, and an unsolved shot points at the flag.
     let text = String::from_utf8(cinecam(&["adjust", scene, "--focal-range", "18,135"]).stdout).unwrap();
     assert!(text.contains("focal length  85 mm -> ") && text.contains("(zoom)"), "{text}");
@@ -160,9 +166,13 @@ fn bad_input_fails_with_a_message_that_names_the_place() {
     v["camera"] = serde_json::json!([0, 1, 50, 0, 0, 0]);
     let away = dir.join("away.json");
     std::fs::write(&away, v.to_string()).unwrap();
-    let o = cinecam(&["adjust", away.to_str().unwrap()]);
+    // (A shot size would turn the camera to the actor; as given, it sees nothing.)
+    let o = cinecam(&["adjust", away.to_str().unwrap(), "--shot", "keep"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("no joint of the actor is on frame"), "{}", stderr(&o));
+    let o = cinecam(&["adjust", "examples/sitting.json", "--shot", "wide"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("unknown shot 'wide'; expected long, full, medium-long, medium, medium-close, close-up or keep"), "{}", stderr(&o));
 }
 
 #[test]

@@ -62,7 +62,9 @@ fn framing_and_safety_hold_for_every_family() {
             let settings = DirectorSettings { style: take.style, seed: 9, ..Default::default() };
             let shot = direct(&take.frames, &Emotion::Constant(e), &take.start, &intrinsics, &settings).unwrap();
             let s = framing_stats(&take.frames, &shot.cameras, &shot.in_transition, &intrinsics);
-            let ok = s.on_third >= 0.9 && s.centre_on_frame == 1.0 && s.min_distance_m >= settings.min_distance_m - 1e-3 && s.min_height_m >= settings.min_height_m - 1e-3;
+            // 80 %: the framing holds its line through a shot-side change for a second before
+            // it follows (issue 15's hysteresis), and those frames count against the line.
+            let ok = s.on_third >= 0.8 && s.centre_on_frame == 1.0 && s.min_distance_m >= settings.min_distance_m - 1e-3 && s.min_height_m >= settings.min_height_m - 1e-3;
             if !ok {
                 failures.push(format!("{} ({}, E {e}): {s:?}", take.family.name(), take.style.kind.name()));
             }

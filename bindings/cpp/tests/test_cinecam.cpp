@@ -154,6 +154,53 @@ int main(int argc, char** argv) {
         CHECK(status_of([&] { cinecam::keep_in_frame(intr, pose.data(), pose.size(), lost, &wide); }) == CINECAM_STATUS_INVALID_ARGUMENT);
     }
 
+    {   // Shot sizes: every size framed from the rough camera measures back as that size, never cut at a
+        // joint line, each nearer than the wider one; keep leaves the camera; a focal range zooms.
+        const auto head_distance = [&](const cinecam::placement& c) {  // to the Head joint (pose index 4)
+            return std::hypot(c[0] - pose[24], c[1] - pose[25], c[2] - pose[26]);
+        };
+        const cinecam_intrinsics lens = scene.intrinsics();
+        float last = 1e9f;
+        for (std::uint32_t size = CINECAM_SHOT_LONG; size <= CINECAM_SHOT_CLOSE_UP; size++) {
+            const cinecam::framed_shot shot = cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), size);
+            const cinecam_framing measured = cinecam::measure_framing(lens, pose.data(), pose.size(), shot.camera);
+            CHECK(shot.framing.size == size && measured.size == size && shot.focal_length_mm == lens.focal_length_mm);
+            CHECK(measured.has_headroom == shot.framing.has_headroom && measured.headroom == shot.framing.headroom &&
+                  measured.has_lead_room == shot.framing.has_lead_room && measured.lead_room == shot.framing.lead_room &&
+                  measured.cut_at_joint == shot.framing.cut_at_joint);  // field by field: the padding is not written
+            CHECK(shot.framing.cut_at_joint == -1 && shot.framing.has_headroom == 1);
+            CHECK(head_distance(shot.camera) < last);
+            last = head_distance(shot.camera);
+            CHECK(cinecam::shot_size_from_name(cinecam::shot_size_name(size)) == size);
+        }
+        const cinecam::framed_shot kept = cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), CINECAM_SHOT_KEEP, 18.0f, 135.0f);
+        CHECK(kept.camera == scene.camera() && kept.focal_length_mm == lens.focal_length_mm);
+        CHECK(kept.framing.size == cinecam::measure_framing(lens, pose.data(), pose.size(), scene.camera()).size);
+        const auto dollied = cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), CINECAM_SHOT_CLOSE_UP);
+        const auto zoomed = cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), CINECAM_SHOT_CLOSE_UP, 18.0f, 135.0f);
+        CHECK(zoomed.focal_length_mm > lens.focal_length_mm && zoomed.focal_length_mm <= 135.0f && zoomed.framing.size == CINECAM_SHOT_CLOSE_UP);
+        CHECK(head_distance(zoomed.camera) > head_distance(dollied.camera));
+        cinecam_intrinsics zoom_lens = lens;
+        zoom_lens.focal_length_mm = zoomed.focal_length_mm;
+        CHECK(cinecam::measure_framing(zoom_lens, pose.data(), pose.size(), zoomed.camera).size == CINECAM_SHOT_CLOSE_UP);
+        try {
+            cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), 9);
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "size is 9") != nullptr);
+        }
+        try {
+            cinecam::shot_size_from_name("extreme-close-up");
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "unknown shot 'extreme-close-up'") != nullptr);
+        }
+        CHECK(cinecam::shot_size_from_name("medium-close") == CINECAM_SHOT_MEDIUM_CLOSE);
+        CHECK(status_of([&] { cinecam::frame_shot(lens, pose.data(), pose.size(), scene.camera(), CINECAM_SHOT_CLOSE_UP, 135.0f, 18.0f); }) ==
+              CINECAM_STATUS_INVALID_ARGUMENT);
+        CHECK(status_of([&] { cinecam::measure_framing(lens, pose.data(), 125, scene.camera()); }) == CINECAM_STATUS_INVALID_LENGTH);
+    }
+
     std::printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

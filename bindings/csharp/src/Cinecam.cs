@@ -1301,4 +1301,158 @@ namespace Cinecam
             return report;
         }
     }
+
+    /// <summary>Shot sizes as camera operators name them, widest first (docs/CONVENTIONS.md, "Shot sizes"): the C
+    /// <c>CINECAM_SHOT_*</c> constants, value for value. <see cref="Keep"/> asks <see cref="Shot.Frame(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, ShotSize, out float, out Framing)"/>
+    /// to keep the camera's own size. <see cref="Shot.Name"/> and <see cref="Shot.ParseSize"/> convert to and from the names
+    /// scenes and the CLI write ("medium-close").</summary>
+    public enum ShotSize : uint
+    {
+        /// <summary>Keep the camera's own size: Shot.Frame returns the camera as given.</summary>
+        Keep = NativeMethods.CINECAM_SHOT_KEEP,
+        /// <summary>The whole body with room around it.</summary>
+        Long = NativeMethods.CINECAM_SHOT_LONG,
+        /// <summary>Head to feet with a little room.</summary>
+        Full = NativeMethods.CINECAM_SHOT_FULL,
+        /// <summary>Cut above the knees (mid-thigh): the "American" or three-quarter shot.</summary>
+        MediumLong = NativeMethods.CINECAM_SHOT_MEDIUM_LONG,
+        /// <summary>Cut just above the waist.</summary>
+        Medium = NativeMethods.CINECAM_SHOT_MEDIUM,
+        /// <summary>Cut at mid-chest.</summary>
+        MediumClose = NativeMethods.CINECAM_SHOT_MEDIUM_CLOSE,
+        /// <summary>Head and shoulders.</summary>
+        CloseUp = NativeMethods.CINECAM_SHOT_CLOSE_UP,
+    }
+
+    /// <summary>What a camera shows of the actor (<see cref="Shot.Measure"/>); each value is null where it does not apply.</summary>
+    public struct Framing
+    {
+        /// <summary>The shot size; null where no size applies (the eyes are off frame, or a lying actor is cut).</summary>
+        public ShotSize? Size;
+        /// <summary>Room above the crown as a share of the frame height, negative when the crown is cut; null unless the actor
+        /// is upright with the crown in front of the camera.</summary>
+        public float? Headroom;
+        /// <summary>Room ahead of the actor (the way it faces), body centre to frame edge, as a share of the width; null unless
+        /// the actor faces more than 20° off the camera's axis.</summary>
+        public float? LeadRoom;
+        /// <summary>The pose index of the joint (ankle, knee, waist = Hips, elbow) whose line the bottom edge cuts at, within 5 %
+        /// of the frame height; null when it cuts at none.</summary>
+        public int? CutAtJoint;
+
+        /// <summary>The same values from the C struct.</summary>
+        /// <param name="n">A framing from a native call.</param>
+        public static Framing FromNative(cinecam_framing n)
+        {
+            return new Framing
+            {
+                Size = n.size == NativeMethods.CINECAM_SHOT_KEEP ? (ShotSize?)null : (ShotSize)n.size,
+                Headroom = n.has_headroom != 0 ? n.headroom : (float?)null,
+                LeadRoom = n.has_lead_room != 0 ? n.lead_room : (float?)null,
+                CutAtJoint = n.cut_at_joint >= 0 ? n.cut_at_joint : (int?)null,
+            };
+        }
+    }
+
+    /// <summary>Shot sizes: frame a camera from any source to a size (a dolly, or a zoom within a focal range first), and read
+    /// the size, headroom, lead room and any joint-line cut off any camera. Run an adjuster after Frame to put the body on a third.</summary>
+    public static unsafe class Shot
+    {
+        static readonly string[] Names = { "keep", "long", "full", "medium-long", "medium", "medium-close", "close-up" };
+
+        /// <summary>The size's name as scenes and the CLI write it: "long", "full", "medium-long", "medium", "medium-close",
+        /// "close-up", or "keep".</summary>
+        /// <param name="size">A shot size.</param>
+        /// <exception cref="ArgumentOutOfRangeException">A value that is not a <see cref="ShotSize"/>.</exception>
+        public static string Name(ShotSize size)
+        {
+            if ((uint)size >= Names.Length) throw new ArgumentOutOfRangeException("size", size, "not a ShotSize (0 keep to 6 close-up)");
+            return Names[(int)size];
+        }
+
+        /// <summary>The size named <paramref name="name"/> as scenes write it ("medium-close", "keep").</summary>
+        /// <param name="name">One of long, full, medium-long, medium, medium-close, close-up or keep.</param>
+        /// <exception cref="ArgumentException">An unknown name; the message names it.</exception>
+        public static ShotSize ParseSize(string name)
+        {
+            if (name == null) throw new ArgumentNullException("name");
+            int i = Array.IndexOf(Names, name);
+            if (i < 0) throw new ArgumentException("unknown shot '" + name + "'; expected long, full, medium-long, medium, medium-close, close-up or keep", "name");
+            return (ShotSize)i;
+        }
+
+        /// <summary>Frames <paramref name="camera"/> (6 floats) to shot <paramref name="size"/> for <paramref name="pose"/> (126
+        /// floats) by a dolly: moves it along its line to the framed part of the body and tilts it, so the frame's edges fall where
+        /// the size puts them, never on a joint line; its pan keeps the actor where the camera had it horizontally. The focal length
+        /// is kept. <see cref="ShotSize.Keep"/> returns the camera as given. Returns the new camera.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="focalLengthMm">The camera's focal length: intrinsics.FocalLengthMm.</param>
+        /// <param name="framing">What the returned camera shows (as <see cref="Measure"/> on it).</param>
+        /// <exception cref="CinecamException">InvalidArgument for a size that is not a <see cref="ShotSize"/> or a shot no camera can
+        /// make from here (the message says what to change: start further away, or give a focal range); InvalidLength or NonFinite
+        /// for bad buffers.</exception>
+        public static float[] Frame(Intrinsics intrinsics, ReadOnlySpan<float> pose, ReadOnlySpan<float> camera, ShotSize size,
+            out float focalLengthMm, out Framing framing)
+        {
+            return Frame(intrinsics, pose, camera, size, null, out focalLengthMm, out framing);
+        }
+
+        /// <summary>As <see cref="Frame(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, ShotSize, out float, out Framing)"/>,
+        /// zooming first within [<paramref name="focalMinMm"/>, <paramref name="focalMaxMm"/>] (1 ≤ min ≤ max ≤ 2000) and dollying
+        /// for what the range cannot reach. Give the camera <paramref name="focalLengthMm"/>. Example:
+        /// <c>Shot.Frame(intr, pose, c0, ShotSize.MediumClose, 18, 135, out focal, out framing)</c>.</summary>
+        /// <param name="intrinsics">The camera's lens and frame; its focal length is where the zoom starts.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="focalMinMm">The shortest focal length the zoom may use, mm.</param>
+        /// <param name="focalMaxMm">The longest focal length the zoom may use, mm.</param>
+        /// <param name="focalLengthMm">The focal length the shot needs, within the range (intrinsics.FocalLengthMm for Keep).</param>
+        /// <param name="framing">What the returned camera shows with that focal length.</param>
+        /// <exception cref="CinecamException">InvalidArgument for a range outside 1–2000 mm, min &gt; max or NaN; otherwise as the
+        /// overload without a range.</exception>
+        public static float[] Frame(Intrinsics intrinsics, ReadOnlySpan<float> pose, ReadOnlySpan<float> camera, ShotSize size,
+            float focalMinMm, float focalMaxMm, out float focalLengthMm, out Framing framing)
+        {
+            float* range = stackalloc float[2];
+            range[0] = focalMinMm;
+            range[1] = focalMaxMm;
+            return Frame(intrinsics, pose, camera, size, range, out focalLengthMm, out framing);
+        }
+
+        static float[] Frame(Intrinsics intrinsics, ReadOnlySpan<float> pose, ReadOnlySpan<float> camera, ShotSize size, float* range,
+            out float focalLengthMm, out Framing framing)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            float focal;
+            cinecam_framing f;
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* r = result)
+                CinecamException.Check(NativeMethods.cinecam_frame_shot(&n, p, CinecamLibrary.Len(pose.Length), c, CinecamLibrary.Len(camera.Length),
+                    (uint)size, range, r, CinecamLibrary.Len(result.Length), &focal, &f));
+            focalLengthMm = focal;
+            framing = Framing.FromNative(f);
+            return result;
+        }
+
+        /// <summary>What <paramref name="camera"/> (6 floats) shows of <paramref name="pose"/> (126 floats): the shot size, headroom,
+        /// lead room and any joint-line cut. Any camera: a trajectory's, G's, the director's, your own.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="camera">The camera, 6 floats.</param>
+        /// <exception cref="CinecamException">InvalidLength, NonFinite, or InvalidArgument for bad intrinsics.</exception>
+        public static Framing Measure(Intrinsics intrinsics, ReadOnlySpan<float> pose, ReadOnlySpan<float> camera)
+        {
+            cinecam_framing f;
+            cinecam_intrinsics n = intrinsics.ToNative();
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+                CinecamException.Check(NativeMethods.cinecam_measure_framing(&n, p, CinecamLibrary.Len(pose.Length), c, CinecamLibrary.Len(camera.Length), &f));
+            return Framing.FromNative(f);
+        }
+    }
 }

@@ -363,6 +363,22 @@ namespace Cinecam.Native
         public const uint CINECAM_GENERATE_ADJUST = 1;
         /// <summary><c>method</c> of a report from <c>cinecam_adjust</c>: the network ψ.</summary>
         public const uint CINECAM_ADJUST_METHOD_NETWORK = 5;
+        // --- shot sizes: constants ---
+        /// <summary><c>size</c> of <c>cinecam_frame_shot</c>: keep the camera's own size (the camera is returned as given).
+        /// In <see cref="cinecam_framing.size"/>: no size applies (the eyes are off frame, or a lying actor is cut).</summary>
+        public const uint CINECAM_SHOT_KEEP = 0;
+        /// <summary>Shot size: the whole body with room around it.</summary>
+        public const uint CINECAM_SHOT_LONG = 1;
+        /// <summary>Shot size: head to feet with a little room.</summary>
+        public const uint CINECAM_SHOT_FULL = 2;
+        /// <summary>Shot size: cut above the knees.</summary>
+        public const uint CINECAM_SHOT_MEDIUM_LONG = 3;
+        /// <summary>Shot size: cut just above the waist.</summary>
+        public const uint CINECAM_SHOT_MEDIUM = 4;
+        /// <summary>Shot size: cut at mid-chest.</summary>
+        public const uint CINECAM_SHOT_MEDIUM_CLOSE = 5;
+        /// <summary>Shot size: head and shoulders.</summary>
+        public const uint CINECAM_SHOT_CLOSE_UP = 6;
 
         // Version and errors
         /// <summary>The library version, e.g. "0.1.0": a static NUL-terminated string the library owns (never free it).</summary>
@@ -687,6 +703,25 @@ namespace Cinecam.Native
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_keep_in_frame_trajectory(cinecam_intrinsics* intrinsics, cinecam_keep_in_frame_options* options,
             float* motion, UIntPtr motion_len, float* cameras, UIntPtr cameras_len, cinecam_keep_in_frame_report* out_report);
+
+        // Shot sizes
+        /// <summary>Frames <paramref name="camera"/> (6 floats) to shot <paramref name="size"/> (a <c>CINECAM_SHOT_*</c>) for
+        /// <paramref name="pose"/> (126 floats): dollies it along its line and tilts it so the frame's edges fall where the size
+        /// puts them, never on a joint line, its pan keeping the actor where the camera had it horizontally.
+        /// <paramref name="focal_range_mm"/> is NULL (dolly only, the focal length kept) or 2 floats [min, max] (1–2000 mm)
+        /// to zoom within first. <paramref name="out_camera"/> (6 floats) may equal camera; <paramref name="out_focal_length_mm"/>
+        /// and <paramref name="out_framing"/> may be NULL. <c>CINECAM_SHOT_KEEP</c> returns the camera as given; a shot no camera
+        /// can make gives INVALID_ARGUMENT saying what to change, and nothing is written.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_frame_shot(cinecam_intrinsics* intrinsics, float* pose, UIntPtr pose_len,
+            float* camera, UIntPtr camera_len, uint size, float* focal_range_mm, float* out_camera, UIntPtr out_camera_len,
+            float* out_focal_length_mm, cinecam_framing* out_framing);
+
+        /// <summary>What <paramref name="camera"/> (6 floats) shows of <paramref name="pose"/> (126 floats): the shot size,
+        /// headroom, lead room and any joint-line cut, written to <paramref name="out_framing"/>.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_measure_framing(cinecam_intrinsics* intrinsics, float* pose, UIntPtr pose_len,
+            float* camera, UIntPtr camera_len, cinecam_framing* out_framing);
     }
 
     /// <summary>The C <c>cinecam_keep_in_frame_options</c>: the guard's safe area and knee as fractions of the frame.</summary>
@@ -709,5 +744,25 @@ namespace Cinecam.Native
         public uint corrected_frames;
         /// <summary>The largest turn, degrees.</summary>
         public float largest_correction_deg;
+    }
+
+    /// <summary>The C <c>cinecam_framing</c>: how a camera frames the actor (<c>cinecam_measure_framing</c>,
+    /// <c>cinecam_frame_shot</c>). Byte for byte the C layout: 24 bytes, each flag padded to the next float.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct cinecam_framing
+    {
+        /// <summary><c>CINECAM_SHOT_*</c>, or <c>CINECAM_SHOT_KEEP</c> (0) when no size applies.</summary>
+        public uint size;
+        /// <summary>1 when <see cref="headroom"/> applies (an upright actor whose crown is in front of the camera).</summary>
+        public byte has_headroom;
+        /// <summary>Room above the crown as a share of the frame height; negative when the crown is cut.</summary>
+        public float headroom;
+        /// <summary>1 when <see cref="lead_room"/> applies (the actor faces more than 20° off the camera's axis).</summary>
+        public byte has_lead_room;
+        /// <summary>Room ahead of the actor (the way it faces), body centre to frame edge, share of the width.</summary>
+        public float lead_room;
+        /// <summary>The joint (pose index) whose line (ankle, knee, waist = Hips, elbow) the bottom edge cuts at within 5 %
+        /// of the frame height, or −1.</summary>
+        public int cut_at_joint;
     }
 }

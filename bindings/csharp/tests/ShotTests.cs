@@ -1,6 +1,7 @@
 // Whole shots and G live through the C# bindings: BVH import (bindings/testdata/walk.bvh and, where
 // ../shared/mocap is present, a real file), the director on arrays (deterministic per seed), a scene's
-// screenplay by G and by the director, and GeneratorLiveStream at host rates other than G's own.
+// screenplay by G and by the director, GeneratorLiveStream at host rates other than G's own, the
+// keep-in-frame guard, and shot sizes (Shot.Frame, Shot.Measure).
 using System;
 using System.IO;
 using System.Linq;
@@ -72,6 +73,104 @@ namespace Cinecam.Tests
                 var e = Assert.Throws<CinecamException>(() => KeepInFrame.Camera(scene.Intrinsics, pose, lost, out pan, out tilt, wide), "margin 0.6");
                 Assert.Equal(Status.InvalidArgument, e.Status, "status");
                 Assert.True(e.NativeMessage.Contains("keep-in-frame options.margin"), e.NativeMessage);
+            }
+        }
+
+        static readonly ShotSize[] Sizes = { ShotSize.Long, ShotSize.Full, ShotSize.MediumLong, ShotSize.Medium, ShotSize.MediumClose, ShotSize.CloseUp };
+
+        static float DistanceToHead(float[] camera, float[] pose)
+        {
+            const int head = 4;  // pose index of the Head joint
+            float dx = camera[0] - pose[6 * head], dy = camera[1] - pose[6 * head + 1], dz = camera[2] - pose[6 * head + 2];
+            return (float)Math.Sqrt(dx * dx + dy * dy + dz * dz);
+        }
+
+        [Test]
+        static void ShotFrameGivesEverySizeWhichMeasuresBackAndDolliesCloserSizesNearer()
+        {
+            foreach (var example in new[] { "standing_talk", "sitting", "walking_past" })
+                using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example(example))))
+                {
+                    var pose = Pose(scene.GetFrames(), 0);
+                    float last = float.PositiveInfinity;
+                    foreach (var size in Sizes)
+                    {
+                        float focal;
+                        Framing framing;
+                        var camera = Shot.Frame(scene.Intrinsics, pose, scene.Camera, size, out focal, out framing);
+                        string what = example + " " + Shot.Name(size);
+                        Assert.Equal(scene.Intrinsics.FocalLengthMm, focal, what + ": no range, the lens kept");
+                        Assert.Equal((ShotSize?)size, framing.Size, what + ": measured size");
+                        Assert.Equal(framing, Shot.Measure(scene.Intrinsics, pose, camera), what + ": the framing returned is the camera's");
+                        Assert.True(framing.CutAtJoint == null, what + ": cuts at joint " + framing.CutAtJoint);
+                        Assert.True(framing.Headroom.HasValue, what + ": an upright actor has headroom");
+                        float d = DistanceToHead(camera, pose);
+                        Assert.True(d < last, what + ": nearer than the wider size (" + d + " m, then " + last + " m)");
+                        last = d;
+                        Assert.Equal(size, Shot.ParseSize(Shot.Name(size)), "name round trip");
+                    }
+                }
+        }
+
+        [Test]
+        static void ShotKeepLeavesTheCameraAndAFocalRangeZooms()
+        {
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("standing_talk"))))
+            {
+                var pose = Pose(scene.GetFrames(), 0);
+                var intr = scene.Intrinsics;
+                float focal;
+                Framing framing;
+                Assert.True(Shot.Frame(intr, pose, scene.Camera, ShotSize.Keep, out focal, out framing).SequenceEqual(scene.Camera), "keep: the camera as given");
+                Assert.Equal(intr.FocalLengthMm, focal, "keep: the lens kept");
+                Assert.Equal(Shot.Measure(intr, pose, scene.Camera), framing, "keep: the camera's own framing");
+                Assert.True(Shot.Frame(intr, pose, scene.Camera, ShotSize.Keep, 18f, 135f, out focal, out framing).SequenceEqual(scene.Camera), "keep with a range");
+                Assert.Equal(intr.FocalLengthMm, focal, "keep with a range: the lens kept");
+
+                var dollied = Shot.Frame(intr, pose, scene.Camera, ShotSize.CloseUp, out focal, out framing);
+                var zoomed = Shot.Frame(intr, pose, scene.Camera, ShotSize.CloseUp, 18f, 135f, out focal, out framing);
+                Assert.True(focal > intr.FocalLengthMm && focal <= 135f, "a close-up zooms in: " + focal + " mm");
+                Assert.Equal((ShotSize?)ShotSize.CloseUp, framing.Size, "zoomed close-up");
+                var lens = intr;
+                lens.FocalLengthMm = focal;
+                Assert.Equal(framing, Shot.Measure(lens, pose, zoomed), "measured with the new lens");
+                Assert.True(DistanceToHead(zoomed, pose) > DistanceToHead(dollied, pose), "zooming first leaves less to dolly");
+                Shot.Frame(intr, pose, scene.Camera, ShotSize.Long, 18f, 135f, out focal, out framing);
+                Assert.True(focal >= 18f && focal < intr.FocalLengthMm && framing.Size == ShotSize.Long, "a long shot zooms out: " + focal + " mm");
+            }
+        }
+
+        [Test]
+        static void ShotRefusesUnknownSizesBadRangesAndImpossibleShotsWithTheReason()
+        {
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("standing_talk"))))
+            using (var lying = Scene.FromJson(File.ReadAllText(Paths.Example("lying"))))
+            {
+                var pose = Pose(scene.GetFrames(), 0);
+                float focal;
+                Framing framing;
+                var e = Assert.Throws<CinecamException>(() => Shot.Frame(scene.Intrinsics, pose, scene.Camera, (ShotSize)9, out focal, out framing), "size 9");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("size is 9"), e.NativeMessage);
+                var a = Assert.Throws<ArgumentException>(() => Shot.ParseSize("extreme-close-up"), "unknown name");
+                Assert.True(a.Message.Contains("unknown shot 'extreme-close-up'"), a.Message);
+                Assert.Equal(ShotSize.MediumClose, Shot.ParseSize("medium-close"), "medium-close");
+                Assert.Equal("keep", Shot.Name(ShotSize.Keep), "keep's name");
+                e = Assert.Throws<CinecamException>(() => Shot.Frame(scene.Intrinsics, pose, scene.Camera, ShotSize.CloseUp, 135f, 18f, out focal, out framing), "min > max");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("min is larger than max"), e.NativeMessage);
+                var wide = scene.Intrinsics;
+                wide.FocalLengthMm = 10f;  // a close-up would need the camera nearer than the near clip + 0.15 m
+                e = Assert.Throws<CinecamException>(() => Shot.Frame(wide, pose, scene.Camera, ShotSize.CloseUp, out focal, out framing), "10 mm close-up");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("give a focal range"), e.NativeMessage);
+                e = Assert.Throws<CinecamException>(() => Shot.Measure(scene.Intrinsics, pose.Take(125).ToArray(), scene.Camera), "short pose");
+                Assert.Equal(Status.InvalidLength, e.Status, "status");
+
+                var lyingPose = Pose(lying.GetFrames(), 0);
+                Assert.True(Shot.Measure(lying.Intrinsics, lyingPose, lying.Camera).Headroom == null, "a lying actor has no headroom");
+                Shot.Frame(lying.Intrinsics, lyingPose, lying.Camera, ShotSize.Medium, out focal, out framing);
+                Assert.True(framing.Size == null, "a cut lying shot has no size");
             }
         }
 

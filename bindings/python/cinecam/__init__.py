@@ -851,3 +851,105 @@ def keep_in_frame_trajectory(motion: ArrayLike, cameras: ArrayLike, intrinsics: 
 
 __all__ += ["KeepInFrameReport", "keep_in_frame", "keep_in_frame_trajectory"]
 # --- end keep-in-frame guard ---
+
+
+# --- shot sizes ---------------------------------------------------------------------------------
+class ShotSize(enum.IntEnum):
+    """Shot sizes as camera operators name them, widest first (docs/CONVENTIONS.md, "Shot sizes"); the
+    values are the C ``CINECAM_SHOT_*`` constants. ``KEEP`` (0) asks :func:`frame_shot` to keep the
+    camera's own size. :attr:`label` is the name scenes and the CLI write (``"medium-close"``)."""
+
+    KEEP = _n.CINECAM_SHOT_KEEP
+    LONG = _n.CINECAM_SHOT_LONG  # the whole body with room around it
+    FULL = _n.CINECAM_SHOT_FULL  # head to feet with a little room
+    MEDIUM_LONG = _n.CINECAM_SHOT_MEDIUM_LONG  # cut above the knees
+    MEDIUM = _n.CINECAM_SHOT_MEDIUM  # cut just above the waist
+    MEDIUM_CLOSE = _n.CINECAM_SHOT_MEDIUM_CLOSE  # cut at mid-chest
+    CLOSE_UP = _n.CINECAM_SHOT_CLOSE_UP  # head and shoulders
+
+    @property
+    def label(self) -> str:
+        """The size's name as scenes write it: ``"long"``, ..., ``"close-up"``, or ``"keep"``."""
+        return self.name.lower().replace("_", "-")
+
+    @classmethod
+    def parse(cls, size: Union[str, int]) -> "ShotSize":
+        """A size from its name (``"medium-close"``, ``"keep"``) or its ``CINECAM_SHOT_*`` value; raises
+        ``ValueError`` naming an unknown one."""
+        if isinstance(size, str):
+            for s in cls:
+                if s.label == size:
+                    return s
+            raise ValueError(f"size: unknown shot {size!r}; expected long, full, medium-long, medium, medium-close, "
+                             "close-up or keep")
+        try:
+            return cls(int(size))
+        except ValueError:
+            raise ValueError(f"size: unknown shot {size!r}; expected ShotSize.KEEP (0) or a size from "
+                             "1 (long) to 6 (close-up)") from None
+
+
+@dataclass(frozen=True)
+class Framing:
+    """What a camera shows of the actor (:func:`measure_framing`, :func:`frame_shot`). ``size`` is None where
+    no size applies (the eyes are off frame, or a lying actor is cut); ``headroom`` (room above the crown, a
+    share of the frame height, negative when the crown is cut) is None unless the actor is upright with the
+    crown in front of the camera; ``lead_room`` (room ahead of the actor, body centre to frame edge, a share of
+    the width) is None unless the actor faces more than 20° off the camera's axis; ``cut_at_joint`` is the pose
+    index of the joint (ankle, knee, waist = Hips, elbow) whose line the bottom edge cuts at, or None."""
+
+    size: Optional[ShotSize]
+    headroom: Optional[float]
+    lead_room: Optional[float]
+    cut_at_joint: Optional[int]
+
+
+def _framing(f: _n.cinecam_framing) -> Framing:
+    return Framing(
+        size=None if f.size == _n.CINECAM_SHOT_KEEP else ShotSize(f.size),
+        headroom=float(f.headroom) if f.has_headroom else None,
+        lead_room=float(f.lead_room) if f.has_lead_room else None,
+        cut_at_joint=None if f.cut_at_joint < 0 else int(f.cut_at_joint),
+    )
+
+
+def frame_shot(pose: ArrayLike, camera: ArrayLike, size: Union[str, int], intrinsics: Optional[Intrinsics] = None,
+               focal_range_mm: Optional[Tuple[float, float]] = None) -> Tuple[np.ndarray, float, Framing]:
+    """Frames ``camera`` (6,) to shot ``size`` (a :class:`ShotSize`, its value, or its name such as
+    ``"medium-close"``) for ``pose`` ((21, 6) or (126,)): dollies it along its line to the framed part of the
+    body and tilts it so the frame's edges fall where the size puts them, never on a joint line; its pan keeps
+    the actor where ``camera`` had it horizontally (adjust it onto a third after). With ``focal_range_mm =
+    (min, max)`` (1 <= min <= max <= 2000) it zooms within the range first and dollies for the rest; without,
+    the focal length is kept. ``"keep"`` returns the camera as given. Returns the camera (6,) float32, its focal
+    length in mm (give the camera that focal length) and the :class:`Framing` it gives. An unknown size raises
+    ``ValueError`` naming it; a shot no camera can make from here raises ``CinecamError(INVALID_ARGUMENT)``
+    saying what to change (start further away, or give or widen the focal range), as does a bad range.
+
+    Example::
+
+        camera, focal_mm, framing = cinecam.frame_shot(pose, c0, "medium-close", intrinsics, focal_range_mm=(18, 135))
+    """
+    code = int(ShotSize.parse(size))
+    p, c = _floats(pose, _POSE, "pose"), _floats(camera, _CAMERA, "camera")
+    rng = None
+    if focal_range_mm is not None:
+        lo, hi = (float(v) for v in focal_range_mm)
+        rng = np.array([lo, hi], np.float32)
+    out, focal, framing = np.zeros(PLACEMENT_FLOATS, np.float32), c_float(), _n.cinecam_framing()
+    _lib.cinecam_frame_shot(byref((intrinsics or Intrinsics())._native()), _ptr(p), p.size, _ptr(c), c.size, code,
+                            None if rng is None else _ptr(rng), _ptr(out), out.size, byref(focal), byref(framing))
+    return out, float(focal.value), _framing(framing)
+
+
+def measure_framing(pose: ArrayLike, camera: ArrayLike, intrinsics: Optional[Intrinsics] = None) -> Framing:
+    """What ``camera`` (6,) shows of ``pose`` ((21, 6) or (126,)): the shot size, headroom, lead room and any
+    joint-line cut (:class:`Framing`), for any camera (a trajectory's, G's, your own)."""
+    p, c = _floats(pose, _POSE, "pose"), _floats(camera, _CAMERA, "camera")
+    framing = _n.cinecam_framing()
+    _lib.cinecam_measure_framing(byref((intrinsics or Intrinsics())._native()), _ptr(p), p.size, _ptr(c), c.size,
+                                 byref(framing))
+    return _framing(framing)
+
+
+__all__ += ["Framing", "ShotSize", "frame_shot", "measure_framing"]
+# --- end shot sizes ---

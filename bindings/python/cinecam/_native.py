@@ -14,6 +14,7 @@ import sys
 from ctypes import POINTER, Structure, c_char, c_char_p, c_float, c_int, c_size_t, c_uint8, c_uint32
 from ctypes import c_uint64  # networks (ψ, G, streams)
 from ctypes import c_double  # live loop (times in seconds)
+from ctypes import c_int32  # shot sizes (cinecam_framing.cut_at_joint)
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Tuple
 
@@ -364,3 +365,37 @@ FUNCTIONS.update({
     ),
 })
 # --- end keep-in-frame guard ---
+
+
+# --- shot sizes ---------------------------------------------------------------------------------
+CINECAM_SHOT_KEEP = 0
+CINECAM_SHOT_LONG = 1
+CINECAM_SHOT_FULL = 2
+CINECAM_SHOT_MEDIUM_LONG = 3
+CINECAM_SHOT_MEDIUM = 4
+CINECAM_SHOT_MEDIUM_CLOSE = 5
+CINECAM_SHOT_CLOSE_UP = 6
+
+
+class cinecam_framing(Structure):
+    _fields_ = [
+        ("size", c_uint32),
+        ("has_headroom", c_uint8),
+        ("headroom", c_float),
+        ("has_lead_room", c_uint8),
+        ("lead_room", c_float),
+        ("cut_at_joint", c_int32),
+    ]
+
+
+FUNCTIONS.update({
+    "cinecam_frame_shot": (
+        _STATUS,
+        [POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, c_uint32, _f32p, _f32p, c_size_t, _f32p,
+         POINTER(cinecam_framing)],
+    ),
+    "cinecam_measure_framing": (
+        _STATUS, [POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, POINTER(cinecam_framing)],
+    ),
+})
+# --- end shot sizes ---

@@ -906,7 +906,9 @@ mod tests {
         let mut scene = demo_scene("walking_past").unwrap();
         scene.emotion = 2.0;
         let models = Models::default();
-        let start = ExactAdjuster::default().adjust(&scene.frames[0], &scene.camera, &scene.intrinsics).unwrap().placement;
+        // The example names a shot size: the start is the exact adjustment of the camera sized to it.
+        let sized = cinecam::shot_size::frame_shot(&scene.frames[0], &scene.camera, &scene.intrinsics, scene.shot.unwrap(), &Default::default()).unwrap().placement;
+        let start = ExactAdjuster::default().adjust(&scene.frames[0], &sized, &scene.intrinsics).unwrap().placement;
         let settings = DirectorSettings { seed: 3, fps: scene.fps, ..Default::default() };
         let d = direct(&scene.frames, &Emotion::Constant(2.0), &start, &scene.intrinsics, &settings).unwrap().cameras;
         assert_eq!(shoot(Method::Director, &scene, &models, 3).unwrap(), d);

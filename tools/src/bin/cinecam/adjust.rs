@@ -2,14 +2,17 @@
 
 use std::path::PathBuf;
 
-use cinecam::{AdjustOptions, ExactAdjuster, scene::placement_json};
+use cinecam::shot_size::{ShotOptions, ShotSize, frame_shot, joint_line_name, measure};
+use cinecam::{AdjustOptions, ExactAdjuster, Intrinsics, scene::placement_json};
 use serde_json::json;
 
-use crate::common::{CliResult, load_scene};
+use crate::common::{CliResult, load_scene_with_shot};
 
 /// Adjust a scene's initial camera so the actor sits on a rule-of-thirds line.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/sitting.json --frame 30 --json\n  cinecam adjust examples/standing_talk.json --focal-range 18,135\n\n\
+#[command(after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/sitting.json --frame 30 --json\n  cinecam adjust examples/standing_talk.json --focal-range 18,135\n  cinecam adjust examples/walking_past.json --shot medium --json\n\n\
+With a shot size (the scene's `shot`, or --shot) the camera is first dollied to it: the frame's\n\
+edges where docs/CONVENTIONS.md \"Shot sizes\" puts them, never on a joint line.\n\
 The adjuster tries, in order: pan/tilt, pan/tilt + roll, zoom + pan/tilt (only with --focal-range:\n\
 the focal length in MIN–MAX mm nearest the scene's that keeps every joint's visibility), then a\n\
 dolly/truck/crane of up to 2 m; if none reaches the line it turns part of the way (\"partial\").\n\
@@ -27,17 +30,28 @@ pub struct Args {
     /// Let the adjuster zoom: focal lengths from MIN to MAX mm (e.g. 18,135), tried when pan/tilt and roll cannot keep the shot.
     #[arg(long, value_name = "MIN,MAX", value_parser = crate::common::focal_range)]
     focal_range: Option<[f32; 2]>,
+    /// Shot size to frame first, over the scene's `shot` (dolly; with --focal-range it zooms
+    /// within it first): long, full, medium-long, medium, medium-close, close-up, or keep.
+    #[arg(long, value_name = "SIZE", value_parser = crate::common::shot)]
+    shot: Option<crate::common::ShotArg>,
 }
 
 pub fn run(args: Args) -> CliResult {
-    let scene = load_scene(&args.scene)?;
+    let scene = load_scene_with_shot(&args.scene, args.shot)?;
     let pose = scene.frames.get(args.frame).ok_or_else(|| {
         format!("{}: --frame {} is out of range; the scene has {} frames", args.scene.display(), args.frame, scene.frames.len())
     })?;
     let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: args.focal_range, ..AdjustOptions::default() }).map_err(|e| e.to_string())?;
-    let a = adjuster
-        .adjust(pose, &scene.camera, &scene.intrinsics)
-        .map_err(|e| format!("{}: {e}", args.scene.display()))?;
+    let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
+    let (rough, lens) = match scene.shot {
+        None => (scene.camera, scene.intrinsics),
+        Some(size) => {
+            let framed = frame_shot(pose, &scene.camera, &scene.intrinsics, size, &ShotOptions { focal_range_mm: args.focal_range }).map_err(place)?;
+            (framed.placement, Intrinsics { focal_length_mm: framed.focal_length_mm, ..scene.intrinsics })
+        }
+    };
+    let a = adjuster.adjust(pose, &rough, &lens).map_err(place)?;
+    let framing = measure(pose, &a.placement, &Intrinsics { focal_length_mm: a.focal_length_mm, ..lens });
     let m = &a.metrics;
     if args.json {
         let out = json!({
@@ -48,6 +62,14 @@ pub fn run(args: Args) -> CliResult {
             "focal_range_mm": args.focal_range,
             "before": { "rotsft_px": m.rotsft_before_px, "visacc_pct": 100.0, "adjdis_m": 0.0, "camera": placement_json(&scene.camera), "focal_length_mm": scene.intrinsics.focal_length_mm },
             "after": { "rotsft_px": m.rotsft_after_px, "visacc_pct": m.visacc_pct, "adjdis_m": m.adjdis_m, "camera": placement_json(&a.placement), "focal_length_mm": a.focal_length_mm },
+            "shot": {
+                "requested": ShotSize::name_or_keep(scene.shot),
+                "sized_camera": placement_json(&rough),
+                "size": ShotSize::name_or_none(framing.size),
+                "headroom": framing.headroom,
+                "lead_room": framing.lead_room,
+                "cut_at": framing.cut_at.map(joint_line_name),
+            },
             "aesthetic_loss_after": { "l_aes": m.l_aes, "l_cmp": m.l_cmp, "l_adj": m.l_adj, "l_vis": m.l_vis },
         });
         println!("{}", serde_json::to_string_pretty(&out).expect("a Value serialises"));
@@ -65,6 +87,9 @@ pub fn run(args: Args) -> CliResult {
     println!("{:<12}{:>14}{:>14.3}", "AdjDis (m)", "-", m.adjdis_m);
     println!("camera before {}", cam(&scene.camera));
     println!("camera after  {}", cam(&a.placement));
+    if rough != scene.camera {
+        println!("sized camera  {} ({})", cam(&rough), ShotSize::name_or_keep(scene.shot));
+    }
     if a.focal_length_mm != scene.intrinsics.focal_length_mm {
         println!("focal length  {} mm -> {:.2} mm (zoom)", scene.intrinsics.focal_length_mm, a.focal_length_mm);
     }
@@ -74,5 +99,14 @@ pub fn run(args: Args) -> CliResult {
         (false, None) => " (not fully solved: no turn or move of up to 2 m keeps every joint's visibility; --focal-range MIN,MAX lets it zoom too)".to_string(),
     };
     println!("shot: {} side, {:?}; method: {}{unsolved}", a.after.side.name(), a.after.stance, a.method.name());
+    let pct = |x: Option<f32>| x.map_or("-".to_string(), |x| format!("{:.0} %", 100.0 * x));
+    println!(
+        "size: {} (asked: {}), headroom {}, lead room {}{}",
+        ShotSize::name_or_none(framing.size),
+        ShotSize::name_or_keep(scene.shot),
+        pct(framing.headroom),
+        pct(framing.lead_room),
+        framing.cut_at.map_or(String::new(), |j| format!(", cut at the {}", joint_line_name(j)))
+    );
     Ok(())
 }

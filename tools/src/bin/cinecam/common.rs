@@ -40,6 +40,26 @@ pub fn focal_range(text: &str) -> Result<[f32; 2], String> {
     Ok(range)
 }
 
+/// `--shot NAME`: a shot size, or `keep` (`None`). A type of its own, as clap reads a
+/// bare `Option<Option<_>>` as a flag with an optional value.
+#[derive(Clone, Copy, Debug)]
+pub struct ShotArg(pub Option<cinecam::shot_size::ShotSize>);
+
+/// The parser of `--shot NAME`.
+pub fn shot(text: &str) -> Result<ShotArg, String> {
+    cinecam::shot_size::ShotSize::parse(text, "--shot").map(ShotArg).map_err(|e| e.message)
+}
+
+/// Loads a scene and applies `--shot` over the scene's and every segment's own.
+pub fn load_scene_with_shot(path: &Path, shot: Option<ShotArg>) -> Result<Scene, String> {
+    let mut scene = load_scene(path)?;
+    if let Some(ShotArg(size)) = shot {
+        scene.shot = size;
+        scene.segments.iter_mut().for_each(|s| s.shot = size);
+    }
+    Ok(scene)
+}
+
 pub fn read_text(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }

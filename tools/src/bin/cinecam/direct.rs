@@ -9,7 +9,7 @@ use cinecam::limits::check_emotion;
 use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster};
 
-use crate::common::{CliResult, load_scene, write_text};
+use crate::common::{CliResult, load_scene_with_shot, write_text};
 use crate::keep_in_frame::{annotate, guard_shot, summary_line};
 
 /// Shoot a scene with the rule-based reference director (or a baseline).
@@ -20,6 +20,10 @@ pub struct Args {
     /// Override the scene's emotion E (0.05 <= E <= 3; below 1 relaxed, above 1 tense).
     #[arg(long)]
     emotion: Option<f32>,
+    /// Shot size to frame each cut to (dolly, the lens kept), over the scene's `shot`: long,
+    /// full, medium-long, medium, medium-close, close-up, or keep (the rough camera's own).
+    #[arg(long, value_name = "SIZE", value_parser = crate::common::shot)]
+    shot: Option<crate::common::ShotArg>,
     /// Artist style.
     #[arg(long, default_value = "steady")]
     style: String,
@@ -43,7 +47,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> CliResult {
-    let mut scene = load_scene(&args.scene)?;
+    let mut scene = load_scene_with_shot(&args.scene, args.shot)?;
     if let Some(e) = args.emotion {
         scene.emotion = check_emotion(e, "--emotion").map_err(|e| e.to_string())?;
     }

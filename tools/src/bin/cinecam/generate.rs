@@ -10,7 +10,7 @@ use cinecam::nn::{Generator, Psi};
 use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster, Placement, Scene};
 
-use crate::common::{CliResult, load_scene, write_text};
+use crate::common::{CliResult, load_scene_with_shot, write_text};
 use crate::keep_in_frame::{Guarded, annotate, guard_shot, summary_line};
 
 /// Generate a camera trajectory with the generator network G (after the aesthetic adjustment).
@@ -37,7 +37,7 @@ pub struct GenerateArgs {
 /// The main job: adjust the camera (ψ), move it with the action (the reference director, or G
 /// with --generator), write the trajectory with per-frame composition metrics and preview pictures.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/walking_past.json --generator --out learned/\n  cinecam shoot examples/sitting.json --exact --out rule_based/\n  cinecam shoot examples/lying.json --json\n  cinecam shoot examples/walking_past.json --generator --no-guard --out raw_g/\n\n\
+#[command(after_help = "Examples:\n  cinecam shoot examples/standing_talk.json --out shot/\n  cinecam shoot examples/walking_past.json --emotion 2 --seed 1 --out tense/\n  cinecam shoot examples/walking_past.json --generator --out learned/\n  cinecam shoot examples/sitting.json --exact --out rule_based/\n  cinecam shoot examples/lying.json --json\n  cinecam shoot examples/walking_past.json --shot medium-long --out closer/\n  cinecam shoot examples/walking_past.json --generator --no-guard --out raw_g/\n\n\
 The director is the default mover until G meets every target of docs/RESULTS.md, \"Shot evaluation\non real capture\" (it is closer than before but still jerkier and less reliable about lead room).")]
 pub struct ShootArgs {
     scene: PathBuf,
@@ -66,6 +66,10 @@ pub struct ShootArgs {
 
 #[derive(clap::Args)]
 struct Common {
+    /// Shot size to frame each cut to (dolly, the lens kept), over the scene's `shot`: long,
+    /// full, medium-long, medium, medium-close, close-up, or keep (the rough camera's own).
+    #[arg(long, value_name = "SIZE", value_parser = crate::common::shot)]
+    shot: Option<crate::common::ShotArg>,
     /// Override the scene's emotion E (> 0; below 1 relaxed, above 1 tense).
     #[arg(long)]
     emotion: Option<f32>,
@@ -89,8 +93,8 @@ pub(crate) fn load<T>(path: &Option<PathBuf>, from_bytes: fn(&[u8]) -> cinecam::
     }
 }
 
-fn scene_with_emotion(path: &Path, emotion: Option<f32>) -> Result<Scene, String> {
-    let mut scene = load_scene(path)?;
+fn scene_with_emotion(path: &Path, emotion: Option<f32>, shot: Option<crate::common::ShotArg>) -> Result<Scene, String> {
+    let mut scene = load_scene_with_shot(path, shot)?;
     if let Some(e) = emotion {
         scene.emotion = check_emotion(e, "--emotion").map_err(|e| e.to_string())?;
     }
@@ -122,7 +126,7 @@ fn summary(value: &serde_json::Value) -> String {
 }
 
 pub fn run_generate(args: GenerateArgs) -> CliResult {
-    let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
+    let scene = scene_with_emotion(&args.scene, args.common.emotion, args.common.shot)?;
     let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
     let psi = if args.no_adjust { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
     let mut cameras = scene
@@ -144,7 +148,7 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
     if args.common.model.is_some() && !args.generator {
         return Err("--model is a weight file for G, which moves the camera only with --generator: add --generator (the reference director is the default)".into());
     }
-    let scene = scene_with_emotion(&args.scene, args.common.emotion)?;
+    let scene = scene_with_emotion(&args.scene, args.common.emotion, args.common.shot)?;
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
     let psi = if args.exact { None } else { Some(load(&args.common.adjustor, Psi::from_bytes, default_psi)?) };
     let adjusted_by = if args.exact { "exact" } else { "psi" };
