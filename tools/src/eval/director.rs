@@ -65,3 +65,48 @@ pub fn amplitude_curve(mut shoot: impl FnMut(f32) -> Vec<Placement>) -> [f32; 5]
 pub fn strictly_increasing(v: &[f32]) -> bool {
     v.windows(2).all(|w| w[1] > w[0])
 }
+
+/// Third-to-third swings in a shot: the framing's moves from one line to another (the starts of
+/// `in_transition` runs), and how many of them start within `quick_frames` of the previous one's
+/// end (a swing straight back or on again: what a lasting shot-side change does not cause).
+pub fn swings(in_transition: &[bool], quick_frames: usize) -> (usize, usize) {
+    let (mut count, mut quick, mut last_end) = (0usize, 0usize, None::<usize>);
+    for t in 0..in_transition.len() {
+        let starts = in_transition[t] && (t == 0 || !in_transition[t - 1]);
+        if starts {
+            count += 1;
+            quick += last_end.is_some_and(|e| t - e <= quick_frames) as usize;
+        }
+        if !in_transition[t] && t > 0 && in_transition[t - 1] {
+            last_end = Some(t);
+        }
+    }
+    (count, quick)
+}
+
+/// A camera placed the way an operator stands for a run towards the lens: on the actor's line
+/// of travel (first to last hips position), `ahead_m` in front of where it starts, at 1.5 m,
+/// looking back along the line; `None` when the actor travels under a metre.
+pub fn camera_ahead_of_travel(motion: &[Pose], ahead_m: f32) -> Option<Placement> {
+    use cinecam::skeleton::Joint;
+    let (a, b) = (motion.first()?.position(Joint::Hips), motion.last()?.position(Joint::Hips));
+    let travel = glam::Vec3::new(b.x - a.x, 0.0, b.z - a.z);
+    let dir = travel.try_normalize().filter(|_| travel.length() >= 1.0)?;
+    let position = glam::Vec3::new(a.x + dir.x * ahead_m, 1.5, a.z + dir.z * ahead_m);
+    Some(Placement::new(position, (-dir.x).atan2(-dir.z).to_degrees(), 5.0, 0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn swings_and_quick_returns_are_counted() {
+        let mut t = vec![false; 200];
+        t[10..30].fill(true); // a swing
+        t[50..70].fill(true); // back 20 frames later: quick
+        t[150..170].fill(true); // 80 frames on: not quick
+        assert_eq!(swings(&t, 60), (3, 1));
+        assert_eq!(swings(&[false; 10], 60), (0, 0));
+    }
+}

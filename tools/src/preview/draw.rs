@@ -24,6 +24,8 @@ pub mod viewfinder {
     /// The keep-in-frame guard's safe area (`cinecam::keep_in_frame`).
     pub const SAFE_AREA: Rgb = Rgb(46, 108, 92);
     pub const TARGET: Rgb = Rgb(255, 176, 0);
+    /// The headroom line: the row of the top of the head (`cinecam::shot_size::crown`).
+    pub const HEADROOM: Rgb = Rgb(200, 120, 255);
     pub const BONE_MIDDLE: Rgb = Rgb(235, 235, 240);
     pub const BONE_LEFT: Rgb = Rgb(90, 190, 255);
     pub const BONE_RIGHT: Rgb = Rgb(130, 225, 110);
@@ -31,7 +33,7 @@ pub mod viewfinder {
     pub const LABEL_BACK: Rgb = Rgb(0, 0, 0);
     pub const LABEL_TEXT: Rgb = Rgb(255, 255, 255);
     /// Every colour a view uses: the animated GIF's global palette.
-    pub const PALETTE: [Rgb; 10] = [BACKGROUND, THIRDS, SAFE_AREA, TARGET, BONE_MIDDLE, BONE_LEFT, BONE_RIGHT, BODY_CENTRE, LABEL_BACK, LABEL_TEXT];
+    pub const PALETTE: [Rgb; 11] = [BACKGROUND, THIRDS, SAFE_AREA, TARGET, HEADROOM, BONE_MIDDLE, BONE_LEFT, BONE_RIGHT, BODY_CENTRE, LABEL_BACK, LABEL_TEXT];
 }
 
 /// Colours of sheets and charts around the views.

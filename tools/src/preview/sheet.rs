@@ -34,10 +34,11 @@ pub struct Sheet {
     pub frames: Vec<usize>,
 }
 
-const LEGEND: [LegendEntry<'static>; 6] = [
+const LEGEND: [LegendEntry<'static>; 7] = [
     ("target third (Algorithm 1)", viewfinder::TARGET, Swatch::Line),
     ("thirds", viewfinder::THIRDS, Swatch::Line),
     ("safe area (keep-in-frame guard)", viewfinder::SAFE_AREA, Swatch::Line),
+    ("headroom line (top of the head)", viewfinder::HEADROOM, Swatch::Line),
     ("body centre", viewfinder::BODY_CENTRE, Swatch::Dot),
     ("left limbs", viewfinder::BONE_LEFT, Swatch::Line),
     ("right limbs", viewfinder::BONE_RIGHT, Swatch::Line),

@@ -13,6 +13,7 @@ use cinecam::error::Result;
 use cinecam::intrinsics::Intrinsics;
 use cinecam::keep_in_frame::GuardOptions;
 use cinecam::placement::Placement;
+use cinecam::projection::Camera;
 use cinecam::pose::Pose;
 use cinecam::skeleton::{JOINT_COUNT, JOINT_NAMES, Joint, PARENTS};
 
@@ -92,6 +93,13 @@ pub fn render_view(pose: &Pose, camera: &Placement, intrinsics: &Intrinsics, fra
         }
     }
 
+    // The headroom line: the row of the top of the head, across the head, so the room above it
+    // (and a crown cut by the frame) shows at a glance.
+    let crown = Camera::new(camera, intrinsics).project(cinecam::shot_size::crown(pose));
+    if crown.depth > intrinsics.near_clip_m && (0.0..=intrinsics.height_px as f32).contains(&crown.uv.y) {
+        let (x, y) = scale.apply(crown.uv);
+        draw::hline(&mut p, y, x - 0.06 * wf, x + 0.06 * wf, unit, viewfinder::HEADROOM);
+    }
     let in_front = |j: usize| c.projected[j].depth > intrinsics.near_clip_m;
     for (j, parent) in PARENTS.iter().enumerate() {
         let Some(parent) = *parent else { continue };

@@ -87,6 +87,25 @@ pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
+/// The clips named on a command line, as `(name, path)`: files as given, folders searched
+/// recursively for `*.bvh` (named by their path inside the folder, as datasets name them).
+pub fn bvh_files(inputs: &[std::path::PathBuf]) -> Result<Vec<(String, std::path::PathBuf)>, String> {
+    let mut files = Vec::new();
+    for input in inputs {
+        if input.is_dir() {
+            for rel in cinecam_tools::dataset::bvh_files(input).map_err(|e| e.to_string())? {
+                files.push((cinecam_tools::eval::shots::dataset_clip_name(input, &rel), input.join(rel)));
+            }
+        } else if input.exists() {
+            let name = input.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            files.push((name, input.clone()));
+        } else {
+            return Err(format!("{}: no such file or folder", input.display()));
+        }
+    }
+    Ok(files)
+}
+
 /// Imports every `(name, path)` with `import` behind a progress bar: the clips, and a
 /// "path: reason" line for each file that did not import; an error if none did.
 pub fn import_each<T>(files: &[(String, std::path::PathBuf)], import: impl Fn(&str, &Path, &[u8]) -> Result<T, String>) -> Result<(Vec<T>, Vec<String>), String> {

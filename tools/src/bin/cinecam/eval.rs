@@ -33,6 +33,11 @@ enum Which {
         /// Also draw mean f_amp against E per family into this PNG.
         #[arg(long)]
         plot: Option<std::path::PathBuf>,
+        /// Real capture (BVH files or folders) for two more studies at E = 1: third-to-third
+        /// swings with `cinecam import`'s rough camera, and a full shot of every run or dash clip
+        /// (name containing "run" or "dash") from a camera on its line of travel, 6 m ahead.
+        #[arg(long, num_args = 1..)]
+        mocap: Vec<std::path::PathBuf>,
     },
     /// The paper's tables and immersion studies with the trained models (docs/RESULTS.md, "Paper evaluation").
     #[command(after_help = "Model layout (--models DIR): DIR/psi.safetensors and DIR/g.safetensors (the shipped ψ and G) and\n\
@@ -71,7 +76,7 @@ pub fn run(args: Args) -> CliResult {
     match args.which {
         Which::Adjust(a) => crate::eval_adjust::run(a),
         Which::Motion { clips, frames, seed } => motion(clips, frames, seed),
-        Which::Director { takes, plot } => director(takes, plot),
+        Which::Director { takes, plot, mocap } => director(takes, plot, &mocap),
         Which::Paper { models, data, mocap, write, img, psi_pairs, synthetic } => paper(models, data, mocap, write, img, psi_pairs, synthetic),
         Which::Shots(a) => shots(a),
     }
@@ -103,7 +108,7 @@ fn motion(clips: usize, frames: usize, seed: u64) -> CliResult {
     Ok(())
 }
 
-fn director(takes: usize, plot: Option<std::path::PathBuf>) -> CliResult {
+fn director(takes: usize, plot: Option<std::path::PathBuf>, mocap: &[std::path::PathBuf]) -> CliResult {
     use cinecam_tools::eval::director::{EMOTIONS, amplitude_curve, framing_stats, strictly_increasing};
     use cinecam::director::{DirectorSettings, Emotion, Style, StyleKind, direct};
     use cinecam_tools::motion::{ActionFamily, ClipParams, generate_clip};
@@ -160,6 +165,60 @@ fn director(takes: usize, plot: Option<std::path::PathBuf>) -> CliResult {
         cinecam_tools::preview::save_png(&chart.render(1100, 700), &path).map_err(|e| e.to_string())?;
         println!("\nwrote {}", path.display());
     }
+    if !mocap.is_empty() {
+        director_on_capture(mocap)?;
+    }
+    Ok(())
+}
+
+/// `eval director --mocap`: swings with import's rough camera, and full shots of runs towards the camera.
+fn director_on_capture(mocap: &[std::path::PathBuf]) -> CliResult {
+    use cinecam::director::{DirectorSettings, Emotion, direct};
+    use cinecam::shot_size::{ShotOptions, ShotSize, frame_shot};
+    use cinecam_tools::eval::director::{camera_ahead_of_travel, swings};
+    let files = crate::common::bvh_files(mocap)?;
+    let options = cinecam::bvh::ImportOptions::default();
+    let (clips, skipped) = crate::common::import_each(&files, |name, _, bytes| {
+        cinecam::bvh::import_bvh(bytes, &options).map(|c| (name.to_string(), c.grounded_frames())).map_err(|e| format!("{name}: {e}"))
+    })?;
+    let intrinsics = cinecam::Intrinsics::default();
+    let settings = DirectorSettings::default();
+    let bar = progress_bar(clips.len() as u64, "directing real capture");
+    let (mut swing_total, mut quick_total, mut runs) = (0usize, 0usize, Vec::new());
+    for (name, frames) in &clips {
+        bar.inc(1);
+        if frames.len() < 30 {
+            continue;
+        }
+        // Swings: `cinecam shoot --exact` on the imported scene.
+        let rough = cinecam::full_shot::full_shot_camera(&frames[0], &intrinsics, 30.0);
+        let start = ExactAdjuster::default().adjust(&frames[0], &rough, &intrinsics).map_err(|e| format!("{name}: {e}"))?.placement;
+        let shot = direct(frames, &Emotion::Constant(1.0), &start, &intrinsics, &settings).map_err(|e| format!("{name}: {e}"))?;
+        let (n, quick) = swings(&shot.in_transition, (2.0 * settings.fps) as usize);
+        swing_total += n;
+        quick_total += quick;
+        // A full shot of a run towards the camera.
+        let lower = name.to_lowercase();
+        let Some(ahead) = (lower.contains("run") || lower.contains("dash")).then(|| camera_ahead_of_travel(frames, 6.0)).flatten() else { continue };
+        let Ok(sized) = frame_shot(&frames[0], &ahead, &intrinsics, ShotSize::Full, &ShotOptions::default()) else { continue };
+        let start = ExactAdjuster::default().adjust(&frames[0], &sized.placement, &intrinsics).map_err(|e| format!("{name}: {e}"))?.placement;
+        let shot = direct(frames, &Emotion::Constant(1.0), &start, &intrinsics, &settings).map_err(|e| format!("{name}: {e}"))?;
+        let whole = frames.iter().zip(&shot.cameras).filter(|(p, c)| cinecam::composition::evaluate(p, c, &intrinsics, &Default::default()).visible.iter().all(|v| *v)).count();
+        runs.push((name.clone(), whole, frames.len()));
+    }
+    bar.finish_and_clear();
+    let directed = clips.iter().filter(|(_, f)| f.len() >= 30).count();
+    println!("\nReal capture, E = 1, steady style ({directed} clips of 30 frames or more; {} files not imported):\n", skipped.len());
+    println!("- third-to-third swings with import's rough camera (`cinecam shoot --exact`): {swing_total} over {directed} clips, {quick_total} of them within 2 s of the previous one");
+    let (whole, total) = runs.iter().fold((0, 0), |(a, b), (_, w, t)| (a + w, b + t));
+    let at_least = runs.iter().filter(|(_, w, t)| *w as f64 >= 0.95 * *t as f64).count();
+    let worst = runs.iter().map(|(n, w, t)| (*w as f64 / *t as f64, n)).min_by(|a, b| a.0.total_cmp(&b.0));
+    println!(
+        "- full shot of a run towards the camera (camera 6 m ahead on the line of travel, sized to `full`): every joint on frame in {:.1} % of {total} frames over {} clips; {at_least} clips at 95 % or more; worst {}",
+        100.0 * whole as f64 / total.max(1) as f64,
+        runs.len(),
+        worst.map_or("-".to_string(), |(r, n)| format!("{:.1} % ({n})", 100.0 * r))
+    );
     Ok(())
 }
 
@@ -297,7 +356,7 @@ pub(crate) fn model_description(path: &Option<std::path::PathBuf>, metadata: &se
 
 fn shots(args: ShotsArgs) -> CliResult {
     use cinecam::bvh::{ImportOptions, load_mapping_json};
-    use cinecam_tools::eval::shots::{Method, Models, ShotsConfig, ShotsReport, dataset_clip_name, held_out_of_training, import_clip, run};
+    use cinecam_tools::eval::shots::{Method, Models, ShotsConfig, ShotsReport, held_out_of_training, import_clip, run};
     use cinecam::nn::defaults::{default_generator, default_psi};
     use cinecam::nn::{Generator, Psi};
     let clock = std::time::Instant::now();
@@ -312,20 +371,7 @@ fn shots(args: ShotsArgs) -> CliResult {
     if args.max_frames < cinecam_tools::eval::shots::MIN_FRAMES {
         return Err(format!("--max-frames must be at least {}", cinecam_tools::eval::shots::MIN_FRAMES));
     }
-    // The clips: (name, path), folders searched recursively.
-    let mut files = Vec::new();
-    for input in &args.inputs {
-        if input.is_dir() {
-            for rel in cinecam_tools::dataset::bvh_files(input).map_err(|e| e.to_string())? {
-                files.push((dataset_clip_name(input, &rel), input.join(rel)));
-            }
-        } else if input.exists() {
-            let name = input.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-            files.push((name, input.clone()));
-        } else {
-            return Err(format!("{}: no such file or folder", input.display()));
-        }
-    }
+    let mut files = crate::common::bvh_files(&args.inputs)?;
     if args.held_out {
         files.retain(|(name, _)| held_out_of_training(name));
     }

@@ -118,18 +118,7 @@ pub fn run(a: AdjustArgs) -> CliResult {
 type Cases = (Vec<adjustment::RealClip>, Vec<String>, Vec<adjustment::RealCase>, usize);
 
 fn clip_cases(a: &AdjustArgs, cameras: CameraDistribution) -> Result<Cases, String> {
-    let mut files = Vec::new();
-    for input in &a.inputs {
-        if input.is_dir() {
-            for rel in cinecam_tools::dataset::bvh_files(input).map_err(|e| e.to_string())? {
-                files.push((cinecam_tools::eval::shots::dataset_clip_name(input, &rel), input.join(rel)));
-            }
-        } else if input.exists() {
-            files.push((input.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(), input.clone()));
-        } else {
-            return Err(format!("{}: no such file or folder", input.display()));
-        }
-    }
+    let mut files = crate::common::bvh_files(&a.inputs)?;
     if a.held_out {
         files.retain(|(name, _)| cinecam_tools::eval::shots::held_out_of_training(name));
     }
