@@ -10,10 +10,11 @@ use crate::pose::Pose;
 use crate::shot_size::{ShotOptions, ShotSize, frame_shot};
 use crate::skeleton::Joint;
 
-/// A full-shot camera for a pose: `azimuth_deg` around the actor from its facing
-/// (0 = front, 90 = its right), at eye level, dollied to a full shot by the rule
-/// ([`ShotSize::Full`]: the crown 7 % below the top, the soles 7 % above the bottom).
-/// What `cinecam import` and `cinecam motion` put in a scene as the rough C0.
+/// A full-body camera for a pose: `azimuth_deg` around the actor from its facing
+/// (0 = front, 90 = its right), at eye level, dollied to a [`ShotSize::Long`] shot by the
+/// rule (the whole body, crown 20 % below the top, soles 20 % above the bottom): room for
+/// whatever the clip does next (a raised arm, a jump) with headroom by the rule. What
+/// `cinecam import` and `cinecam motion` put in a scene as the rough C0.
 pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) -> Placement {
     let ys = pose.positions().map(|p| p.y);
     let (lo, hi) = ys.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), y| (a.min(*y), b.max(*y)));
@@ -26,7 +27,7 @@ pub fn full_shot_camera(pose: &Pose, intrinsics: &Intrinsics, azimuth_deg: f32) 
     let position = Vec3::new(centre.x + heading.sin() * distance, (lo + 1.5).max(1.0), centre.z + heading.cos() * distance);
     let start = Placement::looking_at(position, centre);
     // A pose the rule cannot frame from here (none of the library's) keeps the loose start.
-    frame_shot(pose, &start, intrinsics, ShotSize::Full, &ShotOptions::default()).map_or(start, |s| s.placement)
+    frame_shot(pose, &start, intrinsics, ShotSize::Long, &ShotOptions::default()).map_or(start, |s| s.placement)
 }
 
 #[cfg(test)]
@@ -47,13 +48,13 @@ mod tests {
     }
 
     #[test]
-    fn the_full_shot_is_a_full_shot_by_the_rule() {
+    fn the_full_body_shot_is_a_long_shot_by_the_rule() {
         let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
         let intrinsics = Intrinsics::default();
         for azimuth in [0.0, 30.0, 90.0, 200.0] {
             let f = crate::shot_size::measure(&pose, &full_shot_camera(&pose, &intrinsics, azimuth), &intrinsics);
-            assert_eq!(f.size, Some(ShotSize::Full), "{azimuth}°");
-            assert!((f.headroom.unwrap() - 0.07).abs() < 0.01, "{azimuth}°: {f:?}");
+            assert_eq!(f.size, Some(ShotSize::Long), "{azimuth}°");
+            assert!((f.headroom.unwrap() - 0.20).abs() < 0.01, "{azimuth}°: {f:?}");
         }
     }
 }

@@ -2,7 +2,7 @@
 //! world → camera → sensor → pixel, with Unity's `Camera.WorldToScreenPoint`
 //! conventions except that v grows downward from the top-left corner.
 
-use glam::{Mat3, Vec2, Vec3};
+use glam::{EulerRot, Mat3, Quat, Vec2, Vec3};
 
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
@@ -67,6 +67,32 @@ impl Camera {
     }
 }
 
+/// Yaw and pitch (degrees) that make the world direction `dir` appear at pixel `pixel`,
+/// for a camera with the given roll; the pitch root nearest `pitch_hint` is chosen.
+pub fn aim(dir: Vec3, pixel: Vec2, roll_deg: f32, intrinsics: &Intrinsics, pitch_hint: f32) -> Option<(f32, f32)> {
+    let f = intrinsics.focal_length_px();
+    let half = Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32) * 0.5;
+    let ray = Vec3::new((pixel.x - half.x) / f, -(pixel.y - half.y) / f, 1.0).normalize();
+    let ray = Quat::from_euler(EulerRot::YXZ, 0.0, 0.0, roll_deg.to_radians()) * ray;
+    let d = dir.try_normalize()?;
+    // After Rx(pitch) the ray's height must equal the direction's: A cos p − B sin p = d.y.
+    let (a, b) = (ray.y, ray.z);
+    let r = (a * a + b * b).sqrt();
+    if r < 1e-6 || (d.y / r).abs() > 1.0 {
+        return None;
+    }
+    let phi = b.atan2(a);
+    let base = (d.y / r).acos();
+    let hint = pitch_hint.to_radians();
+    let pitch = [base - phi, -base - phi]
+        .into_iter()
+        .map(|p| p + std::f32::consts::TAU * ((hint - p) / std::f32::consts::TAU).round())
+        .min_by(|x, y| (x - hint).abs().total_cmp(&(y - hint).abs()))?;
+    let rotated = Quat::from_rotation_x(pitch) * ray;
+    let yaw = d.x.atan2(d.z) - rotated.x.atan2(rotated.z);
+    Some((yaw.to_degrees(), pitch.to_degrees()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,5 +139,19 @@ mod tests {
         let cam = Camera::new(&placement, &Intrinsics::default());
         assert!((cam.project(Vec3::ZERO).uv - Vec2::new(960.0, 540.0)).length() < 1e-3);
         assert!(cam.project(Vec3::new(0.0, 0.0, 1.0)).uv.x > 960.0);
+    }
+
+    #[test]
+    fn aim_puts_the_point_on_the_pixel() {
+        let i = Intrinsics::default();
+        let position = Vec3::new(2.0, 1.6, 3.0);
+        let point = Vec3::new(-0.3, 1.1, 0.2);
+        for (pixel, roll) in [(Vec2::new(640.0, 400.0), 0.0), (Vec2::new(1280.0, 700.0), 4.0), (Vec2::new(960.0, 360.0), -8.0)] {
+            let (yaw, pitch) = aim(point - position, pixel, roll, &i, 10.0).unwrap();
+            let cam = Camera::new(&Placement::new(position, yaw, pitch, roll), &i);
+            let p = cam.project(point);
+            assert!((p.uv - pixel).length() < 0.05, "{:?} vs {pixel:?}", p.uv);
+            assert!(p.depth > 0.0);
+        }
     }
 }

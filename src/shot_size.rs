@@ -13,12 +13,11 @@ use glam::{Vec2, Vec3};
 
 use crate::adjust::check_focal_range;
 use crate::composition::{self, CompositionParams, Stance};
-use crate::director::framing::aim;
 use crate::error::{Error, ErrorKind, Result};
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
-use crate::projection::Camera;
+use crate::projection::{Camera, aim};
 use crate::skeleton::Joint;
 
 /// How much of the actor the frame shows, widest first.

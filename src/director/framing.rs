@@ -1,46 +1,19 @@
 //! Aesthetic framing for a moving camera: which thirds line the body centre
 //! keeps to (Algorithm 1, re-chosen with hysteresis and a smooth transition
-//! when the shot side or stance changes), and the pan/tilt that puts a world
-//! point on a chosen pixel.
+//! when the shot side or stance changes).
 
-use glam::{EulerRot, Quat, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 use crate::composition::{self, CompositionParams, LineAxis, ShotSide, ThirdsLine};
 use crate::intrinsics::Intrinsics;
 use crate::pose::Pose;
-
-/// Yaw and pitch (degrees) that make the world direction `dir` appear at pixel `pixel`,
-/// for a camera with the given roll; the pitch root nearest `pitch_hint` is chosen.
-pub fn aim(dir: Vec3, pixel: Vec2, roll_deg: f32, intrinsics: &Intrinsics, pitch_hint: f32) -> Option<(f32, f32)> {
-    let f = intrinsics.focal_length_px();
-    let half = Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32) * 0.5;
-    let ray = Vec3::new((pixel.x - half.x) / f, -(pixel.y - half.y) / f, 1.0).normalize();
-    let ray = Quat::from_euler(EulerRot::YXZ, 0.0, 0.0, roll_deg.to_radians()) * ray;
-    let d = dir.try_normalize()?;
-    // After Rx(pitch) the ray's height must equal the direction's: A cos p − B sin p = d.y.
-    let (a, b) = (ray.y, ray.z);
-    let r = (a * a + b * b).sqrt();
-    if r < 1e-6 || (d.y / r).abs() > 1.0 {
-        return None;
-    }
-    let phi = b.atan2(a);
-    let base = (d.y / r).acos();
-    let hint = pitch_hint.to_radians();
-    let pitch = [base - phi, -base - phi]
-        .into_iter()
-        .map(|p| p + std::f32::consts::TAU * ((hint - p) / std::f32::consts::TAU).round())
-        .min_by(|x, y| (x - hint).abs().total_cmp(&(y - hint).abs()))?;
-    let rotated = Quat::from_rotation_x(pitch) * ray;
-    let yaw = d.x.atan2(d.z) - rotated.x.atan2(rotated.z);
-    Some((yaw.to_degrees(), pitch.to_degrees()))
-}
 
 /// How close (degrees of `ra`) to a shot-side boundary the tracker starts preferring a line
 /// that both sides share.
 const BOUNDARY_MARGIN_DEG: f32 = 12.0;
 
 /// How far ahead (seconds along the actor's velocity) the shot side is read.
-const LOOKAHEAD_S: f32 = 0.5;
+const LOOKAHEAD_S: f32 = 1.0;
 
 /// Screen-crossing speed (m/s along the camera's right axis) from which the travel picks the line.
 const TRAVEL_M_S: f32 = 0.6;
@@ -193,23 +166,56 @@ impl LineTracker {
     }
 }
 
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::placement::Placement;
-    use crate::projection::Camera;
+    use crate::poses::{PoseKind, PoseParams, build_pose};
 
     #[test]
-    fn aim_puts_the_point_on_the_pixel() {
+    fn the_line_follows_only_a_shot_side_change_that_lasts() {
+        // Seen from its right the actor sits on the left third; from its left, on the right one.
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
         let i = Intrinsics::default();
-        let position = Vec3::new(2.0, 1.6, 3.0);
-        let point = Vec3::new(-0.3, 1.1, 0.2);
-        for (pixel, roll) in [(Vec2::new(640.0, 400.0), 0.0), (Vec2::new(1280.0, 700.0), 4.0), (Vec2::new(960.0, 360.0), -8.0)] {
-            let (yaw, pitch) = aim(point - position, pixel, roll, &i, 10.0).unwrap();
-            let cam = Camera::new(&Placement::new(position, yaw, pitch, roll), &i);
-            let p = cam.project(point);
-            assert!((p.uv - pixel).length() < 0.05, "{:?} vs {pixel:?}", p.uv);
-            assert!(p.depth > 0.0);
+        let (right, left) = (Vec3::new(4.0, 1.4, 0.0), Vec3::new(-4.0, 1.4, 0.0));
+        let params = CompositionParams::default();
+        let first = composition::evaluate(&pose, &Placement::looking_at(right, pose.position(crate::skeleton::Joint::Spine)), &i, &params);
+        let run = |flip_frames: usize| {
+            let mut tracker = LineTracker::new(&first, &i, 30.0);
+            let start = tracker.line();
+            for t in 0..120 {
+                let camera = if (10..10 + flip_frames).contains(&t) { left } else { right };
+                tracker.update(&pose, camera, Vec3::ZERO, Vec3::X, &params);
+            }
+            (start, tracker.line())
+        };
+        let (start, after_short) = run(25); // under LINE_HOLD_S
+        assert_eq!(start.value, 640.0);
+        assert_eq!(after_short, start, "a 0.8 s flip of the side leaves the line alone");
+        let mut tracker = LineTracker::new(&first, &i, 30.0);
+        for _ in 0..40 {
+            tracker.update(&pose, left, Vec3::ZERO, Vec3::X, &params);
         }
+        assert_eq!(tracker.line().value, 1280.0, "a side change that lasts moves the framing");
+    }
+
+    #[test]
+    fn an_actor_crossing_the_frame_gets_room_ahead() {
+        // A front shot offers both thirds; crossing to screen right, the actor takes the left one.
+        let pose = build_pose(&PoseParams::neutral(PoseKind::Standing));
+        let i = Intrinsics::default();
+        let camera = Vec3::new(0.0, 1.4, 4.0);
+        let params = CompositionParams::default();
+        let mut aimed = Placement::looking_at(camera, pose.position(crate::skeleton::Joint::Spine));
+        aimed.yaw -= 8.0; // turned left, the centre starts nearer the right third
+        let first = composition::evaluate(&pose, &aimed, &i, &params);
+        let mut tracker = LineTracker::new(&first, &i, 30.0);
+        assert_eq!(tracker.line().value, 1280.0);
+        let right_axis = (aimed.rotation() * Vec3::X).normalize();
+        for _ in 0..40 {
+            tracker.update(&pose, camera, right_axis * 1.5, right_axis, &params);
+        }
+        assert_eq!(tracker.line().value, 640.0, "moving right, it sits on the left third");
     }
 }

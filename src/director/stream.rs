@@ -10,7 +10,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::framing::{LineTracker, aim};
+use super::framing::LineTracker;
 use super::spring::{Spring3, omega_for_damping};
 use super::style::{EmotionResponse, StyleKind};
 use crate::limits::check_emotion;
@@ -21,7 +21,7 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
 use crate::pose::Pose;
-use crate::projection::Camera;
+use crate::projection::{Camera, aim};
 use crate::skeleton::JOINT_COUNT;
 
 /// How far inside the frame (share of its height) the director holds the crown and soles the
@@ -229,15 +229,19 @@ impl DirectorStream {
         // gesture's sway) the aim follows, around a slower, equally lag-free trend.
         let trend = if first { b0 } else { s.trend_spring.update(centre + velocity * (2.0 / TREND_OMEGA), TREND_OMEGA, dt) };
         let aim_point = trend + (tracked - trend) * response.movement_gain;
-        // The camera body's springs are led by their own lag (2v/ω each) as the aim is, so an
-        // actor running towards or away from the camera stays at the start distance: the shot
-        // size holds instead of the feet leaving the frame.
-        // Only the ground-plane travel is led: leading a run's vertical bob would amplify it.
+        // The camera body's springs are led by their own lag (2v/ω each, as the aim is) along
+        // the line to the actor only: one running towards or away from the camera stays at the
+        // start distance, so the shot size holds; travel across the frame keeps its lag, which
+        // is smoother and leaves room ahead. The vertical is never led (it would amplify a bob).
         let position_lag_s = 2.0 / position_omega;
-        let ground = |v: Vec3| Vec3::new(v.x, 0.0, v.z);
-        let lead = centre + velocity * style.lookahead_s + ground(velocity) * position_lag_s;
+        let line = {
+            let d = centre - s.position_spring.position;
+            Vec3::new(d.x, 0.0, d.z).normalize_or_zero()
+        };
+        let along_line = |v: Vec3| line * v.dot(line);
+        let lead = centre + velocity * style.lookahead_s + along_line(velocity) * position_lag_s;
         let follow = if first { b0 } else { s.follow_spring.update(lead, position_omega, dt) };
-        let follow_velocity = ground(s.follow_spring.velocity);
+        let follow_velocity = along_line(s.follow_spring.velocity);
 
         // Where the operator wants to stand: the start offset carried along with the actor.
         let travel = follow - b0;
