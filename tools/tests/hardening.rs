@@ -213,7 +213,12 @@ fn a_very_tall_frame_can_be_shot_and_previewed() {
     let mut s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(root().join("examples/sitting.json")).unwrap()).unwrap();
     s["intrinsics"]["resolution_px"] = serde_json::json!([1, 16384]);
     let dir = temp("tall");
-    let o = cinecam(&["shoot", &write("tall.json", &s.to_string()), "--out", dir.to_str().unwrap()]);
+    let scene = write("tall.json", &s.to_string());
+    // The example's full shot cannot be framed in a 1-pixel-wide frame from outside the actor:
+    // refused with what to change, not attempted.
+    let o = cinecam(&["shoot", &scene, "--out", dir.to_str().unwrap()]);
+    assert!(!o.status.success() && text(&o).contains("a full shot from this camera needs it"), "{}", text(&o));
+    let o = cinecam(&["shoot", &scene, "--shot", "keep", "--out", dir.to_str().unwrap()]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(dir.join("trajectory.json").is_file() && dir.join("sheet.png").is_file());
 }
