@@ -28,6 +28,7 @@ use cinecam::kernels::Isa;
 use cinecam::live::frame_rate::rms_jerk;
 use cinecam::nn::{Generator, Psi};
 use cinecam::placement::Placement;
+use cinecam::shot_size;
 use cinecam::pose::Pose;
 use cinecam::projection::Camera;
 use cinecam::scene::Scene;
@@ -173,6 +174,12 @@ pub struct ShotFigures {
     pub shake_angle_deg: f64,
     /// max over t of |ΔC_t| − |Δhips_t|, clamped at 0, metres.
     pub jump_beyond_hips_m: f64,
+    /// % of frames that read as the shot size of the first frame (`shot_size::measure`).
+    pub size_kept_pct: f64,
+    /// % of frames whose bottom edge cuts at a joint line (ankle, knee, waist, elbow).
+    pub joint_line_cut_pct: f64,
+    /// Mean headroom (room above the crown, % of the frame height) over the frames it applies to.
+    pub headroom_pct: Option<f64>,
 }
 
 /// Angles made continuous across ±180° (each the nearest `a + k·360°` to the one before).
@@ -275,7 +282,15 @@ pub fn shot_figures(motion: &[Pose], cameras: &[Placement], intrinsics: &Intrins
     let params = CompositionParams::default();
     let velocity = hips_ground_velocity(motion, fps);
     let (mut head, mut none, mut moving, mut kept) = (0usize, 0usize, 0usize, 0usize);
+    let (mut size_kept, mut cuts, mut headroom, mut headroom_frames) = (0usize, 0usize, 0.0f64, 0usize);
+    let first_size = motion.first().zip(cameras.first()).map(|(p, c)| shot_size::measure(p, c, intrinsics).size);
     for ((pose, cam), v) in motion.iter().zip(cameras).zip(&velocity) {
+        let framing = shot_size::measure(pose, cam, intrinsics);
+        size_kept += usize::from(Some(framing.size) == first_size);
+        cuts += usize::from(framing.cut_at.is_some());
+        if let Some(h) = framing.headroom {
+            (headroom, headroom_frames) = (headroom + f64::from(h), headroom_frames + 1);
+        }
         let c = composition::evaluate(pose, cam, intrinsics, &params);
         head += usize::from(c.visible[Joint::Head.index()]);
         none += usize::from(c.visible_count() == 0);
@@ -307,6 +322,9 @@ pub fn shot_figures(motion: &[Pose], cameras: &[Placement], intrinsics: &Intrins
         shake_position_mm: shake_rms(&position_mm, SHAKE_WINDOW),
         shake_angle_deg: shake_rms(&angles, SHAKE_WINDOW),
         jump_beyond_hips_m: max_jump_beyond(&positions, &hips),
+        size_kept_pct: pct(size_kept),
+        joint_line_cut_pct: pct(cuts),
+        headroom_pct: (headroom_frames > 0).then(|| 100.0 * headroom / headroom_frames as f64),
     }
 }
 
@@ -435,11 +453,15 @@ pub struct Aggregate {
     pub shake_angle_deg: f64,
     pub jump_beyond_hips_m: f64,
     pub jump_beyond_hips_worst_m: f64,
+    pub size_kept_pct: f64,
+    pub joint_line_cut_pct: f64,
+    pub headroom_pct: Option<f64>,
 }
 
 pub fn aggregate<'a>(shots: impl IntoIterator<Item = &'a ShotFigures>) -> Aggregate {
     let mut a = Aggregate::default();
     let mut kept = 0usize;
+    let (mut headroom, mut headroom_frames) = (0.0f64, 0.0f64);
     for s in shots {
         let f = s.frames as f64;
         a.shots += 1;
@@ -458,9 +480,15 @@ pub fn aggregate<'a>(shots: impl IntoIterator<Item = &'a ShotFigures>) -> Aggreg
         a.shake_angle_deg += s.shake_angle_deg;
         a.jump_beyond_hips_m += s.jump_beyond_hips_m;
         a.jump_beyond_hips_worst_m = a.jump_beyond_hips_worst_m.max(s.jump_beyond_hips_m);
+        a.size_kept_pct += s.size_kept_pct * f;
+        a.joint_line_cut_pct += s.joint_line_cut_pct * f;
+        if let Some(h) = s.headroom_pct {
+            (headroom, headroom_frames) = (headroom + h * f, headroom_frames + f);
+        }
     }
+    a.headroom_pct = (headroom_frames > 0.0).then(|| headroom / headroom_frames);
     let (frames, shots) = (a.frames.max(1) as f64, a.shots.max(1) as f64);
-    for x in [&mut a.on_third_pct, &mut a.all_joints_pct, &mut a.head_pct, &mut a.no_joint_pct, &mut a.mean_rotsft_px] {
+    for x in [&mut a.on_third_pct, &mut a.all_joints_pct, &mut a.head_pct, &mut a.no_joint_pct, &mut a.mean_rotsft_px, &mut a.size_kept_pct, &mut a.joint_line_cut_pct] {
         *x /= frames;
     }
     for x in [&mut a.speed_m_s, &mut a.jerk_position_m_s3, &mut a.jerk_angle_deg_s3, &mut a.shake_position_mm, &mut a.shake_angle_deg, &mut a.jump_beyond_hips_m] {
@@ -534,11 +562,11 @@ fn pct(x: Option<f64>) -> String {
     x.map_or("–".into(), |v| format!("{v:.1} %"))
 }
 
-const TABLE_HEAD: &str = "centre within 3 % of a third | all joints on frame | head on frame | no joint on frame | lead room kept (moving frames) | mean camera speed (m/s) | RMS jerk, position (m/s³) | RMS jerk, angles (°/s³) | shake, position (mm) | shake, angles (°) | largest jump beyond hips (m): mean / worst shot |";
+const TABLE_HEAD: &str = "centre within 3 % of a third | all joints on frame | head on frame | no joint on frame | lead room kept (moving frames) | mean camera speed (m/s) | RMS jerk, position (m/s³) | RMS jerk, angles (°/s³) | shake, position (mm) | shake, angles (°) | largest jump beyond hips (m): mean / worst shot | shot size kept | cut at a joint line | headroom |";
 
 fn row(a: &Aggregate) -> String {
     format!(
-        "{} | {} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} / {} |",
+        "{} | {} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} / {} | {} | {} | {} |",
         pct(Some(a.on_third_pct)),
         pct(Some(a.all_joints_pct)),
         pct(Some(a.head_pct)),
@@ -552,6 +580,9 @@ fn row(a: &Aggregate) -> String {
         num(a.shake_angle_deg, 3),
         num(a.jump_beyond_hips_m, 3),
         num(a.jump_beyond_hips_worst_m, 3),
+        pct(Some(a.size_kept_pct)),
+        pct(Some(a.joint_line_cut_pct)),
+        pct(a.headroom_pct),
     )
 }
 
@@ -666,7 +697,7 @@ impl ShotsReport {
         }
         let es = self.sorted_emotions();
         for &method in &self.config.methods {
-            s += &format!("\n### {} (`{}`)\n\n| E | shots | {TABLE_HEAD}\n|---|---|{}\n", method.label(), method.command(), "---|".repeat(11));
+            s += &format!("\n### {} (`{}`)\n\n| E | shots | {TABLE_HEAD}\n|---|---|{}\n", method.label(), method.command(), "---|".repeat(14));
             for &e in &es {
                 let a = aggregate(self.ok(method, Some(e)));
                 s += &format!("| {e} | {} | {}\n", a.shots, row(&a));
@@ -679,7 +710,7 @@ impl ShotsReport {
                 s += &format!("{}\n", jerk_line(ratios));
             }
         }
-        s += &format!("\n### All methods, all E pooled\n\n| method | shots | {TABLE_HEAD} angle shake rising with E |\n|---|---|{}\n", "---|".repeat(12));
+        s += &format!("\n### All methods, all E pooled\n\n| method | shots | {TABLE_HEAD} angle shake rising with E |\n|---|---|{}\n", "---|".repeat(15));
         for &method in &self.config.methods {
             let a = aggregate(self.ok(method, None));
             let m = monotonicity(&self.records, self.clips.len(), method, &es);

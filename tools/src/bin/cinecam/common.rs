@@ -45,6 +45,25 @@ pub fn focal_range(text: &str) -> Result<[f32; 2], String> {
 #[derive(Clone, Copy, Debug)]
 pub struct ShotArg(pub Option<cinecam::shot_size::ShotSize>);
 
+/// The one-line summary `shoot`, `generate` and `direct` print for a trajectory file: the
+/// composition, the framing (the most frequent shot size, headroom, joint-line cuts) and what
+/// the keep-in-frame guard did.
+pub fn trajectory_summary(value: &serde_json::Value) -> String {
+    let s = &value["summary"];
+    let pct = |key: &str| 100.0 * s[key].as_f64().unwrap_or(0.0);
+    let size = s["shot_sizes"].as_object().and_then(|m| m.iter().max_by(|a, b| a.1.as_f64().unwrap_or(0.0).total_cmp(&b.1.as_f64().unwrap_or(0.0))));
+    let size = size.map_or(String::new(), |(name, share)| format!(", {name} in {:.0} % of frames", 100.0 * share.as_f64().unwrap_or(0.0)));
+    let headroom = s["mean_headroom"].as_f64().map_or(String::new(), |h| format!(", headroom {:.0} %", 100.0 * h));
+    format!(
+        "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame{size}{headroom}, {:.0} % cut at a joint line{}",
+        s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
+        pct("frames_within_3pct_of_third"),
+        pct("frames_actor_fully_on_frame"),
+        pct("frames_cut_at_joint_line"),
+        crate::keep_in_frame::summary_line(value)
+    )
+}
+
 /// The parser of `--shot NAME`.
 pub fn shot(text: &str) -> Result<ShotArg, String> {
     cinecam::shot_size::ShotSize::parse(text, "--shot").map(ShotArg).map_err(|e| e.message)

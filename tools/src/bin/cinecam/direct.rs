@@ -10,7 +10,7 @@ use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster};
 
 use crate::common::{CliResult, load_scene_with_shot, write_text};
-use crate::keep_in_frame::{annotate, guard_shot, summary_line};
+use crate::keep_in_frame::{annotate, guard_shot};
 
 /// Shoot a scene with the rule-based reference director (or a baseline).
 #[derive(clap::Args)]
@@ -80,17 +80,7 @@ pub fn run(args: Args) -> CliResult {
     match args.out {
         Some(path) => {
             write_text(&path, &text)?;
-            let s = &value["summary"];
-            println!(
-                "wrote {}: {} cameras ({source}, E = {}); mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % fully on frame{}",
-                path.display(),
-                cameras.len(),
-                scene.emotion,
-                s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
-                100.0 * s["frames_within_3pct_of_third"].as_f64().unwrap_or(0.0),
-                100.0 * s["frames_actor_fully_on_frame"].as_f64().unwrap_or(0.0),
-                summary_line(&value),
-            );
+            println!("wrote {}: {} cameras ({source}, E = {}); {}", path.display(), cameras.len(), scene.emotion, crate::common::trajectory_summary(&value));
         }
         None => print!("{text}"),
     }

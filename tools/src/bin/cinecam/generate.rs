@@ -11,7 +11,7 @@ use cinecam::scene::trajectory_value;
 use cinecam::{CompositionParams, ExactAdjuster, Placement, Scene};
 
 use crate::common::{CliResult, load_scene_with_shot, write_text};
-use crate::keep_in_frame::{Guarded, annotate, guard_shot, summary_line};
+use crate::keep_in_frame::{Guarded, annotate, guard_shot};
 
 /// Generate a camera trajectory with the generator network G (after the aesthetic adjustment).
 #[derive(clap::Args)]
@@ -114,17 +114,6 @@ fn emit(scene: &Scene, cameras: &[Placement], source: &str, guard: Option<&Guard
     Ok(value)
 }
 
-fn summary(value: &serde_json::Value) -> String {
-    let s = &value["summary"];
-    let guard = summary_line(value);
-    format!(
-        "mean RoTSft {:.1} px, {:.0} % of frames within 3 % of a third, {:.0} % with the actor fully on frame{guard}",
-        s["mean_rotsft_px"].as_f64().unwrap_or(f64::NAN),
-        100.0 * s["frames_within_3pct_of_third"].as_f64().unwrap_or(0.0),
-        100.0 * s["frames_actor_fully_on_frame"].as_f64().unwrap_or(0.0)
-    )
-}
-
 pub fn run_generate(args: GenerateArgs) -> CliResult {
     let scene = scene_with_emotion(&args.scene, args.common.emotion, args.common.shot)?;
     let g = load(&args.common.model, Generator::from_bytes, default_generator)?;
@@ -139,7 +128,7 @@ pub fn run_generate(args: GenerateArgs) -> CliResult {
     let source = if guard.is_some() { "generator+guard" } else { "generator" };
     let value = emit(&scene, &cameras, source, guard.as_ref(), args.json, args.out.as_deref())?;
     if let Some(out) = &args.out {
-        println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, summary(&value));
+        println!("wrote {}: {} cameras (G, E = {}); {}", out.display(), cameras.len(), scene.emotion, crate::common::trajectory_summary(&value));
     }
     Ok(())
 }
@@ -173,7 +162,7 @@ pub fn run_shoot(args: ShootArgs) -> CliResult {
     };
     let value = emit(&scene, &cameras, &source, guard.as_ref(), false, Some(&dir.join("trajectory.json")))?;
     let pictures = cinecam_tools::preview::write_previews(&scene, &[(moved_by, &cameras)], dir).map_err(|e| e.to_string())?;
-    println!("shot {} ({} frames, E = {}): {source}; {}", scene.name, cameras.len(), scene.emotion, summary(&value));
+    println!("shot {} ({} frames, E = {}): {source}; {}", scene.name, cameras.len(), scene.emotion, crate::common::trajectory_summary(&value));
     println!("wrote {}", dir.join("trajectory.json").display());
     for p in pictures {
         println!("wrote {}", p.display());
