@@ -1094,6 +1094,33 @@ enum cinecam_status cinecam_measure_framing(const struct cinecam_intrinsics *int
                                             struct cinecam_framing *out_framing);
 
 /**
+ * What `cinecam shoot` and `cinecam adjust --shot` do to a cut's rough camera, with the exact
+ * adjuster: `cinecam_frame_shot` to `size`, then the thirds adjustment, a few passes (the
+ * adjustment's pan moves the rows of a tilted camera, so each pass sizes again from the adjusted
+ * camera; `shot_size::frame_and_adjust`). With `focal_range_mm` (NULL or 2 floats, mm) both the
+ * sizing and the adjustment may zoom within it, as `cinecam_exact_adjust_zoom`.
+ * `CINECAM_SHOT_KEEP` is `cinecam_exact_adjust` (or `_zoom` with a range). Writes the camera to
+ * `out_camera` (6 floats; may equal `camera`), its focal length to `out_focal_length_mm` and the
+ * last adjustment's report to `out_report` (both may be NULL). Refused shots as
+ * `cinecam_frame_shot`; nothing is written.
+ *
+ * # Safety
+ * Every pointer must be valid for its stated length.
+ */
+enum cinecam_status cinecam_exact_adjust_shot(const struct cinecam_exact_adjustor *adjustor,
+                                              const struct cinecam_intrinsics *intrinsics,
+                                              const float *camera,
+                                              size_t camera_len,
+                                              const float *pose,
+                                              size_t pose_len,
+                                              uint32_t size,
+                                              const float *focal_range_mm,
+                                              float *out_camera,
+                                              size_t out_camera_len,
+                                              float *out_focal_length_mm,
+                                              struct cinecam_adjust_report *out_report);
+
+/**
  * A scene from BVH bytes (any rig the built-in maps know: Unity, Mixamo, CMU, Daz, Bandai,
  * LAFAN1), retargeted to the 21 joints, resampled to `fps` (0 for 30), the floor at y = 0,
  * with a rough full-shot camera. Malformed files give `CINECAM_STATUS_PARSE_ERROR` with the line.

@@ -332,7 +332,7 @@ impl Scene {
     /// [`screenplay::shoot_segments`] over the scene's segments (one continuous shot when it
     /// has none): the first cut starts from the scene's camera, later cuts without a camera
     /// from a full shot of their focused actor. A cut with a shot size is dollied to it
-    /// ([`shot_size::frame_shot`], the scene's lens kept) before `adjust` puts it on a third.
+    /// and put on a third by `adjust` ([`shot_size::frame_and_adjust`], the scene's lens kept).
     pub fn shoot(
         &self,
         mut adjust: impl FnMut(&Pose, &Placement) -> Result<Placement>,
@@ -341,10 +341,7 @@ impl Scene {
         let rough = |i: usize, pose: &Pose| if i == 0 { self.camera } else { full_shot_camera(pose, &self.intrinsics, 30.0) };
         let sized = |pose: &Pose, rough: &Placement, shot: Option<ShotSize>| match shot {
             None => adjust(pose, rough),
-            Some(size) => {
-                let framed = shot_size::frame_shot(pose, rough, &self.intrinsics, size, &shot_size::ShotOptions::default())?;
-                adjust(pose, &framed.placement)
-            }
+            Some(size) => shot_size::frame_and_adjust(pose, rough, &self.intrinsics, size, &shot_size::ShotOptions::default(), |c, _| adjust(pose, c)).map(|(c, _)| c),
         };
         screenplay::shoot_segments(&self.shot_segments(), &self.actors(), rough, sized, shoot)
     }

@@ -143,6 +143,11 @@ pub fn crown(pose: &Pose) -> Vec3 {
     landmark(pose, Landmark::Crown)
 }
 
+/// The eyes (a point the skeleton does not have; see [`Landmark`]).
+pub fn eyes(pose: &Pose) -> Vec3 {
+    landmark(pose, Landmark::Eyes)
+}
+
 /// Each foot's sole: below its ankle or toe joint, whichever is lower. A stride puts one
 /// foot nearer the camera, lower in the image, so frame checks take both.
 pub fn soles(pose: &Pose) -> [Vec3; 2] {
@@ -249,6 +254,31 @@ pub fn frame_shot(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
     Ok(FramedShot { placement, focal_length_mm: focal, framing })
 }
 
+/// Passes of [`frame_and_adjust`]: each takes out most of what the adjustment's pan moved.
+const FRAME_AND_ADJUST_PASSES: usize = 3;
+
+/// [`frame_shot`] followed by a thirds adjustment (`adjust`: ψ or the exact solver, given the
+/// sized camera and its lens), done [`FRAME_AND_ADJUST_PASSES`] times: the adjustment's pan moves the rows of a tilted
+/// camera a little, so each later pass sizes the shot again from the adjusted camera (keeping
+/// its column) and adjusts that. What `cinecam shoot`, `adjust --shot` and `eval framing` run.
+/// Returns the camera and its focal length.
+pub fn frame_and_adjust(
+    pose: &Pose,
+    rough: &Placement,
+    intrinsics: &Intrinsics,
+    size: ShotSize,
+    options: &ShotOptions,
+    mut adjust: impl FnMut(&Placement, &Intrinsics) -> Result<Placement>,
+) -> Result<(Placement, f32)> {
+    let (mut camera, mut lens) = (*rough, *intrinsics);
+    for _ in 0..FRAME_AND_ADJUST_PASSES {
+        let shot = frame_shot(pose, &camera, &lens, size, options)?;
+        lens = Intrinsics { focal_length_mm: shot.focal_length_mm, ..lens };
+        camera = adjust(&shot.placement, &lens)?;
+    }
+    Ok((camera, lens.focal_length_mm))
+}
+
 /// Dolly (and zoom) until the image distance from `top` to `bottom` is `span_px`, tilting
 /// so `top` sits on row `top_v` at column `u`. Image size goes as focal length over
 /// distance, so each step rescales by the ratio still missing; it converges in a few steps.
@@ -303,13 +333,30 @@ fn frame_standing(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
     let solve = |bottom: Vec3| fit_span(rough, intrinsics, options, top, top_px, bottom, span);
     let first = solve(nominal)?;
     if !size.cuts_the_body() {
-        return Ok(first);
+        // The sole that projects lowest (the nearer foot of a stride, the lower one under roll)
+        // is the one the bottom rule holds.
+        let lowest = |(p, f): &(Placement, f32)| {
+            let camera = Camera::new(p, &Intrinsics { focal_length_mm: *f, ..*intrinsics });
+            soles(pose).into_iter().max_by(|a, b| camera.project(*a).uv.y.total_cmp(&camera.project(*b).uv.y)).expect("two soles")
+        };
+        let second = solve(lowest(&first))?;
+        return solve(lowest(&second));
     }
     // Never cut at a joint line: move the bottom edge up or down the body, the least first,
-    // until no ankle, knee, waist or elbow is within 5 % of the frame height of it.
+    // until no ankle, knee, waist or elbow row is within 5 % of the frame height of it,
+    // wherever the joint is across the frame (the thirds adjustment pans afterwards).
     let frame_height_m = (top.y - nominal.y) / (bottom_frac - top_frac);
-    let clear = |(p, f): &(Placement, f32)| joint_line_at_bottom(pose, p, &Intrinsics { focal_length_mm: *f, ..*intrinsics }).is_none();
-    if clear(&first) {
+    // The edge's clearance from the nearest joint line (share of the frame height) where the
+    // camera still reads as the size asked for; the first candidate with the rule's 5 % and
+    // the slack wins, else the clearest.
+    let clearance = |(p, f): &(Placement, f32)| {
+        let lens = Intrinsics { focal_length_mm: *f, ..*intrinsics };
+        let camera = Camera::new(p, &lens);
+        (standing_size(pose, &camera) == Some(size)).then(|| joint_line_clearance(pose, &camera))
+    };
+    let wanted = JOINT_LINE_CLEARANCE + JOINT_LINE_SLACK;
+    let mut best = (clearance(&first).unwrap_or(-1.0), first);
+    if best.0 >= wanted {
         return Ok(first);
     }
     for k in 1..=20 {
@@ -318,13 +365,17 @@ fn frame_standing(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
             if shifted.y >= top.y {
                 continue;
             }
-            let candidate = solve(shifted)?;
-            if clear(&candidate) {
+            let Ok(candidate) = solve(shifted) else { continue };
+            let Some(c) = clearance(&candidate) else { continue };
+            if c >= wanted {
                 return Ok(candidate);
+            }
+            if c > best.0 {
+                best = (c, candidate);
             }
         }
     }
-    Ok(first)
+    Ok(best.1)
 }
 
 /// The joints a lying actor's shot of each size shows; the rest may be cut.
@@ -386,6 +437,23 @@ pub fn joint_line_at_bottom(pose: &Pose, placement: &Placement, intrinsics: &Int
         let near_edge = p.depth > 0.0 && (0.0..=size.x).contains(&p.uv.x) && (p.uv.y - size.y).abs() < JOINT_LINE_CLEARANCE * size.y;
         near_edge.then_some(*j)
     })
+}
+
+/// What [`frame_shot`] aims to keep between a joint line and the bottom edge beyond the rule's
+/// 5 %: the thirds adjustment's pan moves the rows of a tilted camera by a percent or two.
+const JOINT_LINE_SLACK: f32 = 0.025;
+
+/// The smallest distance, as a share of the frame height, between the bottom edge's row and a
+/// joint-line joint in front of the camera, on frame horizontally or not (the thirds
+/// adjustment pans afterwards).
+fn joint_line_clearance(pose: &Pose, camera: &Camera) -> f32 {
+    let h = camera.size().y;
+    JOINT_LINES
+        .iter()
+        .map(|(j, _)| camera.project(pose.position(*j)))
+        .filter(|p| p.depth > 0.0)
+        .map(|p| (p.uv.y - h).abs() / h)
+        .fold(f32::INFINITY, f32::min)
 }
 
 /// A joint line's name ("left knee", "waist", ...) for the joint [`joint_line_at_bottom`] gives.
@@ -615,11 +683,11 @@ mod tests {
     #[test]
     fn too_close_is_an_error_that_names_the_fix() {
         let pose = standing();
-        let i = Intrinsics { focal_length_mm: 14.0, ..Intrinsics::default() };
+        let i = Intrinsics { focal_length_mm: 8.0, ..Intrinsics::default() };
         let e = frame_shot(&pose, &rough(&pose), &i, ShotSize::CloseUp, &ShotOptions::default()).unwrap_err();
         assert!(e.message.contains("close-up") && e.message.contains("focal range"), "{}", e.message);
         // With room to zoom the same camera makes the close-up.
-        let zoomed = frame_shot(&pose, &rough(&pose), &i, ShotSize::CloseUp, &ShotOptions { focal_range_mm: Some([14.0, 135.0]) }).unwrap();
+        let zoomed = frame_shot(&pose, &rough(&pose), &i, ShotSize::CloseUp, &ShotOptions { focal_range_mm: Some([10.0, 135.0]) }).unwrap();
         assert_eq!(zoomed.framing.size, Some(ShotSize::CloseUp));
     }
 }

@@ -685,6 +685,7 @@ fn row_internal_error_forced_panic_through_every_guarded_export() {
             // Shot sizes (src/ffi/shot_size.rs).
             ("cinecam_frame_shot", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_frame_shot(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, CINECAM_SHOT_FULL, std::ptr::null(), o.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) })),
             ("cinecam_measure_framing", Box::new(|| { let mut o = std::mem::zeroed(); cinecam_measure_framing(&f.intr, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, &mut o) })),
+            ("cinecam_exact_adjust_shot", Box::new(|| { let mut o = [0.0f32; 6]; cinecam_exact_adjust_shot(a, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, CINECAM_SHOT_FULL, std::ptr::null(), o.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) })),
             // The live loop (src/ffi.rs, src/ffi/live_generator.rs).
             ("cinecam_trajectory_new", Box::new(|| { let mut h = std::ptr::null_mut(); let s = cinecam_trajectory_new(cams.as_ptr(), cams.len(), 30.0, &mut h); assert!(h.is_null()); s })),
             ("cinecam_trajectory_duration", Box::new(|| { let mut d = 0.0; cinecam_trajectory_duration(traj, &mut d) })),
@@ -803,6 +804,22 @@ fn rows_shot_size() {
     let s = unsafe { cinecam_frame_shot(&wide, f.pose.as_ptr(), 126, f.camera.as_ptr(), 6, CINECAM_SHOT_CLOSE_UP, std::ptr::null(), untouched.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) };
     expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_frame_shot", "give a focal range");
     assert_eq!(untouched, [7.0f32; 6], "refused calls write nothing");
+    // The whole pipeline with the exact adjuster: the size, on the third, no joint-line cut.
+    let mut adjustor = std::ptr::null_mut();
+    expect(unsafe { cinecam_exact_adjustor_new(std::ptr::null(), &mut adjustor) }, CINECAM_STATUS_OK, "", "");
+    for size in [CINECAM_SHOT_FULL, CINECAM_SHOT_MEDIUM, CINECAM_SHOT_CLOSE_UP] {
+        let mut report = unsafe { std::mem::zeroed::<cinecam_adjust_report>() };
+        let s = unsafe { cinecam_exact_adjust_shot(adjustor, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, size, std::ptr::null(), out.as_mut_ptr(), 6, &mut focal, &mut report) };
+        expect(s, CINECAM_STATUS_OK, "", "");
+        let mut measured = cinecam_framing::default();
+        expect(unsafe { cinecam_measure_framing(&f.intr, f.pose.as_ptr(), 126, out.as_ptr(), 6, &mut measured) }, CINECAM_STATUS_OK, "", "");
+        assert_eq!((measured.size, measured.cut_at_joint, focal), (size, -1, f.intr.focal_length_mm), "size {size}");
+        assert!(report.solved == 1 && report.rotsft_after_px <= 1.0, "size {size}: {report:?}");
+    }
+    let s = unsafe { cinecam_exact_adjust_shot(adjustor, &f.intr, f.camera.as_ptr(), 6, f.pose.as_ptr(), 126, 7, std::ptr::null(), untouched.as_mut_ptr(), 6, std::ptr::null_mut(), std::ptr::null_mut()) };
+    expect(s, CINECAM_STATUS_INVALID_ARGUMENT, "cinecam_exact_adjust_shot", "size is 7");
+    assert_eq!(untouched, [7.0f32; 6]);
+    unsafe { cinecam_exact_adjustor_free(adjustor) };
 }
 
 /// The keep-in-frame guard through the C ABI: it turns a camera that lost the actor, its

@@ -1,9 +1,10 @@
 //! The C ABI of shot sizes (`crate::shot_size`): frame a camera to a size, and read the size,
 //! headroom, lead room and any joint-line cut off a camera.
 
-use super::{FfiError, cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write};
+use super::{AdjustCall, FfiError, cinecam_adjust_report, cinecam_exact_adjustor, cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write};
+use crate::adjust::{AdjustOptions, ExactAdjuster};
 use crate::intrinsics::Intrinsics;
-use crate::shot_size::{Framing, ShotOptions, ShotSize, frame_shot, measure};
+use crate::shot_size::{Framing, ShotOptions, ShotSize, frame_and_adjust, frame_shot, measure};
 
 /// `size` for `cinecam_frame_shot`: keep the camera's own size (the camera is returned as given).
 /// In `cinecam_framing.size`: no size applies (the eyes are off frame, or a lying actor is cut).
@@ -78,6 +79,17 @@ fn read_size(size: u32) -> Result<Option<ShotSize>, FfiError> {
     })
 }
 
+/// # Safety
+/// `focal_range_mm` must be NULL or point to 2 readable floats.
+unsafe fn read_range(focal_range_mm: *const f32) -> Result<Option<[f32; 2]>, FfiError> {
+    if focal_range_mm.is_null() {
+        return Ok(None);
+    }
+    let r = unsafe { input(focal_range_mm, 2, "focal_range_mm") }?;
+    crate::adjust::check_focal_range([r[0], r[1]], "focal range")?;
+    Ok(Some([r[0], r[1]]))
+}
+
 /// Frames `camera` (6 floats) to shot `size` for `pose` (126 floats): dollies it along its line
 /// to the framed part of the body and tilts it, so the frame's edges fall where the size puts
 /// them (docs/CONVENTIONS.md, "Shot sizes"), never on a joint line. Its pan keeps the actor
@@ -109,12 +121,7 @@ pub unsafe extern "C" fn cinecam_frame_shot(
     guard("cinecam_frame_shot", || unsafe {
         let i = reference(intrinsics, "intrinsics")?.to_core()?;
         let size = read_size(size)?;
-        let range = if focal_range_mm.is_null() {
-            None
-        } else {
-            let r = input(focal_range_mm, 2, "focal_range_mm")?;
-            Some([r[0], r[1]])
-        };
+        let range = read_range(focal_range_mm)?;
         let pose = read_pose(pose, pose_len)?;
         let camera = read_camera(camera, camera_len)?;
         expect_len(out_camera_len, 6, "out_camera", "floats [x, y, z, yaw, pitch, roll]")?;
@@ -158,3 +165,64 @@ pub unsafe extern "C" fn cinecam_measure_framing(
         write(out_framing, measure(&pose, &camera, &i).into(), "out_framing")
     })
 }
+
+/// What `cinecam shoot` and `cinecam adjust --shot` do to a cut's rough camera, with the exact
+/// adjuster: `cinecam_frame_shot` to `size`, then the thirds adjustment, a few passes (the
+/// adjustment's pan moves the rows of a tilted camera, so each pass sizes again from the adjusted
+/// camera; `shot_size::frame_and_adjust`). With `focal_range_mm` (NULL or 2 floats, mm) both the
+/// sizing and the adjustment may zoom within it, as `cinecam_exact_adjust_zoom`.
+/// `CINECAM_SHOT_KEEP` is `cinecam_exact_adjust` (or `_zoom` with a range). Writes the camera to
+/// `out_camera` (6 floats; may equal `camera`), its focal length to `out_focal_length_mm` and the
+/// last adjustment's report to `out_report` (both may be NULL). Refused shots as
+/// `cinecam_frame_shot`; nothing is written.
+///
+/// # Safety
+/// Every pointer must be valid for its stated length.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn cinecam_exact_adjust_shot(
+    adjustor: *const cinecam_exact_adjustor,
+    intrinsics: *const cinecam_intrinsics,
+    camera: *const f32,
+    camera_len: usize,
+    pose: *const f32,
+    pose_len: usize,
+    size: u32,
+    focal_range_mm: *const f32,
+    out_camera: *mut f32,
+    out_camera_len: usize,
+    out_focal_length_mm: *mut f32,
+    out_report: *mut cinecam_adjust_report,
+) -> cinecam_status {
+    guard("cinecam_exact_adjust_shot", || unsafe {
+        let base = &reference(adjustor, "adjustor")?.inner;
+        let size = read_size(size)?;
+        let range = read_range(focal_range_mm)?;
+        let adjuster = match range {
+            Some(r) => ExactAdjuster::new(AdjustOptions { focal_range_mm: Some(r), ..*base.options() })?.with_line_rule(base.line_rule())?,
+            None => *base,
+        };
+        let mut focal = f32::NAN;
+        let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
+        one.run(|pose, c0, i, _| {
+            let (sized, lens) = match size {
+                None => (*c0, *i),
+                Some(size) => {
+                    let mut last = (*c0, *i);
+                    frame_and_adjust(pose, c0, i, size, &ShotOptions { focal_range_mm: range }, |c, lens| {
+                        last = (*c, *lens);
+                        adjuster.adjust(pose, c, lens).map(|a| a.placement)
+                    })?;
+                    last
+                }
+            };
+            let a = adjuster.adjust(pose, &sized, &lens)?;
+            focal = a.focal_length_mm;
+            Ok((a.placement, Some(cinecam_adjust_report::new(&a.metrics, a.method as u32, a.solved))))
+        })?;
+        if !out_focal_length_mm.is_null() {
+            write(out_focal_length_mm, focal, "out_focal_length_mm")?;
+        }
+        Ok(())
+    })
+}
+

@@ -2,5 +2,6 @@
 
 pub mod adjustment;
 pub mod director;
+pub mod framing;
 pub mod paper;
 pub mod shots;

@@ -937,9 +937,9 @@ mod tests {
         let mut scene = demo_scene("walking_past").unwrap();
         scene.emotion = 2.0;
         let models = Models::default();
-        // The example names a shot size: the start is the exact adjustment of the camera sized to it.
-        let sized = cinecam::shot_size::frame_shot(&scene.frames[0], &scene.camera, &scene.intrinsics, scene.shot.unwrap(), &Default::default()).unwrap().placement;
-        let start = ExactAdjuster::default().adjust(&scene.frames[0], &sized, &scene.intrinsics).unwrap().placement;
+        // The example names a shot size: the start is framed to it and adjusted, as `shoot` does.
+        let exact = |c: &Placement, i: &Intrinsics| ExactAdjuster::default().adjust(&scene.frames[0], c, i).map(|a| a.placement);
+        let (start, _) = cinecam::shot_size::frame_and_adjust(&scene.frames[0], &scene.camera, &scene.intrinsics, scene.shot.unwrap(), &Default::default(), exact).unwrap();
         let settings = DirectorSettings { seed: 3, fps: scene.fps, ..Default::default() };
         let d = direct(&scene.frames, &Emotion::Constant(2.0), &start, &scene.intrinsics, &settings).unwrap().cameras;
         assert_eq!(shoot(Method::Director, &scene, &models, 3).unwrap(), d);

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use cinecam::shot_size::{ShotOptions, ShotSize, frame_shot, joint_line_name, measure};
+use cinecam::shot_size::{ShotOptions, ShotSize, frame_and_adjust, joint_line_name, measure};
 use cinecam::{AdjustOptions, ExactAdjuster, Intrinsics, scene::placement_json};
 use serde_json::json;
 
@@ -12,7 +12,8 @@ use crate::common::{CliResult, load_scene_with_shot};
 #[derive(clap::Args)]
 #[command(after_help = "Examples:\n  cinecam adjust examples/standing_talk.json\n  cinecam adjust examples/sitting.json --frame 30 --json\n  cinecam adjust examples/standing_talk.json --focal-range 18,135\n  cinecam adjust examples/walking_past.json --shot medium --json\n\n\
 With a shot size (the scene's `shot`, or --shot) the camera is first dollied to it: the frame's\n\
-edges where docs/CONVENTIONS.md \"Shot sizes\" puts them, never on a joint line.\n\
+edges where docs/CONVENTIONS.md \"Shot sizes\" puts them, never on a joint line. RoTSft and AdjDis\n\
+then compare with the scene's camera; VisAcc with the sized one (a size changes what is shown).\n\
 The adjuster tries, in order: pan/tilt, pan/tilt + roll, zoom + pan/tilt (only with --focal-range:\n\
 the focal length in MIN–MAX mm nearest the scene's that keeps every joint's visibility), then a\n\
 dolly/truck/crane of up to 2 m; if none reaches the line it turns part of the way (\"partial\").\n\
@@ -43,16 +44,28 @@ pub fn run(args: Args) -> CliResult {
     })?;
     let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: args.focal_range, ..AdjustOptions::default() }).map_err(|e| e.to_string())?;
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
+    // With a shot size: frame it (dolly, or zoom within --focal-range) and adjust, as `shoot`
+    // does; the table shows the last sizing pass's camera as the one adjusted.
     let (rough, lens) = match scene.shot {
         None => (scene.camera, scene.intrinsics),
         Some(size) => {
-            let framed = frame_shot(pose, &scene.camera, &scene.intrinsics, size, &ShotOptions { focal_range_mm: args.focal_range }).map_err(place)?;
-            (framed.placement, Intrinsics { focal_length_mm: framed.focal_length_mm, ..scene.intrinsics })
+            let options = ShotOptions { focal_range_mm: args.focal_range };
+            let mut sized = (scene.camera, scene.intrinsics);
+            frame_and_adjust(pose, &scene.camera, &scene.intrinsics, size, &options, |c, lens| {
+                sized = (*c, *lens);
+                adjuster.adjust(pose, c, lens).map(|a| a.placement)
+            })
+            .map_err(place)?;
+            sized
         }
     };
     let a = adjuster.adjust(pose, &rough, &lens).map_err(place)?;
     let framing = measure(pose, &a.placement, &Intrinsics { focal_length_mm: a.focal_length_mm, ..lens });
+    // Before = the scene's camera, so RoTSft and AdjDis span the whole job; VisAcc and the
+    // losses are the adjustment's own (against the sized camera: a size changes what is shown).
     let m = &a.metrics;
+    let rotsft_before = cinecam::composition::evaluate(pose, &scene.camera, &scene.intrinsics, &Default::default()).rotsft_px;
+    let adjdis = (a.placement.position - scene.camera.position).length();
     if args.json {
         let out = json!({
             "scene": scene.name,
@@ -60,8 +73,8 @@ pub fn run(args: Args) -> CliResult {
             "method": a.method.name(),
             "solved": a.solved,
             "focal_range_mm": args.focal_range,
-            "before": { "rotsft_px": m.rotsft_before_px, "visacc_pct": 100.0, "adjdis_m": 0.0, "camera": placement_json(&scene.camera), "focal_length_mm": scene.intrinsics.focal_length_mm },
-            "after": { "rotsft_px": m.rotsft_after_px, "visacc_pct": m.visacc_pct, "adjdis_m": m.adjdis_m, "camera": placement_json(&a.placement), "focal_length_mm": a.focal_length_mm },
+            "before": { "rotsft_px": rotsft_before, "visacc_pct": 100.0, "adjdis_m": 0.0, "camera": placement_json(&scene.camera), "focal_length_mm": scene.intrinsics.focal_length_mm },
+            "after": { "rotsft_px": m.rotsft_after_px, "visacc_pct": m.visacc_pct, "adjdis_m": adjdis, "camera": placement_json(&a.placement), "focal_length_mm": a.focal_length_mm },
             "shot": {
                 "requested": ShotSize::name_or_keep(scene.shot),
                 "sized_camera": placement_json(&rough),
@@ -82,9 +95,9 @@ pub fn run(args: Args) -> CliResult {
     };
     println!("scene {} (frame {} of {}), {} mm, {}x{}", scene.name, args.frame, scene.frames.len(), scene.intrinsics.focal_length_mm, scene.intrinsics.width_px, scene.intrinsics.height_px);
     println!("{:<12}{:>14}{:>14}", "", "before", "after");
-    println!("{:<12}{:>14}{:>14}", "RoTSft (px)", px(m.rotsft_before_px), px(m.rotsft_after_px));
+    println!("{:<12}{:>14}{:>14}", "RoTSft (px)", px(rotsft_before), px(m.rotsft_after_px));
     println!("{:<12}{:>14}{:>14.1}", "VisAcc (%)", "-", m.visacc_pct);
-    println!("{:<12}{:>14}{:>14.3}", "AdjDis (m)", "-", m.adjdis_m);
+    println!("{:<12}{:>14}{:>14.3}", "AdjDis (m)", "-", adjdis);
     println!("camera before {}", cam(&scene.camera));
     println!("camera after  {}", cam(&a.placement));
     if rough != scene.camera {

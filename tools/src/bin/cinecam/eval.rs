@@ -70,6 +70,21 @@ The test sets are built into --data on first use (seconds) and reused while thei
     },
     /// Every camera method on real capture (BVH files or folders) at several emotions: framing, lead room, speed, jerk, shake, jumps.
     Shots(ShotsArgs),
+    /// Shot sizes framed from camera-operator cameras on real capture (BVH files or folders): reached, kept after the thirds adjustment, joint-line cuts, headroom.
+    #[command(after_help = "Examples:\n  cinecam eval framing ../shared/mocap/bandai-1/data ../shared/mocap/cmu\n  cinecam eval framing my_takes/ --frames 8 --focal-range 18,135")]
+    Framing {
+        /// BVH files or folders (searched recursively).
+        #[arg(required = true)]
+        inputs: Vec<std::path::PathBuf>,
+        /// Poses per clip: frame 0 and seeded random frames.
+        #[arg(long, default_value_t = 4, value_parser = crate::common::count(1000))]
+        frames: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Also frame with zoom within MIN,MAX mm (a second table).
+        #[arg(long, value_name = "MIN,MAX", value_parser = crate::common::focal_range)]
+        focal_range: Option<[f32; 2]>,
+    },
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -79,6 +94,7 @@ pub fn run(args: Args) -> CliResult {
         Which::Director { takes, plot, mocap } => director(takes, plot, &mocap),
         Which::Paper { models, data, mocap, write, img, psi_pairs, synthetic } => paper(models, data, mocap, write, img, psi_pairs, synthetic),
         Which::Shots(a) => shots(a),
+        Which::Framing { inputs, frames, seed, focal_range } => framing(&inputs, frames, seed, focal_range),
     }
 }
 
@@ -432,6 +448,64 @@ fn shots(args: ShotsArgs) -> CliResult {
     }
     if let Some(dir) = &args.out {
         eprintln!("wrote the scenes and trajectories under {}", dir.display());
+    }
+    Ok(())
+}
+
+/// `eval framing`: every shot size from camera-operator cameras on real poses.
+fn framing(inputs: &[std::path::PathBuf], frames: usize, seed: u64, focal_range: Option<[f32; 2]>) -> CliResult {
+    use cinecam::shot_size::{ShotOptions, ShotSize};
+    use cinecam_tools::eval::framing::{cases, outcome, summarise};
+    let files = crate::common::bvh_files(inputs)?;
+    let options = cinecam::bvh::ImportOptions::default();
+    let (clips, skipped) = crate::common::import_each(&files, |name, _, bytes| {
+        cinecam::bvh::import_bvh(bytes, &options).map(|c| (name.to_string(), c.grounded_frames())).map_err(|e| format!("{name}: {e}"))
+    })?;
+    let cases = cases(&clips, frames, seed);
+    let start = std::time::Instant::now();
+    let lenses: Vec<(String, ShotOptions)> = std::iter::once(("dolly only (the lens kept)".to_string(), ShotOptions::default()))
+        .chain(focal_range.map(|[a, b]| (format!("zoom within {a}–{b} mm, then dolly"), ShotOptions { focal_range_mm: Some([a, b]) })))
+        .collect();
+    let bar = progress_bar((lenses.len() * ShotSize::ALL.len()) as u64, "framing");
+    let mut tables = Vec::new();
+    for (label, lens) in &lenses {
+        let mut rows = Vec::new();
+        for size in ShotSize::ALL {
+            let s = summarise(&cases.iter().map(|c| outcome(c, size, lens)).collect::<Vec<_>>());
+            let pct = |k: usize, of: usize| format!("{:.1} %", 100.0 * k as f64 / of.max(1) as f64);
+            rows.push(format!(
+                "| {} | {} | {} | {} | {} | {} | {} | {:.2} % | {:.2} |",
+                size.name(),
+                s.cases,
+                pct(s.framed, s.cases),
+                pct(s.refused_too_close, s.cases),
+                pct(s.reached, s.framed),
+                pct(s.kept_after_adjust, s.framed),
+                pct(s.cut_at_joint_line, s.framed),
+                100.0 * s.top_error_median,
+                s.moved_median_m
+            ));
+            bar.inc(1);
+        }
+        tables.push((label.clone(), rows));
+    }
+    bar.finish_and_clear();
+    println!(
+        "{} clips ({} files not imported), {} poses with a camera-operator camera each (`sampling::operator_camera`, seed {seed}), {} sizes each, in {:.1} s.\n",
+        clips.len(),
+        skipped.len(),
+        cases.len(),
+        ShotSize::ALL.len(),
+        start.elapsed().as_secs_f64()
+    );
+    for (label, rows) in tables {
+        println!("{label}:\n");
+        println!("| size | cases | framed | refused: too close | reads as the size | still after the thirds adjustment | cut at a joint line | headroom / eye-line error (median, % of height) | camera moved (median, m) |");
+        println!("|---|---|---|---|---|---|---|---|---|");
+        for r in rows {
+            println!("{r}");
+        }
+        println!();
     }
     Ok(())
 }
