@@ -120,7 +120,7 @@ public:
         return adjust(intrinsics, camera, pose.data(), pose.size(), report);
     }
 
-    /// What `adjust_zoom` returns: the camera and the focal length (mm) to give it.
+    /// What `adjust_zoom` and `adjust_shot` return: the camera and the focal length (mm) to give it.
     struct zoomed {
         placement camera;
         float focal_length_mm;
@@ -146,9 +146,54 @@ public:
         return adjust_zoom(intrinsics, camera, pose.data(), pose.size(), focal_min_mm, focal_max_mm, report);
     }
 
+    /// What `cinecam shoot` and `cinecam adjust --shot` do to a rough camera: `cinecam::frame_shot` to
+    /// shot `size` (CINECAM_SHOT_*) by a dolly, then `adjust` onto a third, a few passes (the adjustment's
+    /// pan moves the rows of a tilted camera, so each pass sizes again from the adjusted camera). The focal
+    /// length is kept (`focal_length_mm` is the intrinsics' own); CINECAM_SHOT_KEEP is `adjust`. `report`
+    /// (the last adjustment's) may be null. A size that is not CINECAM_SHOT_* or a shot no camera can make
+    /// from here throws error(CINECAM_STATUS_INVALID_ARGUMENT) saying what to change.
+    /// Example: `auto s = adjustor.adjust_shot(intr, c0, pose, CINECAM_SHOT_MEDIUM_CLOSE);`
+    zoomed adjust_shot(const cinecam_intrinsics& intrinsics, const placement& camera, const float* pose,
+                       std::size_t pose_len, std::uint32_t size, cinecam_adjust_report* report = nullptr) const {
+        return adjust_shot_within(intrinsics, camera, pose, pose_len, size, nullptr, report);
+    }
+
+    zoomed adjust_shot(const cinecam_intrinsics& intrinsics, const placement& camera, const std::vector<float>& pose,
+                       std::uint32_t size, cinecam_adjust_report* report = nullptr) const {
+        return adjust_shot(intrinsics, camera, pose.data(), pose.size(), size, report);
+    }
+
+    /// As above, and both the sizing and the adjustment may zoom within [`focal_min_mm`, `focal_max_mm`]
+    /// (1 <= min <= max <= 2000): the sizing zooms first and dollies for what the range cannot reach, the
+    /// adjustment as `adjust_zoom`; CINECAM_SHOT_KEEP is `adjust_zoom`. Give the camera the returned
+    /// focal_length_mm. Example: `auto s = adjustor.adjust_shot(intr, c0, pose, CINECAM_SHOT_CLOSE_UP, 18, 135);`
+    zoomed adjust_shot(const cinecam_intrinsics& intrinsics, const placement& camera, const float* pose,
+                       std::size_t pose_len, std::uint32_t size, float focal_min_mm, float focal_max_mm,
+                       cinecam_adjust_report* report = nullptr) const {
+        const float range[2] = {focal_min_mm, focal_max_mm};
+        return adjust_shot_within(intrinsics, camera, pose, pose_len, size, range, report);
+    }
+
+    zoomed adjust_shot(const cinecam_intrinsics& intrinsics, const placement& camera, const std::vector<float>& pose,
+                       std::uint32_t size, float focal_min_mm, float focal_max_mm,
+                       cinecam_adjust_report* report = nullptr) const {
+        return adjust_shot(intrinsics, camera, pose.data(), pose.size(), size, focal_min_mm, focal_max_mm, report);
+    }
+
     const cinecam_exact_adjustor* get() const noexcept { return handle_.get(); }
 
 private:
+    // `focal_range_mm`: null (dolly only) or 2 floats [min, max].
+    zoomed adjust_shot_within(const cinecam_intrinsics& intrinsics, const placement& camera, const float* pose,
+                              std::size_t pose_len, std::uint32_t size, const float* focal_range_mm,
+                              cinecam_adjust_report* report) const {
+        zoomed out{};
+        detail::check(cinecam_exact_adjust_shot(handle_.get(), &intrinsics, camera.data(), camera.size(), pose, pose_len,
+                                                size, focal_range_mm, out.camera.data(), out.camera.size(),
+                                                &out.focal_length_mm, report));
+        return out;
+    }
+
     std::unique_ptr<cinecam_exact_adjustor, detail::adjustor_deleter> handle_;
 };
 

@@ -201,6 +201,72 @@ int main(int argc, char** argv) {
         CHECK(status_of([&] { cinecam::measure_framing(lens, pose.data(), 125, scene.camera()); }) == CINECAM_STATUS_INVALID_LENGTH);
     }
 
+    {   // adjust_shot: frame to a size, then onto a third, a few passes. Every size, with and without a focal
+        // range, measures back as that size with the lens returned, never cut at a joint line, solved on a
+        // third; keep is adjust (adjust_zoom with a range); a close-up from far away with a long enough range
+        // only zooms, the camera where it was.
+        const cinecam_intrinsics lens = scene.intrinsics();
+        for (std::uint32_t size = CINECAM_SHOT_LONG; size <= CINECAM_SHOT_CLOSE_UP; size++) {
+            for (const bool zoom : {false, true}) {
+                cinecam_adjust_report r{};
+                const auto s = zoom ? adjustor.adjust_shot(lens, scene.camera(), pose, size, 18.0f, 135.0f, &r)
+                                    : adjustor.adjust_shot(lens, scene.camera(), pose.data(), pose.size(), size, &r);
+                CHECK(zoom ? (s.focal_length_mm >= 18.0f && s.focal_length_mm <= 135.0f) : s.focal_length_mm == lens.focal_length_mm);
+                cinecam_intrinsics shot_lens = lens;
+                shot_lens.focal_length_mm = s.focal_length_mm;
+                const cinecam_framing f = cinecam::measure_framing(shot_lens, pose.data(), pose.size(), s.camera);
+                CHECK(f.size == size && f.cut_at_joint == -1);
+                CHECK(r.solved == 1 && r.rotsft_after_px >= 0.0f && r.rotsft_after_px <= 1.0f);
+                CHECK(cinecam::evaluate_composition(shot_lens, s.camera, pose.data(), pose.size()).rotsft_px <= 1.0f);
+            }
+        }
+        cinecam_adjust_report kr{}, ar{};
+        const auto kept = adjustor.adjust_shot(lens, scene.camera(), pose, CINECAM_SHOT_KEEP, &kr);
+        const cinecam::placement adjusted = adjustor.adjust(lens, scene.camera(), pose, &ar);
+        CHECK(kept.camera == adjusted && kept.focal_length_mm == lens.focal_length_mm);
+        CHECK(kr.rotsft_before_px == ar.rotsft_before_px && kr.rotsft_after_px == ar.rotsft_after_px && kr.adjdis_m == ar.adjdis_m &&
+              kr.visacc_pct == ar.visacc_pct && kr.aesthetic_loss == ar.aesthetic_loss && kr.method == ar.method &&
+              kr.solved == ar.solved);  // field by field: the padding is not written
+        const auto kept_zoom = adjustor.adjust_shot(lens, scene.camera(), pose, CINECAM_SHOT_KEEP, 18.0f, 135.0f);
+        const auto zoom = adjustor.adjust_zoom(lens, scene.camera(), pose, 18.0f, 135.0f);
+        CHECK(kept_zoom.camera == zoom.camera && kept_zoom.focal_length_mm == zoom.focal_length_mm);
+
+        const auto head_distance = [&](const cinecam::placement& c) {  // to the Head joint (pose index 4)
+            return std::hypot(c[0] - pose[24], c[1] - pose[25], c[2] - pose[26]);
+        };
+        const auto dollied = adjustor.adjust_shot(lens, scene.camera(), pose, CINECAM_SHOT_CLOSE_UP);
+        CHECK(dollied.focal_length_mm == lens.focal_length_mm && head_distance(dollied.camera) < 0.5f * head_distance(scene.camera()));
+        cinecam_adjust_report zr{};
+        const auto far = adjustor.adjust_shot(lens, scene.camera(), pose, CINECAM_SHOT_CLOSE_UP, 18.0f, 300.0f, &zr);
+        CHECK(far.focal_length_mm > lens.focal_length_mm && far.focal_length_mm <= 300.0f && zr.solved == 1 && zr.adjdis_m < 1e-4f);
+        for (int k = 0; k < 3; k++) CHECK(std::fabs(far.camera[k] - scene.camera()[k]) < 1e-5f);
+        cinecam_intrinsics far_lens = lens;
+        far_lens.focal_length_mm = far.focal_length_mm;
+        CHECK(cinecam::measure_framing(far_lens, pose.data(), pose.size(), far.camera).size == CINECAM_SHOT_CLOSE_UP);
+
+        try {
+            adjustor.adjust_shot(lens, scene.camera(), pose, 9);
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "size is 9") != nullptr);
+        }
+        try {
+            adjustor.adjust_shot(lens, scene.camera(), pose, CINECAM_SHOT_CLOSE_UP, 135.0f, 18.0f);
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "min is larger than max") != nullptr);
+        }
+        cinecam_intrinsics wide = lens;
+        wide.focal_length_mm = 10.0f;  // a close-up would need the camera nearer than the near clip + 0.15 m
+        try {
+            adjustor.adjust_shot(wide, scene.camera(), pose, CINECAM_SHOT_CLOSE_UP);
+            CHECK(false);
+        } catch (const cinecam::error& e) {
+            CHECK(e.status() == CINECAM_STATUS_INVALID_ARGUMENT && std::strstr(e.what(), "give a focal range") != nullptr);
+        }
+        CHECK(status_of([&] { adjustor.adjust_shot(lens, scene.camera(), pose.data(), 125, CINECAM_SHOT_FULL); }) == CINECAM_STATUS_INVALID_LENGTH);
+    }
+
     std::printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

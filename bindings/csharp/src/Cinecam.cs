@@ -471,6 +471,98 @@ namespace Cinecam
             return result;
         }
 
+        /// <summary>What <c>cinecam shoot</c> and <c>cinecam adjust --shot</c> do to a rough camera: frames
+        /// <paramref name="camera"/> (6 floats) to shot <paramref name="size"/> for <paramref name="pose"/> (126 floats) by a dolly
+        /// (as <see cref="Shot.Frame(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, ShotSize, out float, out Framing)"/>),
+        /// then moves it onto its rule-of-thirds line (as <see cref="Adjust(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, Span{float})"/>),
+        /// a few passes: the adjustment's pan moves the rows of a tilted camera, so each pass sizes again from the adjusted camera.
+        /// The focal length is kept. <see cref="ShotSize.Keep"/> is Adjust. Returns the last adjustment's report.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="outCamera">Receives the camera, 6 floats; may be the same memory as camera.</param>
+        /// <param name="focalLengthMm">The camera's focal length: intrinsics.FocalLengthMm.</param>
+        /// <exception cref="CinecamException">InvalidArgument for a size that is not a <see cref="ShotSize"/> or a shot no camera can
+        /// make from here (the message says what to change: start further away, or give a focal range); otherwise as Adjust.
+        /// Nothing is written when it throws.</exception>
+        public AdjustReport AdjustShot(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, ShotSize size,
+            Span<float> outCamera, out float focalLengthMm)
+        {
+            return AdjustShot(intrinsics, camera, pose, size, null, outCamera, out focalLengthMm);
+        }
+
+        /// <summary>As <see cref="AdjustShot(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, ShotSize, Span{float}, out float)"/>,
+        /// and both the sizing and the adjustment may zoom within [<paramref name="focalMinMm"/>, <paramref name="focalMaxMm"/>]
+        /// (1 ≤ min ≤ max ≤ 2000): the sizing zooms first and dollies for what the range cannot reach, the adjustment as
+        /// <see cref="AdjustZoom(Intrinsics, ReadOnlySpan{float}, ReadOnlySpan{float}, float, float, Span{float}, out float)"/>.
+        /// <see cref="ShotSize.Keep"/> is AdjustZoom. Give the camera <paramref name="focalLengthMm"/>. Example:
+        /// <c>adjustor.AdjustShot(intr, c0, pose, ShotSize.MediumClose, 18, 135, c1, out focal)</c>.</summary>
+        /// <param name="intrinsics">The camera's lens and frame; its focal length is where the zoom starts.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="focalMinMm">The shortest focal length the zoom may use, mm.</param>
+        /// <param name="focalMaxMm">The longest focal length the zoom may use, mm.</param>
+        /// <param name="outCamera">Receives the camera, 6 floats; may be the same memory as camera.</param>
+        /// <param name="focalLengthMm">The focal length the shot needs, within the range.</param>
+        /// <exception cref="CinecamException">InvalidArgument for a range outside 1–2000 mm, min &gt; max or NaN; otherwise as the
+        /// overload without a range.</exception>
+        public AdjustReport AdjustShot(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, ShotSize size,
+            float focalMinMm, float focalMaxMm, Span<float> outCamera, out float focalLengthMm)
+        {
+            float* range = stackalloc float[2];
+            range[0] = focalMinMm;
+            range[1] = focalMaxMm;
+            return AdjustShot(intrinsics, camera, pose, size, range, outCamera, out focalLengthMm);
+        }
+
+        /// <summary>As the Span overload of AdjustShot without a focal range, returning the camera as a new 6-float array.</summary>
+        /// <param name="intrinsics">The camera's lens and frame.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="focalLengthMm">The camera's focal length: intrinsics.FocalLengthMm.</param>
+        /// <param name="report">The last adjustment's report.</param>
+        public float[] AdjustShot(Intrinsics intrinsics, float[] camera, float[] pose, ShotSize size, out float focalLengthMm, out AdjustReport report)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            report = AdjustShot(intrinsics, camera, pose, size, result, out focalLengthMm);
+            return result;
+        }
+
+        /// <summary>As the Span overload of AdjustShot with a focal range, returning the camera as a new 6-float array.</summary>
+        /// <param name="intrinsics">The camera's lens and frame; its focal length is where the zoom starts.</param>
+        /// <param name="camera">The rough camera, 6 floats.</param>
+        /// <param name="pose">The actor's pose, 126 floats.</param>
+        /// <param name="size">The shot size to frame.</param>
+        /// <param name="focalMinMm">The shortest focal length the zoom may use, mm.</param>
+        /// <param name="focalMaxMm">The longest focal length the zoom may use, mm.</param>
+        /// <param name="focalLengthMm">The focal length the shot needs, within the range.</param>
+        /// <param name="report">The last adjustment's report.</param>
+        public float[] AdjustShot(Intrinsics intrinsics, float[] camera, float[] pose, ShotSize size, float focalMinMm, float focalMaxMm,
+            out float focalLengthMm, out AdjustReport report)
+        {
+            var result = new float[CinecamLibrary.PlacementFloats];
+            report = AdjustShot(intrinsics, camera, pose, size, focalMinMm, focalMaxMm, result, out focalLengthMm);
+            return result;
+        }
+
+        AdjustReport AdjustShot(Intrinsics intrinsics, ReadOnlySpan<float> camera, ReadOnlySpan<float> pose, ShotSize size, float* range,
+            Span<float> outCamera, out float focalLengthMm)
+        {
+            cinecam_intrinsics n = intrinsics.ToNative();
+            cinecam_adjust_report report;
+            float focal;
+            fixed (float* c = &MemoryMarshal.GetReference(camera))
+            fixed (float* p = &MemoryMarshal.GetReference(pose))
+            fixed (float* o = &MemoryMarshal.GetReference(outCamera))
+                CinecamException.Check(NativeMethods.cinecam_exact_adjust_shot(handle, &n, c, CinecamLibrary.Len(camera.Length),
+                    p, CinecamLibrary.Len(pose.Length), (uint)size, range, o, CinecamLibrary.Len(outCamera.Length), &focal, &report));
+            focalLengthMm = focal;
+            return AdjustReport.FromNative(report);
+        }
+
         /// <summary>True after Dispose; a call that needs the native object then throws ObjectDisposedException.</summary>
         public bool IsDisposed { get { return handle.IsClosed; } }
 

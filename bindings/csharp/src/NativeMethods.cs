@@ -722,6 +722,19 @@ namespace Cinecam.Native
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         public static extern cinecam_status cinecam_measure_framing(cinecam_intrinsics* intrinsics, float* pose, UIntPtr pose_len,
             float* camera, UIntPtr camera_len, cinecam_framing* out_framing);
+
+        /// <summary>What <c>cinecam shoot</c> and <c>cinecam adjust --shot</c> do to a rough camera, with the exact adjuster:
+        /// <see cref="cinecam_frame_shot"/> to <paramref name="size"/> (a <c>CINECAM_SHOT_*</c>), then the thirds adjustment of
+        /// <see cref="cinecam_exact_adjust"/>, a few passes (each pass sizes again from the adjusted camera). With
+        /// <paramref name="focal_range_mm"/> (NULL or 2 floats [min, max], 1–2000 mm) both the sizing and the adjustment may zoom
+        /// within it, as <see cref="cinecam_exact_adjust_zoom"/>. <c>CINECAM_SHOT_KEEP</c> is <c>cinecam_exact_adjust</c> (or
+        /// <c>_zoom</c> with a range). <paramref name="out_camera"/> (6 floats) may equal camera; <paramref name="out_focal_length_mm"/>
+        /// and <paramref name="out_report"/> (the last adjustment's) may be NULL. Refused shots as <c>cinecam_frame_shot</c>
+        /// (INVALID_ARGUMENT saying what to change); nothing is written.</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern cinecam_status cinecam_exact_adjust_shot(cinecam_exact_adjustor adjustor, cinecam_intrinsics* intrinsics,
+            float* camera, UIntPtr camera_len, float* pose, UIntPtr pose_len, uint size, float* focal_range_mm,
+            float* out_camera, UIntPtr out_camera_len, float* out_focal_length_mm, cinecam_adjust_report* out_report);
     }
 
     /// <summary>The C <c>cinecam_keep_in_frame_options</c>: the guard's safe area and knee as fractions of the frame.</summary>

@@ -1,7 +1,7 @@
 // Whole shots and G live through the C# bindings: BVH import (bindings/testdata/walk.bvh and, where
 // ../shared/mocap is present, a real file), the director on arrays (deterministic per seed), a scene's
 // screenplay by G and by the director, GeneratorLiveStream at host rates other than G's own, the
-// keep-in-frame guard, and shot sizes (Shot.Frame, Shot.Measure).
+// keep-in-frame guard, and shot sizes (Shot.Frame, Shot.Measure, ExactAdjustor.AdjustShot).
 using System;
 using System.IO;
 using System.Linq;
@@ -171,6 +171,106 @@ namespace Cinecam.Tests
                 Assert.True(Shot.Measure(lying.Intrinsics, lyingPose, lying.Camera).Headroom == null, "a lying actor has no headroom");
                 Shot.Frame(lying.Intrinsics, lyingPose, lying.Camera, ShotSize.Medium, out focal, out framing);
                 Assert.True(framing.Size == null, "a cut lying shot has no size");
+            }
+        }
+
+        static Intrinsics Lens(Intrinsics intrinsics, float focalMm)
+        {
+            intrinsics.FocalLengthMm = focalMm;
+            return intrinsics;
+        }
+
+        [Test]
+        static void AdjustShotPutsEverySizeOnAThirdWithoutAJointLineCut()
+        {
+            using (var adjustor = new ExactAdjustor())
+                foreach (var example in new[] { "standing_talk", "sitting", "walking_past" })
+                    using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example(example))))
+                    {
+                        var pose = Pose(scene.GetFrames(), 0);
+                        var intr = scene.Intrinsics;
+                        foreach (var size in Sizes)
+                            foreach (var zoom in new[] { false, true })
+                            {
+                                string what = example + " " + Shot.Name(size) + (zoom ? " with 18-135 mm" : "");
+                                float focal;
+                                AdjustReport report;
+                                var camera = zoom ? adjustor.AdjustShot(intr, scene.Camera, pose, size, 18f, 135f, out focal, out report)
+                                                  : adjustor.AdjustShot(intr, scene.Camera, pose, size, out focal, out report);
+                                if (zoom) Assert.True(focal >= 18f && focal <= 135f, what + ": within the range, " + focal + " mm");
+                                else Assert.Equal(intr.FocalLengthMm, focal, what + ": no range, the lens kept");
+                                var framing = Shot.Measure(Lens(intr, focal), pose, camera);
+                                Assert.Equal((ShotSize?)size, framing.Size, what + ": measured size");
+                                Assert.True(framing.CutAtJoint == null, what + ": cuts at joint " + framing.CutAtJoint);
+                                Assert.True(report.Solved && report.RotsftAfterPx >= 0f && report.RotsftAfterPx <= 1f,
+                                    what + ": on a third, RoTSft " + report.RotsftAfterPx + " px, solved " + report.Solved);
+                                Assert.True(CinecamLibrary.EvaluateComposition(Lens(intr, focal), camera, pose).RotsftPx.Value <= 1f, what + ": measured on a third");
+                            }
+                    }
+        }
+
+        [Test]
+        static void AdjustShotKeepIsAdjustAndAFarCloseUpZoomsInPlace()
+        {
+            using (var adjustor = new ExactAdjustor())
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("walking_past"))))
+            {
+                var pose = Pose(scene.GetFrames(), 0);
+                var intr = scene.Intrinsics;
+                float focal, zoomFocal;
+                AdjustReport report, expected;
+                var adjusted = adjustor.Adjust(intr, scene.Camera, pose, out expected);
+                Assert.True(adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.Keep, out focal, out report).SequenceEqual(adjusted), "keep: Adjust's camera");
+                Assert.Equal(expected, report, "keep: Adjust's report");
+                Assert.Equal(intr.FocalLengthMm, focal, "keep: the lens kept");
+                var zoomed = adjustor.AdjustZoom(intr, scene.Camera, pose, 18f, 135f, out zoomFocal, out expected);
+                Assert.True(adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.Keep, 18f, 135f, out focal, out report).SequenceEqual(zoomed), "keep with a range: AdjustZoom's camera");
+                Assert.Equal(expected, report, "keep with a range: AdjustZoom's report");
+                Assert.Equal(zoomFocal, focal, "keep with a range: AdjustZoom's lens");
+
+                // The rough camera is 5.7 m from the head: without a range a close-up dollies, with a long enough one it only zooms.
+                float far = DistanceToHead(scene.Camera, pose);
+                var dollied = adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.CloseUp, out focal, out report);
+                Assert.True(focal == intr.FocalLengthMm && DistanceToHead(dollied, pose) < 0.3f * far, "no range: a dolly, " + DistanceToHead(dollied, pose) + " m");
+                var inPlace = (float[])scene.Camera.Clone();
+                report = adjustor.AdjustShot(intr, inPlace, pose, ShotSize.CloseUp, 18f, 300f, inPlace, out focal);
+                Assert.True(focal > intr.FocalLengthMm && focal <= 300f, "a close-up from far away zooms in: " + focal + " mm");
+                for (int k = 0; k < 3; k++) Assert.True(Math.Abs(inPlace[k] - scene.Camera[k]) < 1e-5f, "the zoom did it all: the camera stays put");
+                Assert.True(report.Solved && report.AdjDisM < 1e-4f, "solved without moving");
+                Assert.Equal((ShotSize?)ShotSize.CloseUp, Shot.Measure(Lens(intr, focal), pose, inPlace).Size, "a close-up with the new lens");
+                Assert.True(Shot.Measure(intr, pose, inPlace).Size != ShotSize.CloseUp, "the zoom did the work");
+                float arrayFocal;
+                Assert.True(adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.CloseUp, 18f, 300f, out arrayFocal, out report).SequenceEqual(inPlace)
+                    && arrayFocal == focal, "the array overload and out == in give the same camera");
+            }
+        }
+
+        [Test]
+        static void AdjustShotRefusesUnknownSizesBadRangesAndImpossibleShotsWithTheReason()
+        {
+            var adjustor = new ExactAdjustor();
+            using (var scene = Scene.FromJson(File.ReadAllText(Paths.Example("walking_past"))))
+            {
+                var pose = Pose(scene.GetFrames(), 0);
+                var intr = scene.Intrinsics;
+                float focal;
+                AdjustReport report;
+                var untouched = new float[] { 9f, 9f, 9f, 9f, 9f, 9f };
+                var e = Assert.Throws<CinecamException>(() => adjustor.AdjustShot(intr, scene.Camera, pose, (ShotSize)9, untouched, out focal), "size 9");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("size is 9") && e.NativeMessage.Contains("cinecam_exact_adjust_shot"), e.NativeMessage);
+                e = Assert.Throws<CinecamException>(() => adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.CloseUp, 135f, 18f, untouched, out focal), "min > max");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("min is larger than max"), e.NativeMessage);
+                // A 10 mm lens would have to come nearer than the near clip + 0.15 m.
+                e = Assert.Throws<CinecamException>(() => adjustor.AdjustShot(Lens(intr, 10f), scene.Camera, pose, ShotSize.CloseUp, untouched, out focal), "10 mm close-up");
+                Assert.Equal(Status.InvalidArgument, e.Status, "status");
+                Assert.True(e.NativeMessage.Contains("give a focal range"), e.NativeMessage);
+                Assert.True(untouched.All(v => v == 9f), "nothing is written when it throws");
+                e = Assert.Throws<CinecamException>(() => adjustor.AdjustShot(intr, scene.Camera, pose.Take(125).ToArray(), ShotSize.Full, out focal, out report), "short pose");
+                Assert.Equal(Status.InvalidLength, e.Status, "status");
+                adjustor.Dispose();
+                Assert.Throws<ObjectDisposedException>(() => adjustor.AdjustShot(intr, scene.Camera, pose, ShotSize.Full, out focal, out report), "disposed");
             }
         }
 

@@ -329,6 +329,33 @@ class ExactAdjustor(_Handle):
                                        lo, hi, _ptr(out), out.size, byref(focal), byref(r))
         return out, float(focal.value), _report(r)
 
+    def adjust_shot(self, intrinsics: Intrinsics, camera: ArrayLike, pose: ArrayLike, size: Union[str, int],
+                    focal_range_mm: Optional[Tuple[float, float]] = None) -> Tuple[np.ndarray, float, AdjustReport]:
+        """What ``cinecam shoot`` and ``cinecam adjust --shot`` do to a rough camera: :func:`frame_shot` to shot
+        ``size`` (a :class:`ShotSize`, its value, or its name such as ``"medium-close"``), then the thirds
+        adjustment of :meth:`adjust`, a few passes (the adjustment's pan moves the rows of a tilted camera, so
+        each pass sizes again from the adjusted camera). With ``focal_range_mm = (min, max)`` (1 <= min <= max
+        <= 2000) both the sizing and the adjustment may zoom within it, as :meth:`adjust_zoom`; without, the
+        focal length is kept. ``"keep"`` is :meth:`adjust` (or :meth:`adjust_zoom` with a range). Returns the
+        camera (6,) float32, its focal length in mm (give the camera that focal length) and the last
+        adjustment's report. An unknown size raises ``ValueError`` naming it; a shot no camera can make from
+        here raises ``CinecamError(INVALID_ARGUMENT)`` saying what to change, as does a bad range.
+
+        Example::
+
+            camera, focal_mm, report = adjustor.adjust_shot(intr, c0, pose, "medium-close", focal_range_mm=(18, 135))
+        """
+        code = int(ShotSize.parse(size))
+        c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
+        rng = None
+        if focal_range_mm is not None:
+            lo, hi = (float(v) for v in focal_range_mm)
+            rng = np.array([lo, hi], np.float32)
+        out, focal, r = np.zeros(PLACEMENT_FLOATS, np.float32), c_float(), _n.cinecam_adjust_report()
+        _lib.cinecam_exact_adjust_shot(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size, code,
+                                       None if rng is None else _ptr(rng), _ptr(out), out.size, byref(focal), byref(r))
+        return out, float(focal.value), _report(r)
+
 
 class Scene(_Handle):
     """A parsed scene (docs/SCENE_FORMAT.md). Use :meth:`from_json` or :meth:`load`."""

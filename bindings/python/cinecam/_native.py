@@ -397,5 +397,10 @@ FUNCTIONS.update({
     "cinecam_measure_framing": (
         _STATUS, [POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, POINTER(cinecam_framing)],
     ),
+    "cinecam_exact_adjust_shot": (
+        _STATUS,
+        [POINTER(cinecam_exact_adjustor), POINTER(cinecam_intrinsics), _f32p, c_size_t, _f32p, c_size_t, c_uint32, _f32p,
+         _f32p, c_size_t, _f32p, POINTER(cinecam_adjust_report)],
+    ),
 })
 # --- end shot sizes ---

@@ -35,12 +35,12 @@ def test_adjust_matches_the_cli(name, repo, target):
     cli = json.loads(subprocess.run([str(target / "cinecam"), "adjust", str(repo / "examples" / f"{name}.json"), "--json"],
                                     check=True, capture_output=True, text=True).stdout)
     with Scene.load(repo / "examples" / f"{name}.json") as scene, ExactAdjustor() as adjustor:
-        # The examples name a shot size: the CLI frames it (dolly) before the thirds adjustment.
+        # The examples name a shot size: the CLI frames it (dolly) and adjusts, a few passes
+        # (shot_size::frame_and_adjust); the last pass adjusts the camera it reports as sized.
         pose = scene.frames()[0]
-        sized, focal, _ = cinecam.frame_shot(pose, scene.camera, cli["shot"]["requested"], intrinsics=scene.intrinsics)
-        assert focal == scene.intrinsics.focal_length_mm
-        np.testing.assert_allclose(sized, cli["shot"]["sized_camera"], atol=1e-4)
-        camera, report = adjustor.adjust(scene.intrinsics, sized, pose)
+        _, focal, framing = cinecam.frame_shot(pose, scene.camera, cli["shot"]["requested"], intrinsics=scene.intrinsics)
+        assert focal == scene.intrinsics.focal_length_mm and framing.size.label == cli["shot"]["size"]
+        camera, report = adjustor.adjust(scene.intrinsics, cli["shot"]["sized_camera"], pose)
     np.testing.assert_allclose(camera, cli["after"]["camera"], atol=1e-4)
     assert report.solved == cli["solved"]
     assert report.rotsft_before_px == pytest.approx(cli["before"]["rotsft_px"], abs=1e-3)
