@@ -347,10 +347,7 @@ class ExactAdjustor(_Handle):
         """
         code = int(ShotSize.parse(size))
         c, p = _floats(camera, _CAMERA, "camera"), _floats(pose, _POSE, "pose")
-        rng = None
-        if focal_range_mm is not None:
-            lo, hi = (float(v) for v in focal_range_mm)
-            rng = np.array([lo, hi], np.float32)
+        rng = _focal_range(focal_range_mm)
         out, focal, r = np.zeros(PLACEMENT_FLOATS, np.float32), c_float(), _n.cinecam_adjust_report()
         _lib.cinecam_exact_adjust_shot(self._live(), byref(intrinsics._native()), _ptr(c), c.size, _ptr(p), p.size, code,
                                        None if rng is None else _ptr(rng), _ptr(out), out.size, byref(focal), byref(r))
@@ -940,6 +937,14 @@ def _framing(f: _n.cinecam_framing) -> Framing:
     )
 
 
+def _focal_range(focal_range_mm: Optional[Tuple[float, float]]) -> Optional[np.ndarray]:
+    """A ``(min, max)`` focal range (mm) as the 2 floats the C ABI takes, or None (dolly only)."""
+    if focal_range_mm is None:
+        return None
+    lo, hi = (float(v) for v in focal_range_mm)
+    return np.array([lo, hi], np.float32)
+
+
 def frame_shot(pose: ArrayLike, camera: ArrayLike, size: Union[str, int], intrinsics: Optional[Intrinsics] = None,
                focal_range_mm: Optional[Tuple[float, float]] = None) -> Tuple[np.ndarray, float, Framing]:
     """Frames ``camera`` (6,) to shot ``size`` (a :class:`ShotSize`, its value, or its name such as
@@ -958,10 +963,7 @@ def frame_shot(pose: ArrayLike, camera: ArrayLike, size: Union[str, int], intrin
     """
     code = int(ShotSize.parse(size))
     p, c = _floats(pose, _POSE, "pose"), _floats(camera, _CAMERA, "camera")
-    rng = None
-    if focal_range_mm is not None:
-        lo, hi = (float(v) for v in focal_range_mm)
-        rng = np.array([lo, hi], np.float32)
+    rng = _focal_range(focal_range_mm)
     out, focal, framing = np.zeros(PLACEMENT_FLOATS, np.float32), c_float(), _n.cinecam_framing()
     _lib.cinecam_frame_shot(byref((intrinsics or Intrinsics())._native()), _ptr(p), p.size, _ptr(c), c.size, code,
                             None if rng is None else _ptr(rng), _ptr(out), out.size, byref(focal), byref(framing))

@@ -35,18 +35,19 @@ def test_adjust_matches_the_cli(name, repo, target):
     cli = json.loads(subprocess.run([str(target / "cinecam"), "adjust", str(repo / "examples" / f"{name}.json"), "--json"],
                                     check=True, capture_output=True, text=True).stdout)
     with Scene.load(repo / "examples" / f"{name}.json") as scene, ExactAdjustor() as adjustor:
-        # The examples name a shot size: the CLI frames it (dolly) and adjusts, a few passes
-        # (shot_size::frame_and_adjust); the last pass adjusts the camera it reports as sized.
+        # The examples name a shot size: the CLI frames it and adjusts (shot_size::frame_and_adjust),
+        # which is the adjustor's adjust_shot; RoTSft before and AdjDis are against the scene's camera.
         pose = scene.frames()[0]
-        _, focal, framing = cinecam.frame_shot(pose, scene.camera, cli["shot"]["requested"], intrinsics=scene.intrinsics)
-        assert focal == scene.intrinsics.focal_length_mm and framing.size.label == cli["shot"]["size"]
-        camera, report = adjustor.adjust(scene.intrinsics, cli["shot"]["sized_camera"], pose)
+        camera, focal, report = adjustor.adjust_shot(scene.intrinsics, scene.camera, pose, cli["shot"]["requested"])
+        before = cinecam.evaluate_composition(scene.intrinsics, scene.camera, pose)
+        assert focal == scene.intrinsics.focal_length_mm
+        assert cinecam.measure_framing(pose, camera, intrinsics=scene.intrinsics).size.label == cli["shot"]["size"]
     np.testing.assert_allclose(camera, cli["after"]["camera"], atol=1e-4)
     assert report.solved == cli["solved"]
-    assert report.rotsft_before_px == pytest.approx(cli["before"]["rotsft_px"], abs=1e-3)
+    assert before.rotsft_px == pytest.approx(cli["before"]["rotsft_px"], abs=1e-3)
     assert report.rotsft_after_px == pytest.approx(cli["after"]["rotsft_px"], abs=1e-3)
     assert report.visacc_pct == pytest.approx(cli["after"]["visacc_pct"])
-    assert report.adjdis_m == pytest.approx(cli["after"]["adjdis_m"], abs=1e-5)
+    assert float(np.linalg.norm(np.asarray(camera[:3]) - np.asarray(scene.camera[:3]))) == pytest.approx(cli["after"]["adjdis_m"], abs=1e-4)
     assert report.aesthetic_loss == pytest.approx(cli["aesthetic_loss_after"]["l_aes"], abs=1e-5)
 
 

@@ -110,6 +110,17 @@ namespace Cinecam.Unity
             return UnityConvert.ToPlacement(t);
         }
 
+        /// <summary>The start camera dollied to <paramref name="size"/> for the actor's pose (docs/CONVENTIONS.md,
+        /// "Shot sizes"), the lens kept; the camera as it is for <see cref="ShotSize.Keep"/>. A shot no camera on
+        /// its dolly line can make throws CinecamException saying what to change.</summary>
+        protected float[] FrameShot(ShotSize size, float[] placement, float[] pose)
+        {
+            if (size == ShotSize.Keep) return placement;
+            float focal;
+            Framing framing;
+            return Shot.Frame(UnityConvert.Intrinsics(GetComponent<Camera>()), pose, placement, size, out focal, out framing);
+        }
+
         /// <summary>This frame's camera through the keep-in-frame guard when <see cref="keepInFrame"/> is on (a pure
         /// function of the frame, so it needs no state and never fights the mover's own smoothing).</summary>
         protected float[] KeepInFrameIfOn(float[] placement, float[] pose)

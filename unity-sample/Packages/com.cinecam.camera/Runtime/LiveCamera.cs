@@ -22,6 +22,8 @@ namespace Cinecam.Unity
         public float emotion = 1f;
         [Tooltip("Seed of G's sampling. A change while playing restarts G from the current camera.")]
         public int seed;
+        [Tooltip("Dolly the start camera to this shot size first (long … close-up; Keep: as placed). Read when the camera is enabled.")]
+        public ShotSize shotSize = ShotSize.Keep;
         [Tooltip("Move the start camera onto a rule-of-thirds line first (flag 2).")]
         public bool aestheticAdjustment = true;
         [Tooltip("G's weight file under StreamingAssets, used when the library embeds no trained G.")]
@@ -51,8 +53,8 @@ namespace Cinecam.Unity
                 if (generator == null) { Debug.LogWarning("cinecam: " + name + ": no generator G (no trained model in this build, no weight file); Live Camera disabled", this); enabled = false; return; }
                 range = EmotionRange.Of(generator);
                 var intrinsics = UnityConvert.Intrinsics(GetComponent<Camera>());
-                float[] start = CurrentPlacement();
                 pose.Read();
+                float[] start = FrameShot(shotSize, CurrentPlacement(), pose.Pose);
                 if (aestheticAdjustment)
                 {
                     AdjustReport report;

@@ -26,6 +26,9 @@ namespace Cinecam.Unity
         [Tooltip("Expected shot length for the push-in, orbit and crane moves, seconds; 0 for 5 s.")]
         [Min(0f)]
         public float shotDuration;
+        [Tooltip("Frame the start camera, and the camera after a Cut, to this shot size (long … close-up), then onto a " +
+                 "rule-of-thirds line (the exact adjuster); Keep: start from the camera as placed. The director then holds the size.")]
+        public ShotSize shotSize = ShotSize.Keep;
         [Tooltip("Film in unscaled time (keeps moving while Time.timeScale is 0 or slowed). Off: game time, so a paused game holds the camera.")]
         public bool useUnscaledTime;
 
@@ -74,19 +77,35 @@ namespace Cinecam.Unity
             }
         }
 
-        /// <summary>A cut: the next frame starts a new shot from where the camera is now.</summary>
+        /// <summary>A cut: the next frame starts a new shot from where the camera is now (framed to
+        /// <see cref="shotSize"/> for the actor's current pose).</summary>
         public void Cut()
         {
-            if (direction != null) direction.Cut(CurrentPlacement());
+            if (direction == null) return;
+            pose.Read();
+            direction.Cut(StartCamera());
         }
 
         /// <summary>Starts the director from the camera's current placement and lens.</summary>
         void Begin(float e)
         {
             pose = new ActorPose(actor);
+            pose.Read();
             var lens = UnityConvert.Intrinsics(GetComponent<Camera>());
-            direction = new LiveDirection(lens, CurrentPlacement(), e, style, (ulong)(uint)seed, Mathf.Max(0f, shotDuration));
+            direction = new LiveDirection(lens, StartCamera(), e, style, (ulong)(uint)seed, Mathf.Max(0f, shotDuration));
             ClearTrail();
+        }
+
+        /// <summary>The camera now, framed to <see cref="shotSize"/> and put on a third (the exact adjuster's
+        /// <c>AdjustShot</c>, what <c>cinecam shoot</c> does at a cut), or as it is for Keep.</summary>
+        float[] StartCamera()
+        {
+            float[] now = CurrentPlacement();
+            if (shotSize == ShotSize.Keep) return now;
+            float focal;
+            AdjustReport report;
+            using (var exact = new ExactAdjustor())
+                return exact.AdjustShot(UnityConvert.Intrinsics(GetComponent<Camera>()), now, pose.Pose, shotSize, out focal, out report);
         }
 
         protected override float GuideDepth()
