@@ -390,11 +390,11 @@ fn shown_joints(size: ShotSize) -> &'static [Joint] {
     }
 }
 
-/// A lying actor: fit the size's joints into the frame (long: 55 % of it, else 85 %),
-/// centred, by the same dolly/zoom steps as a standing one.
+/// A lying actor: fit the size's joints into the frame, centred (long: 55 % of it, else 80 %, inside
+/// the keep-in-frame guard's safe area), by the same dolly/zoom steps as a standing one.
 fn frame_lying(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size: ShotSize, options: &ShotOptions) -> Result<(Placement, f32)> {
     let size_px = Vec2::new(intrinsics.width_px as f32, intrinsics.height_px as f32);
-    let fill = if size == ShotSize::Long { 0.55 } else { 0.85 };
+    let fill = if size == ShotSize::Long { 0.55 } else { 0.8 };
     let points: Vec<Vec3> = shown_joints(size).iter().map(|j| pose.position(*j)).chain([landmark(pose, Landmark::Crown)]).collect();
     let centre = points.iter().sum::<Vec3>() / points.len() as f32;
     let (mut placement, mut focal) = (*rough, intrinsics.focal_length_mm);
