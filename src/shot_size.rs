@@ -30,7 +30,7 @@ pub enum ShotSize {
     Full = 2,
     /// Cut above the knees (mid-thigh): the "American" or three-quarter shot.
     MediumLong = 3,
-    /// Cut just above the waist.
+    /// The waist in, cut just below the hip line.
     Medium = 4,
     /// Cut at mid-chest.
     MediumClose = 5,
@@ -78,14 +78,16 @@ impl ShotSize {
     }
 
     /// Where the frame's top edge goes: the point that is held there and its height as
-    /// a fraction of the frame from the top. Medium and closer shots put the eyes on the
-    /// upper third; wider shots leave a fixed headroom above the crown.
+    /// a fraction of the frame from the top. Medium-close shots and close-ups put the eyes on
+    /// the upper third; wider ones leave a fixed headroom above the crown.
     fn top_rule(self) -> (Landmark, f32) {
         match self {
             ShotSize::Long => (Landmark::Crown, 0.20),
             ShotSize::Full => (Landmark::Crown, 0.07),
             ShotSize::MediumLong => (Landmark::Crown, 0.08),
-            ShotSize::Medium | ShotSize::MediumClose | ShotSize::CloseUp => (Landmark::Eyes, 1.0 / 3.0),
+            // Cut below the hips, the eyes come a little above the third (about 0.25).
+            ShotSize::Medium => (Landmark::Crown, 0.10),
+            ShotSize::MediumClose | ShotSize::CloseUp => (Landmark::Eyes, 1.0 / 3.0),
         }
     }
 
@@ -184,8 +186,8 @@ fn landmark(pose: &Pose, l: Landmark) -> Vec3 {
             let lowest = [Joint::LeftFoot, Joint::RightFoot].iter().map(|j| pose.position(*j).y - 0.08).chain([Joint::LeftToes, Joint::RightToes].iter().map(|j| pose.position(*j).y - 0.02)).fold(f32::INFINITY, f32::min);
             Vec3::new(feet.x, lowest, feet.z)
         }
-        Landmark::Cut(ShotSize::MediumLong) => knees.lerp(hips, 0.4),
-        Landmark::Cut(ShotSize::Medium) => hips.lerp(neck, 0.3),
+        Landmark::Cut(ShotSize::MediumLong) => knees.lerp(hips, 0.5),
+        Landmark::Cut(ShotSize::Medium) => hips.lerp(knees, 0.25),
         Landmark::Cut(ShotSize::MediumClose) => hips.lerp(neck, 0.62),
         Landmark::Cut(ShotSize::CloseUp) => hips.lerp(neck, 0.85),
         Landmark::Cut(ShotSize::Long | ShotSize::Full) => landmark(pose, Landmark::Soles),
@@ -491,7 +493,9 @@ pub fn measure(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> F
     let size = if upright {
         standing_size(pose, &camera)
     } else {
-        composition.visible.iter().all(|v| *v).then(|| lying_size(&composition.projected.map(|p| p.uv), size_px))
+        // The crown counts, as the lying fit frames it.
+        let points: Vec<Vec2> = composition.projected.iter().map(|p| p.uv).chain([crown.uv]).collect();
+        composition.visible.iter().all(|v| *v).then(|| lying_size(&points, size_px))
     };
     let lead_room = composition.body_centre.and_then(|centre| lead_room(pose, placement, &camera, centre));
     Framing { size, headroom, lead_room, cut_at: joint_line_at_bottom(pose, placement, intrinsics) }
@@ -600,11 +604,11 @@ mod tests {
             match size {
                 ShotSize::Long => assert!((headroom - 0.20).abs() < 0.005),
                 ShotSize::Full => assert!((headroom - 0.07).abs() < 0.005),
-                _ => {
+                ShotSize::MediumLong => assert!((headroom - 0.08).abs() < 0.005),
+                ShotSize::Medium => assert!((headroom - 0.10).abs() < 0.005),
+                ShotSize::MediumClose | ShotSize::CloseUp => {
                     let eyes = Camera::new(&shot.placement, &i).project(landmark(&pose, Landmark::Eyes));
-                    if size != ShotSize::MediumLong {
-                        assert!((eyes.uv.y / 1080.0 - 1.0 / 3.0).abs() < 0.005, "{size:?}: eyes on the upper third");
-                    }
+                    assert!((eyes.uv.y / 1080.0 - 1.0 / 3.0).abs() < 0.005, "{size:?}: eyes on the upper third");
                 }
             }
         }

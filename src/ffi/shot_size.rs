@@ -15,7 +15,7 @@ pub const CINECAM_SHOT_LONG: u32 = 1;
 pub const CINECAM_SHOT_FULL: u32 = 2;
 /// Cut above the knees.
 pub const CINECAM_SHOT_MEDIUM_LONG: u32 = 3;
-/// Cut just above the waist.
+/// The waist in, cut just below the hip line.
 pub const CINECAM_SHOT_MEDIUM: u32 = 4;
 /// Cut at mid-chest.
 pub const CINECAM_SHOT_MEDIUM_CLOSE: u32 = 5;

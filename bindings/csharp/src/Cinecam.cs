@@ -1408,7 +1408,7 @@ namespace Cinecam
         Full = NativeMethods.CINECAM_SHOT_FULL,
         /// <summary>Cut above the knees (mid-thigh): the "American" or three-quarter shot.</summary>
         MediumLong = NativeMethods.CINECAM_SHOT_MEDIUM_LONG,
-        /// <summary>Cut just above the waist.</summary>
+        /// <summary>The waist in, cut just below the hip line.</summary>
         Medium = NativeMethods.CINECAM_SHOT_MEDIUM,
         /// <summary>Cut at mid-chest.</summary>
         MediumClose = NativeMethods.CINECAM_SHOT_MEDIUM_CLOSE,

@@ -373,7 +373,7 @@ namespace Cinecam.Native
         public const uint CINECAM_SHOT_FULL = 2;
         /// <summary>Shot size: cut above the knees.</summary>
         public const uint CINECAM_SHOT_MEDIUM_LONG = 3;
-        /// <summary>Shot size: cut just above the waist.</summary>
+        /// <summary>Shot size: the waist in, cut just below the hip line.</summary>
         public const uint CINECAM_SHOT_MEDIUM = 4;
         /// <summary>Shot size: cut at mid-chest.</summary>
         public const uint CINECAM_SHOT_MEDIUM_CLOSE = 5;

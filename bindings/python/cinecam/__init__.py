@@ -887,7 +887,7 @@ class ShotSize(enum.IntEnum):
     LONG = _n.CINECAM_SHOT_LONG  # the whole body with room around it
     FULL = _n.CINECAM_SHOT_FULL  # head to feet with a little room
     MEDIUM_LONG = _n.CINECAM_SHOT_MEDIUM_LONG  # cut above the knees
-    MEDIUM = _n.CINECAM_SHOT_MEDIUM  # cut just above the waist
+    MEDIUM = _n.CINECAM_SHOT_MEDIUM  # the waist in, cut just below the hip line
     MEDIUM_CLOSE = _n.CINECAM_SHOT_MEDIUM_CLOSE  # cut at mid-chest
     CLOSE_UP = _n.CINECAM_SHOT_CLOSE_UP  # head and shoulders
 

@@ -52,8 +52,8 @@ pub struct SizeOutcome {
     /// ... and still does after the exact thirds adjustment.
     pub kept_after_adjust: bool,
     pub cut_at_joint_line: bool,
-    /// After the adjustment: |headroom − rule| (crown-held sizes) or |eye row − 1/3| (eye-held
-    /// sizes), share of the frame height.
+    /// After the adjustment: |headroom − rule| (long to medium) or |eye row − 1/3| (medium-close,
+    /// close-up), share of the frame height.
     pub top_error: f32,
     pub moved_m: f32,
 }
@@ -75,7 +75,8 @@ pub fn outcome(case: &FramingCase, size: ShotSize, options: &ShotOptions) -> Siz
         ShotSize::Long => headroom_off(0.20),
         ShotSize::Full => headroom_off(0.07),
         ShotSize::MediumLong => headroom_off(0.08),
-        ShotSize::Medium | ShotSize::MediumClose | ShotSize::CloseUp => {
+        ShotSize::Medium => headroom_off(0.10),
+        ShotSize::MediumClose | ShotSize::CloseUp => {
             let eyes = Camera::new(&adjusted, &lens).project(cinecam::shot_size::eyes(&case.pose));
             (eyes.uv.y / lens.height_px as f32 - 1.0 / 3.0).abs()
         }
