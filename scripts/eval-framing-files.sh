@@ -6,26 +6,14 @@
 # scripts/check-framing.py (independent of cinecam), then prints, per size, the share of frames
 # cut at a joint line and whether every recomputed figure agrees with the file.
 # Usage: scripts/eval-framing-files.sh [WORK_DIR]   (needs ../shared/mocap, numpy; release build)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-mocap=${CINECAM_MOCAP:-../shared/mocap}
-[ -d "$mocap/bandai-1" ] || { echo "eval-framing-files.sh: no $mocap/bandai-1 (set CINECAM_MOCAP)" >&2; exit 1; }
-work=${1:-$(mktemp -d)}
-mkdir -p "$work/scenes" "$work/shots"
-cargo build --release --locked -q -p cinecam-tools
-cli=${CARGO_TARGET_DIR:-target}/release/cinecam
+# shellcheck source=capture-common.sh
+source "$(dirname "$0")/capture-common.sh"
 clips=("$mocap"/bandai-1/data/dataset-1_{walk,run,dash,bow,dance}_*.bvh "$mocap"/cmu/*/*.bvh)
 sizes=(long full medium-long medium medium-close close-up)
-started=$SECONDS
 declare -A pairs refused
 for k in "${!clips[@]}"; do
-  clip=${clips[$k]}
-  name=$(basename "$(dirname "$clip")")_$(basename "$clip" .bvh)
-  if [ "$k" -gt 0 ] && [ $((k % 20)) = 0 ]; then
-    elapsed=$((SECONDS - started))
-    echo "eval-framing-files.sh: $k/${#clips[@]} clips, ${elapsed} s, about $((elapsed * (${#clips[@]} - k) / k)) s left" >&2
-  fi
-  "$cli" import "$clip" --out "$work/scenes/$name.json" --min-frames 30 > /dev/null 2>&1 || continue
+  capture_progress "$k" "${#clips[@]}"
+  name=$(capture_scene "${clips[$k]}") || continue
   for size in "${sizes[@]}"; do
     if "$cli" shoot "$work/scenes/$name.json" --shot "$size" --json > "$work/shots/$name.$size.json" 2> /dev/null; then
       pairs[$size]+=" $work/scenes/$name.json $work/shots/$name.$size.json"

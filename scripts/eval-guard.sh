@@ -6,24 +6,12 @@
 # from the trajectory files how often the head leaves the frame and the safe area, what the guard
 # turned, and whether it adds any pop (the largest frame-to-frame turn of the camera).
 # Usage: scripts/eval-guard.sh [WORK_DIR]   (needs ../shared/mocap; release build of the CLI)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-mocap=${CINECAM_MOCAP:-../shared/mocap}
-[ -d "$mocap/bandai-1" ] || { echo "eval-guard.sh: no $mocap/bandai-1 (set CINECAM_MOCAP)" >&2; exit 1; }
-work=${1:-$(mktemp -d)}
-mkdir -p "$work/scenes" "$work/shots"
-cargo build --release --locked -q -p cinecam-tools
-cli=${CARGO_TARGET_DIR:-target}/release/cinecam
+# shellcheck source=capture-common.sh
+source "$(dirname "$0")/capture-common.sh"
 clips=("$mocap"/bandai-1/data/dataset-1_{walk,walk-back,walk-left,walk-right,run,dash}_*.bvh "$mocap"/cmu/*/*.bvh)
-started=$SECONDS
 for k in "${!clips[@]}"; do
-  clip=${clips[$k]}
-  name=$(basename "$(dirname "$clip")")_$(basename "$clip" .bvh)
-  if [ "$k" -gt 0 ] && [ $((k % 20)) = 0 ]; then
-    elapsed=$((SECONDS - started))
-    echo "eval-guard.sh: $k/${#clips[@]} clips, ${elapsed} s, about $((elapsed * (${#clips[@]} - k) / k)) s left" >&2
-  fi
-  "$cli" import "$clip" --out "$work/scenes/$name.json" --min-frames 30 > /dev/null 2>&1 || continue
+  capture_progress "$k" "${#clips[@]}"
+  name=$(capture_scene "${clips[$k]}") || continue
   for mover in generator director; do
     "$cli" shoot "$work/scenes/$name.json" --$mover --json > "$work/shots/$name.$mover.guard.json"
     "$cli" shoot "$work/scenes/$name.json" --$mover --no-guard --json > "$work/shots/$name.$mover.raw.json"
