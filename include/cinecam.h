@@ -90,7 +90,7 @@
 #define CINECAM_SHOT_MEDIUM_LONG 3
 
 /**
- * Cut just above the waist.
+ * The waist in, cut just below the hip line.
  */
 #define CINECAM_SHOT_MEDIUM 4
 
