@@ -140,7 +140,8 @@ winpath() { echo "Z:$(readlink -f "$1" | tr / '\\')"; }
 part "C ABI test under Wine (relative paths)" run "$work/test_abi.exe" "$scene" "$(realpath --relative-to=. "$work/g.safetensors")" "$work/psi.safetensors"
 part "C ABI test under Wine (Z:\\ paths)" run "$work/test_abi.exe" "$(winpath "$scene")" "$(winpath "$work/g.safetensors")" "$(winpath "$work/psi.safetensors")"
 part "C++ wrapper test under Wine" run "$work/test_cpp.exe" "$scene"
-part "C++ networks test under Wine" run "$work/test_networks.exe" "$scene" "$work/g.safetensors" "$work/psi.safetensors"
+# A full shot, as in test-bindings.sh: an untrained ψ turns standing_talk's close shot off the actor.
+part "C++ networks test under Wine" run "$work/test_networks.exe" examples/walking_past.json "$work/g.safetensors" "$work/psi.safetensors"
 part "MSVC-linked program under Wine" run "$work/msvc_link.exe"
 
 if [ $rust_tests -eq 1 ]; then
