@@ -19,8 +19,9 @@ Without clips: the exact adjuster on --pairs synthetic pairs (sampling::situatio
 With clips (files, or folders searched recursively for *.bvh): each is imported as `cinecam import`\n\
 imports it (import_bvh, floor moved to y = 0); frame 0 and --frames − 1 seeded random frames of each\n\
 get rough cameras from --cameras:\n\
-  full-shot  sampling::full_shot_camera (35 mm, body ≈ 60 % of the frame height, eye level, aimed at\n\
-             the Spine): at the import's azimuth 30° — exactly the camera `cinecam import` writes —\n\
+  full-shot  full_shot::full_shot_camera (35 mm, a `long` shot by the rule: the whole body, crown 20 %\n\
+             below the top, soles 20 % above the bottom): at the import's azimuth 30° — exactly the\n\
+             camera `cinecam import` writes —\n\
              and, for the same frame, at a uniform azimuth\n\
   editor     hand-placed editor cameras (sampling::editor_camera: any azimuth, 1.5–8 m from the body\n\
              centre, 24–85 mm, 0.3–2.5 m high, aimed at the body then off by ±15° yaw / ±10° pitch)\n\
