@@ -240,6 +240,14 @@ impl ExactAdjuster {
         self.line_rule
     }
 
+    /// The same adjuster allowed to zoom within `range` (mm; `None`: never), its other options and
+    /// line rule kept.
+    pub fn with_focal_range(self, range: Option<[f32; 2]>) -> Result<Self> {
+        let options = AdjustOptions { focal_range_mm: range, ..self.options };
+        options.validate()?;
+        Ok(ExactAdjuster { options, ..self })
+    }
+
     pub fn adjust(&self, pose: &Pose, camera: &Placement, intrinsics: &Intrinsics) -> Result<Adjustment> {
         intrinsics.validate()?;
         self.check_outside_actor(pose, camera)?;

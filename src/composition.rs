@@ -121,9 +121,20 @@ pub fn body_weights(pose: &Pose, sigma_m: f32) -> [f32; JOINT_COUNT] {
 /// The 3-D body centre: the joints' mean with the [`body_weights`] the image body centre uses,
 /// so it does not depend on the camera (where a camera aims, what the keep-in-frame guard holds).
 pub fn body_centre_3d(pose: &Pose, sigma_m: f32) -> Vec3 {
+    masked_body_centre_3d(pose, sigma_m, &[true; JOINT_COUNT])
+}
+
+/// [`body_centre_3d`] of the joints in `mask` only (the director's: those its start camera shows).
+pub fn masked_body_centre_3d(pose: &Pose, sigma_m: f32, mask: &[bool; JOINT_COUNT]) -> Vec3 {
     let w = body_weights(pose, sigma_m);
-    let total: f32 = w.iter().sum();
-    pose.joints.iter().zip(w).map(|(j, w)| j.position * w).sum::<Vec3>() / total.max(1e-9)
+    let (mut sum, mut total) = (Vec3::ZERO, 0.0f32);
+    for (j, (joint, w)) in pose.joints.iter().zip(w).enumerate() {
+        if mask[j] {
+            sum += joint.position * w;
+            total += w;
+        }
+    }
+    sum / total.max(1e-9)
 }
 
 /// Weighted mean of the projections of the joints in `mask`; `None` if the mask is empty.

@@ -813,8 +813,7 @@ pub unsafe extern "C" fn cinecam_exact_adjust_zoom(
         check_focal_range([focal_min_mm, focal_max_mm], "the focal range [focal_min_mm, focal_max_mm]")?;
         // Checked before anything is written, so a NULL focal output leaves out_camera untouched.
         let out_focal = output(out_focal_length_mm, 1, "out_focal_length_mm")?;
-        let zoom = ExactAdjuster::new(AdjustOptions { focal_range_mm: Some([focal_min_mm, focal_max_mm]), ..*base.options() })?
-            .with_line_rule(base.line_rule())?;
+        let zoom = base.with_focal_range(Some([focal_min_mm, focal_max_mm]))?;
         let mut focal = f32::NAN;
         let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
         one.run(|pose, c0, i, _| {

@@ -341,7 +341,7 @@ impl Scene {
         let rough = |i: usize, pose: &Pose| if i == 0 { self.camera } else { full_shot_camera(pose, &self.intrinsics, 30.0) };
         let sized = |pose: &Pose, rough: &Placement, shot: Option<ShotSize>| match shot {
             None => adjust(pose, rough),
-            Some(size) => shot_size::frame_and_adjust(pose, rough, &self.intrinsics, size, &shot_size::ShotOptions::default(), |c, _| adjust(pose, c)).map(|(c, _)| c),
+            Some(size) => shot_size::frame_and_adjust(pose, rough, &self.intrinsics, size, &shot_size::ShotOptions::default(), |c, _| adjust(pose, c)).map(|s| s.adjusted),
         };
         screenplay::shoot_segments(&self.shot_segments(), &self.actors(), rough, sized, shoot)
     }
@@ -415,7 +415,7 @@ pub fn trajectory_value(scene: &Scene, cameras: &[Placement], source: &str, para
         // The head joint's pixel, on frame or not (null behind the camera): what a
         // keep-in-frame check needs beside the body centre, which is on frame by construction.
         let head = c.projected[Joint::Head.index()];
-        let framing = shot_size::measure(scene.focused_pose(t), cam, &scene.intrinsics);
+        let framing = shot_size::measure_composed(scene.focused_pose(t), cam, &scene.intrinsics, &c);
         *sizes.entry(ShotSize::name_or_none(framing.size)).or_insert(0usize) += 1;
         joint_line_cuts += framing.cut_at.is_some() as usize;
         if let Some(h) = framing.headroom {

@@ -12,7 +12,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::adjust::check_focal_range;
-use crate::composition::{self, CompositionParams, Stance};
+use crate::composition::{self, Composition, CompositionParams, Stance};
 use crate::error::{Error, ErrorKind, Result};
 use crate::intrinsics::Intrinsics;
 use crate::placement::Placement;
@@ -150,8 +150,9 @@ pub fn eyes(pose: &Pose) -> Vec3 {
     landmark(pose, Landmark::Eyes)
 }
 
-/// Each foot's sole: below its ankle or toe joint, whichever is lower. A stride puts one
-/// foot nearer the camera, lower in the image, so frame checks take both.
+/// Each foot's sole: below its ankle or toe joint, whichever is lower (ankle joints sit 7–8 cm
+/// above the ground, toe joints near it). A stride puts one foot nearer the camera, lower in
+/// the image, so frame checks take both.
 pub fn soles(pose: &Pose) -> [Vec3; 2] {
     [(Joint::LeftFoot, Joint::LeftToes), (Joint::RightFoot, Joint::RightToes)].map(|(ankle, toes)| {
         let (a, t) = (pose.position(ankle), pose.position(toes));
@@ -181,10 +182,10 @@ fn landmark(pose: &Pose, l: Landmark) -> Vec3 {
         Landmark::Crown => head + Vec3::Y * (CROWN_ABOVE_HEAD * scale),
         Landmark::Eyes => head + Vec3::Y * (EYES_ABOVE_HEAD * scale),
         Landmark::Soles => {
-            // The ankle joints sit 7–8 cm above the ground; toe joints are near it.
-            let feet = mid(pose, Joint::LeftFoot, Joint::RightFoot);
-            let lowest = [Joint::LeftFoot, Joint::RightFoot].iter().map(|j| pose.position(*j).y - 0.08).chain([Joint::LeftToes, Joint::RightToes].iter().map(|j| pose.position(*j).y - 0.02)).fold(f32::INFINITY, f32::min);
-            Vec3::new(feet.x, lowest, feet.z)
+            // Between the feet, as low as the lower sole.
+            let [left, right] = soles(pose);
+            let feet = (left + right) * 0.5;
+            Vec3::new(feet.x, left.y.min(right.y), feet.z)
         }
         Landmark::Cut(ShotSize::MediumLong) => knees.lerp(hips, 0.5),
         Landmark::Cut(ShotSize::Medium) => hips.lerp(knees, 0.25),
@@ -224,8 +225,8 @@ pub fn frame_shot(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
     if let Some(range) = options.focal_range_mm {
         check_focal_range(range, "focal range")?;
     }
-    let params = CompositionParams::default();
-    let (placement, focal) = match composition::stance(pose, &params) {
+    let stance = composition::stance(pose, &CompositionParams::default());
+    let (placement, focal) = match stance {
         Stance::Standing => frame_standing(pose, rough, intrinsics, size, options)?,
         Stance::Lying => frame_lying(pose, rough, intrinsics, size, options)?,
     };
@@ -245,7 +246,7 @@ pub fn frame_shot(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
     let framing = measure(pose, &placement, &lens);
     // Very wide lenses this close stretch the body in depth: the frame may then read as
     // another size although its edges are where the rule puts them.
-    if composition::stance(pose, &params) == Stance::Standing && framing.size != Some(size) {
+    if stance == Stance::Standing && framing.size != Some(size) {
         return Err(Error::invalid(format!(
             "from this camera the {} shot reads as {} ({} mm this close distorts the body): start from a camera further away, or give a focal range",
             size.name(),
@@ -259,26 +260,57 @@ pub fn frame_shot(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size:
 /// Passes of [`frame_and_adjust`]: each takes out most of what the adjustment's pan moved.
 const FRAME_AND_ADJUST_PASSES: usize = 3;
 
+/// What a thirds adjustment returns to [`frame_and_adjust`]: its camera, which the next sizing
+/// pass starts from, and whatever else the caller keeps (the exact adjuster's report).
+pub trait AdjustedCamera {
+    fn camera(&self) -> Placement;
+}
+
+impl AdjustedCamera for Placement {
+    fn camera(&self) -> Placement {
+        *self
+    }
+}
+
+impl AdjustedCamera for crate::adjust::Adjustment {
+    fn camera(&self) -> Placement {
+        self.placement
+    }
+}
+
+/// The last pass of [`frame_and_adjust`]: the sized camera and its lens, and what the
+/// adjustment made of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizedShot<T> {
+    pub sized: Placement,
+    pub lens: Intrinsics,
+    pub adjusted: T,
+}
+
 /// [`frame_shot`] followed by a thirds adjustment (`adjust`: ψ or the exact solver, given the
-/// sized camera and its lens), done [`FRAME_AND_ADJUST_PASSES`] times: the adjustment's pan moves the rows of a tilted
-/// camera a little, so each later pass sizes the shot again from the adjusted camera (keeping
-/// its column) and adjusts that. What `cinecam shoot`, `adjust --shot` and `eval framing` run.
-/// Returns the camera and its focal length.
-pub fn frame_and_adjust(
+/// sized camera and its lens), done [`FRAME_AND_ADJUST_PASSES`] times: the adjustment's pan
+/// moves the rows of a tilted camera a little, so each later pass sizes the shot again from
+/// the adjusted camera (keeping its column) and adjusts that. What `cinecam shoot`,
+/// `adjust --shot`, `cinecam_exact_adjust_shot` and `eval framing` run.
+pub fn frame_and_adjust<T: AdjustedCamera>(
     pose: &Pose,
     rough: &Placement,
     intrinsics: &Intrinsics,
     size: ShotSize,
     options: &ShotOptions,
-    mut adjust: impl FnMut(&Placement, &Intrinsics) -> Result<Placement>,
-) -> Result<(Placement, f32)> {
-    let (mut camera, mut lens) = (*rough, *intrinsics);
+    mut adjust: impl FnMut(&Placement, &Intrinsics) -> Result<T>,
+) -> Result<SizedShot<T>> {
+    let mut camera = *rough;
+    let mut lens = *intrinsics;
+    let mut last = None;
     for _ in 0..FRAME_AND_ADJUST_PASSES {
         let shot = frame_shot(pose, &camera, &lens, size, options)?;
         lens = Intrinsics { focal_length_mm: shot.focal_length_mm, ..lens };
-        camera = adjust(&shot.placement, &lens)?;
+        let adjusted = adjust(&shot.placement, &lens)?;
+        camera = adjusted.camera();
+        last = Some(SizedShot { sized: shot.placement, lens, adjusted });
     }
-    Ok((camera, lens.focal_length_mm))
+    Ok(last.expect("at least one pass"))
 }
 
 /// Dolly (and zoom) until the image distance from `top` to `bottom` is `span_px`, tilting
@@ -298,18 +330,29 @@ fn fit_span(rough: &Placement, intrinsics: &Intrinsics, options: &ShotOptions, t
         if b.depth <= 0.0 || span <= 0.0 {
             return Err(Error::invalid("the camera cannot frame this shot: the actor's feet-to-head line is not upright in its view (a camera looking straight down, or rolled past 90°)"));
         }
-        let mut ratio = span / span_px;
+        let ratio = span / span_px;
         if (ratio - 1.0).abs() < 1e-5 {
             break;
         }
-        if let Some([lo, hi]) = options.focal_range_mm {
-            let zoomed = (focal / ratio).clamp(lo, hi);
-            ratio *= zoomed / focal;
-            focal = zoomed;
-        }
-        position = anchor + (position - anchor) * ratio;
+        let dolly;
+        (focal, dolly) = zoom_then_dolly(ratio, focal, options);
+        position = anchor + (position - anchor) * dolly;
     }
     Ok((Placement::new(position, crate::placement::wrap_degrees(yaw), pitch, rough.roll), focal))
+}
+
+/// One step of the size fit: the actor is `ratio` times as big in the image as wanted. Image
+/// size goes as focal length over distance, so the lens zooms by 1/ratio as far as the range
+/// allows and the rest is a dolly: returns the focal length and the factor to scale the
+/// camera's distance by.
+fn zoom_then_dolly(ratio: f32, focal: f32, options: &ShotOptions) -> (f32, f32) {
+    match options.focal_range_mm {
+        Some([lo, hi]) => {
+            let zoomed = (focal / ratio).clamp(lo, hi);
+            (zoomed, ratio * (zoomed / focal))
+        }
+        None => (focal, ratio),
+    }
 }
 
 fn no_aim(pixel: Vec2) -> Error {
@@ -411,16 +454,13 @@ fn frame_lying(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size: Sh
         }
         let (lo, hi) = projected.iter().fold((Vec2::INFINITY, Vec2::NEG_INFINITY), |(lo, hi), p| (lo.min(p.uv), hi.max(p.uv)));
         let extent = (hi - lo) / size_px;
-        let mut ratio = extent.x.max(extent.y).max(1e-3) / fill;
+        let ratio = extent.x.max(extent.y).max(1e-3) / fill;
         if (ratio - 1.0).abs() < 1e-4 {
             break;
         }
-        if let Some([lo, hi]) = options.focal_range_mm {
-            let zoomed = (focal / ratio).clamp(lo, hi);
-            ratio *= zoomed / focal;
-            focal = zoomed;
-        }
-        placement.position = centre + (placement.position - centre) * ratio;
+        let dolly;
+        (focal, dolly) = zoom_then_dolly(ratio, focal, options);
+        placement.position = centre + (placement.position - centre) * dolly;
     }
     Ok((placement, focal))
 }
@@ -429,9 +469,12 @@ fn frame_lying(pose: &Pose, rough: &Placement, intrinsics: &Intrinsics, size: Sh
 /// edge crosses the body (the soles are below it) and a joint on frame horizontally, in
 /// front of the camera, is within 5 % of the frame height of it.
 pub fn joint_line_at_bottom(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> Option<Joint> {
-    let camera = Camera::new(placement, intrinsics);
+    cut_joint(pose, &Camera::new(placement, intrinsics))
+}
+
+fn cut_joint(pose: &Pose, camera: &Camera) -> Option<Joint> {
     let size = camera.size();
-    if soles_in(pose, &camera) {
+    if soles_in(pose, camera) {
         return None;
     }
     JOINT_LINES.iter().find_map(|(j, _)| {
@@ -482,37 +525,35 @@ pub struct Framing {
 
 /// Reads [`Framing`] off a camera.
 pub fn measure(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics) -> Framing {
+    measure_composed(pose, placement, intrinsics, &composition::evaluate(pose, placement, intrinsics, &CompositionParams::default()))
+}
+
+/// [`measure`] given the pose's composition from this camera (`composition::evaluate`; its
+/// stance, visibility and body centre are what the framing reads), for callers that have it
+/// already (trajectory files, evaluations).
+pub fn measure_composed(pose: &Pose, placement: &Placement, intrinsics: &Intrinsics, composition: &Composition) -> Framing {
     let camera = Camera::new(placement, intrinsics);
     let size_px = camera.size();
-    let params = CompositionParams::default();
-    let project = |l: Landmark| camera.project(landmark(pose, l));
-    let crown = project(Landmark::Crown);
-    let composition = composition::evaluate(pose, placement, intrinsics, &params);
+    let crown = camera.project(landmark(pose, Landmark::Crown));
     let upright = composition.stance == Stance::Standing;
     let headroom = (upright && crown.depth > 0.0).then(|| crown.uv.y / size_px.y);
     let size = if upright {
         standing_size(pose, &camera)
     } else {
-        // The crown counts, as the lying fit frames it.
+        // The crown counts, as the lying fit frames it; a lying body runs along either axis.
         let points: Vec<Vec2> = composition.projected.iter().map(|p| p.uv).chain([crown.uv]).collect();
-        composition.visible.iter().all(|v| *v).then(|| lying_size(&points, size_px))
+        composition.visible.iter().all(|v| *v).then(|| whole_body_size(&points, size_px, Vec2::ONE))
     };
     let lead_room = composition.body_centre.and_then(|centre| lead_room(pose, placement, &camera, centre));
-    Framing { size, headroom, lead_room, cut_at: joint_line_at_bottom(pose, placement, intrinsics) }
+    Framing { size, headroom, lead_room, cut_at: cut_joint(pose, &camera) }
 }
 
-/// Long or full by how much of the frame height the whole upright body fills.
-fn whole_body_size(points: &[Vec2], size_px: Vec2) -> ShotSize {
-    let (lo, hi) = points.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| (lo.min(p.y), hi.max(p.y)));
-    if (hi - lo) / size_px.y >= 0.7 { ShotSize::Full } else { ShotSize::Long }
-}
-
-/// Long or full by how much of the frame the whole lying body fills, along whichever
-/// image axis it runs.
-fn lying_size(points: &[Vec2], size_px: Vec2) -> ShotSize {
+/// Long or full by how much of the frame the whole body fills, along the image axes `axes`
+/// counts (an upright body: the height only; a lying one: either).
+fn whole_body_size(points: &[Vec2], size_px: Vec2, axes: Vec2) -> ShotSize {
     let (lo, hi) = points.iter().fold((Vec2::INFINITY, Vec2::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
-    let fill = (hi - lo) / size_px;
-    if fill.x.max(fill.y) >= 0.7 { ShotSize::Full } else { ShotSize::Long }
+    let fill = (hi - lo) / size_px * axes;
+    if fill.max_element() >= 0.7 { ShotSize::Full } else { ShotSize::Long }
 }
 
 /// An upright actor's size from where the bottom edge crosses the body: between the
@@ -525,7 +566,7 @@ fn standing_size(pose: &Pose, camera: &Camera) -> Option<ShotSize> {
     }
     if soles_in(pose, camera) {
         let points: Vec<Vec2> = [crown(pose)].into_iter().chain(soles(pose)).map(|p| camera.project(p).uv).collect();
-        return Some(whole_body_size(&points, camera.size()));
+        return Some(whole_body_size(&points, camera.size(), Vec2::Y));
     }
     // The body's height at the bottom edge, by interpolating the landmarks' rows.
     let ladder = [Landmark::Soles, Landmark::Cut(ShotSize::MediumLong), Landmark::Cut(ShotSize::Medium), Landmark::Cut(ShotSize::MediumClose), Landmark::Cut(ShotSize::CloseUp), Landmark::Eyes];

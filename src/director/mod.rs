@@ -17,7 +17,7 @@ pub mod style;
 
 use glam::Vec3;
 
-use crate::composition::{self, CompositionParams};
+use crate::composition::CompositionParams;
 use crate::error::{Error, Result};
 use crate::intrinsics::Intrinsics;
 use crate::limits::{check_emotion, check_fps};
@@ -94,21 +94,6 @@ pub struct DirectedShot {
     pub cameras: Vec<Placement>,
     /// Frames during which the framing moves from one thirds line to another.
     pub in_transition: Vec<bool>,
-}
-
-/// The world-space body centre of the joints in `mask`, weighted as the screen-space
-/// centre weights them. Aiming at it (smoothed) rather than correcting on the exact
-/// projected centre every frame is what keeps a walk's bob out of the tilt.
-fn world_centre(pose: &Pose, sigma: f32, mask: &[bool; crate::skeleton::JOINT_COUNT]) -> Vec3 {
-    let w = composition::body_weights(pose, sigma);
-    let (mut sum, mut total) = (Vec3::ZERO, 0.0);
-    for (j, (joint, w)) in pose.joints.iter().zip(w).enumerate() {
-        if mask[j] {
-            sum += joint.position * w;
-            total += w;
-        }
-    }
-    sum / total
 }
 
 /// Nearest value to `prev` of `angle + k·360°`, so angles stay continuous.

@@ -14,7 +14,7 @@ use super::framing::LineTracker;
 use super::spring::{Spring3, omega_for_damping};
 use super::style::{EmotionResponse, StyleKind};
 use crate::limits::check_emotion;
-use super::{DirectorSettings, Noises, TREND_OMEGA, VELOCITY_OMEGA, clear, unwrap_near, world_centre};
+use super::{DirectorSettings, Noises, TREND_OMEGA, VELOCITY_OMEGA, clear, unwrap_near};
 use crate::composition;
 use crate::shot_size;
 use crate::error::{Error, ErrorKind, Result};
@@ -101,7 +101,9 @@ impl DirectorStream {
         if first.body_centre.is_none() {
             return Err(Error::new(ErrorKind::NoJointOnFrame, "no joint of the actor is on frame from the start camera"));
         }
-        let b0 = world_centre(pose, self.settings.composition.body_sigma_m, &first.visible);
+        // Aiming at this (smoothed) rather than correcting on the exact projected centre every
+        // frame is what keeps a walk's bob out of the tilt.
+        let b0 = composition::masked_body_centre_3d(pose, self.settings.composition.body_sigma_m, &first.visible);
         let offset0 = self.start.position - b0;
         let right0 = {
             let r = self.start.rotation() * Vec3::X;
@@ -202,7 +204,7 @@ impl DirectorStream {
         let progress = if self.ramp_frames > 1 { (t as f32 / (self.ramp_frames - 1) as f32).min(1.0) } else { 0.0 };
         let ease = progress * progress * (3.0 - 2.0 * progress);
         let response = EmotionResponse::new(emotion, style);
-        let centre = world_centre(pose, settings.composition.body_sigma_m, &s.visible);
+        let centre = composition::masked_body_centre_3d(pose, settings.composition.body_sigma_m, &s.visible);
         let b0 = s.b0;
         // Emotion changes how snappily the camera body moves; the aim's smoothing stays put
         // so the tracked tilt/pan is the same shape at every E and the styling layers alone

@@ -2,7 +2,6 @@
 //! headroom, lead room and any joint-line cut off a camera.
 
 use super::{AdjustCall, FfiError, cinecam_adjust_report, cinecam_exact_adjustor, cinecam_intrinsics, cinecam_status, expect_len, guard, input, output, read_camera, read_pose, reference, write};
-use crate::adjust::{AdjustOptions, ExactAdjuster};
 use crate::intrinsics::Intrinsics;
 use crate::shot_size::{Framing, ShotOptions, ShotSize, frame_and_adjust, frame_shot, measure};
 
@@ -197,25 +196,14 @@ pub unsafe extern "C" fn cinecam_exact_adjust_shot(
         let base = &reference(adjustor, "adjustor")?.inner;
         let size = read_size(size)?;
         let range = read_range(focal_range_mm)?;
-        let adjuster = match range {
-            Some(r) => ExactAdjuster::new(AdjustOptions { focal_range_mm: Some(r), ..*base.options() })?.with_line_rule(base.line_rule())?,
-            None => *base,
-        };
+        let adjuster = if range.is_some() { base.with_focal_range(range)? } else { *base };
         let mut focal = f32::NAN;
         let one = AdjustCall { intrinsics, camera, camera_len, pose, pose_len, out_camera, out_camera_len, out_report };
         one.run(|pose, c0, i, _| {
-            let (sized, lens) = match size {
-                None => (*c0, *i),
-                Some(size) => {
-                    let mut last = (*c0, *i);
-                    frame_and_adjust(pose, c0, i, size, &ShotOptions { focal_range_mm: range }, |c, lens| {
-                        last = (*c, *lens);
-                        adjuster.adjust(pose, c, lens).map(|a| a.placement)
-                    })?;
-                    last
-                }
+            let a = match size {
+                None => adjuster.adjust(pose, c0, i)?,
+                Some(size) => frame_and_adjust(pose, c0, i, size, &ShotOptions { focal_range_mm: range }, |c, lens| adjuster.adjust(pose, c, lens))?.adjusted,
             };
-            let a = adjuster.adjust(pose, &sized, &lens)?;
             focal = a.focal_length_mm;
             Ok((a.placement, Some(cinecam_adjust_report::new(&a.metrics, a.method as u32, a.solved))))
         })?;

@@ -90,8 +90,7 @@ fn a_per_frame_emotion_curve_is_accepted() {
 /// 95 % of the frames (pooled over the Bandai run and dash clips, as `eval director --mocap`).
 #[test]
 fn a_full_shot_of_a_run_towards_the_camera_keeps_the_feet() {
-    use cinecam::shot_size::{ShotSize, frame_shot};
-    use cinecam_tools::eval::director::camera_ahead_of_travel;
+    use cinecam_tools::eval::director::run_towards_camera;
     let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/mocap/bandai-1/data"));
     let Ok(entries) = std::fs::read_dir(dir) else {
         println!("skipping: {} is absent", dir.display());
@@ -106,13 +105,12 @@ fn a_full_shot_of_a_run_towards_the_camera_keeps_the_feet() {
         }
         let clip = cinecam::bvh::import_bvh(&std::fs::read(entry.path()).unwrap(), &Default::default()).unwrap();
         let frames = clip.grounded_frames();
-        let Some(ahead) = camera_ahead_of_travel(&frames, 6.0).filter(|_| frames.len() >= 30) else { continue };
-        let sized = frame_shot(&frames[0], &ahead, &intrinsics, ShotSize::Full, &Default::default()).unwrap().placement;
-        let start = ExactAdjuster::default().adjust(&frames[0], &sized, &intrinsics).unwrap().placement;
-        let shot = direct(&frames, &Emotion::Constant(1.0), &start, &intrinsics, &DirectorSettings::default()).unwrap();
-        let s = framing_stats(&frames, &shot.cameras, &shot.in_transition, &intrinsics);
-        whole += (s.fully_on_frame * frames.len() as f32).round() as usize;
-        total += frames.len();
+        if frames.len() < 30 {
+            continue;
+        }
+        if let Some((w, t)) = run_towards_camera(&frames, &intrinsics).unwrap() {
+            (whole, total) = (whole + w, total + t);
+        }
     }
     assert!(total > 1000, "the run and dash clips: {total} frames");
     let share = whole as f64 / total as f64;

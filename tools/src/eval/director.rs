@@ -96,6 +96,23 @@ pub fn camera_ahead_of_travel(motion: &[Pose], ahead_m: f32) -> Option<Placement
     Some(Placement::new(position, (-dir.x).atan2(-dir.z).to_degrees(), 5.0, 0.0))
 }
 
+/// Issue 15's run study: a `full` shot of a run towards the camera, from a camera on the line
+/// of travel 6 m ahead ([`camera_ahead_of_travel`]) framed to `full` and put on a third by the
+/// exact adjuster, directed at E = 1 with the default settings. Returns the frames with every
+/// joint on frame and the frames shot; `None` when the actor travels under a metre or no full
+/// shot can be framed from there.
+pub fn run_towards_camera(motion: &[Pose], intrinsics: &Intrinsics) -> cinecam::error::Result<Option<(usize, usize)>> {
+    use cinecam::director::{DirectorSettings, Emotion, direct};
+    use cinecam::shot_size::{ShotOptions, ShotSize, frame_shot};
+    let Some(ahead) = camera_ahead_of_travel(motion, 6.0) else { return Ok(None) };
+    let Ok(sized) = frame_shot(&motion[0], &ahead, intrinsics, ShotSize::Full, &ShotOptions::default()) else { return Ok(None) };
+    let start = cinecam::adjust::ExactAdjuster::default().adjust(&motion[0], &sized.placement, intrinsics)?.placement;
+    let shot = direct(motion, &Emotion::Constant(1.0), &start, intrinsics, &DirectorSettings::default())?;
+    let params = CompositionParams::default();
+    let whole = motion.iter().zip(&shot.cameras).filter(|(p, c)| composition::evaluate(p, c, intrinsics, &params).visible.iter().all(|v| *v)).count();
+    Ok(Some((whole, motion.len())))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

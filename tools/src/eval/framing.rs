@@ -4,7 +4,7 @@
 //! size, before and after the thirds adjustment, does it cut at a joint line, how far is the
 //! headroom (or the eye line) from the rule, and how far did the camera move.
 
-use cinecam::adjust::{AdjustOptions, ExactAdjuster};
+use cinecam::adjust::ExactAdjuster;
 use cinecam::intrinsics::Intrinsics;
 use cinecam::placement::Placement;
 use cinecam::pose::Pose;
@@ -65,10 +65,10 @@ pub fn outcome(case: &FramingCase, size: ShotSize, options: &ShotOptions) -> Siz
         Err(e) => return SizeOutcome { refused_too_close: e.message.contains("from the actor"), ..Default::default() },
     };
     // The adjuster `cinecam adjust --shot` uses: the same focal range as the sizing.
-    let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: options.focal_range_mm, ..AdjustOptions::default() }).expect("a checked range");
+    let adjuster = ExactAdjuster::default().with_focal_range(options.focal_range_mm).expect("a checked range");
     let exact = |c: &Placement, lens: &Intrinsics| Ok(adjuster.adjust(&case.pose, c, lens).map(|a| a.placement).unwrap_or(*c));
-    let (adjusted, focal) = frame_and_adjust(&case.pose, &case.camera, &case.intrinsics, size, options, exact).unwrap_or((shot.placement, shot.focal_length_mm));
-    let lens = Intrinsics { focal_length_mm: focal, ..case.intrinsics };
+    let (adjusted, lens) = frame_and_adjust(&case.pose, &case.camera, &case.intrinsics, size, options, exact)
+        .map_or((shot.placement, Intrinsics { focal_length_mm: shot.focal_length_mm, ..case.intrinsics }), |s| (s.adjusted, s.lens));
     let after = measure(&case.pose, &adjusted, &lens);
     let headroom_off = |rule: f32| (after.headroom.unwrap_or(0.0) - rule).abs();
     let top_error = match size {

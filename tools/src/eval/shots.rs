@@ -283,15 +283,15 @@ pub fn shot_figures(motion: &[Pose], cameras: &[Placement], intrinsics: &Intrins
     let velocity = hips_ground_velocity(motion, fps);
     let (mut head, mut none, mut moving, mut kept) = (0usize, 0usize, 0usize, 0usize);
     let (mut size_kept, mut cuts, mut headroom, mut headroom_frames) = (0usize, 0usize, 0.0f64, 0usize);
-    let first_size = motion.first().zip(cameras.first()).map(|(p, c)| shot_size::measure(p, c, intrinsics).size);
+    let mut first_size = None;
     for ((pose, cam), v) in motion.iter().zip(cameras).zip(&velocity) {
-        let framing = shot_size::measure(pose, cam, intrinsics);
-        size_kept += usize::from(Some(framing.size) == first_size);
-        cuts += usize::from(framing.cut_at.is_some());
-        if let Some(h) = framing.headroom {
+        let c = composition::evaluate(pose, cam, intrinsics, &params);
+        let shot = shot_size::measure_composed(pose, cam, intrinsics, &c);
+        size_kept += usize::from(shot.size == *first_size.get_or_insert(shot.size));
+        cuts += usize::from(shot.cut_at.is_some());
+        if let Some(h) = shot.headroom {
             (headroom, headroom_frames) = (headroom + f64::from(h), headroom_frames + 1);
         }
-        let c = composition::evaluate(pose, cam, intrinsics, &params);
         head += usize::from(c.visible[Joint::Head.index()]);
         none += usize::from(c.visible_count() == 0);
         if let Some(k) = lead_room(pose, *v, cam, intrinsics, c.body_centre.map(|b| b.x)) {
@@ -939,7 +939,7 @@ mod tests {
         let models = Models::default();
         // The example names a shot size: the start is framed to it and adjusted, as `shoot` does.
         let exact = |c: &Placement, i: &Intrinsics| ExactAdjuster::default().adjust(&scene.frames[0], c, i).map(|a| a.placement);
-        let (start, _) = cinecam::shot_size::frame_and_adjust(&scene.frames[0], &scene.camera, &scene.intrinsics, scene.shot.unwrap(), &Default::default(), exact).unwrap();
+        let start = cinecam::shot_size::frame_and_adjust(&scene.frames[0], &scene.camera, &scene.intrinsics, scene.shot.unwrap(), &Default::default(), exact).unwrap().adjusted;
         let settings = DirectorSettings { seed: 3, fps: scene.fps, ..Default::default() };
         let d = direct(&scene.frames, &Emotion::Constant(2.0), &start, &scene.intrinsics, &settings).unwrap().cameras;
         assert_eq!(shoot(Method::Director, &scene, &models, 3).unwrap(), d);

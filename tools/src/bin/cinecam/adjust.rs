@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use cinecam::shot_size::{ShotOptions, ShotSize, frame_and_adjust, joint_line_name, measure};
-use cinecam::{AdjustOptions, ExactAdjuster, Intrinsics, scene::placement_json};
+use cinecam::{ExactAdjuster, Intrinsics, scene::placement_json};
 use serde_json::json;
 
 use crate::common::{CliResult, load_scene_with_shot};
@@ -42,24 +42,18 @@ pub fn run(args: Args) -> CliResult {
     let pose = scene.frames.get(args.frame).ok_or_else(|| {
         format!("{}: --frame {} is out of range; the scene has {} frames", args.scene.display(), args.frame, scene.frames.len())
     })?;
-    let adjuster = ExactAdjuster::new(AdjustOptions { focal_range_mm: args.focal_range, ..AdjustOptions::default() }).map_err(|e| e.to_string())?;
+    let adjuster = ExactAdjuster::default().with_focal_range(args.focal_range).map_err(|e| e.to_string())?;
     let place = |e: cinecam::Error| format!("{}: {e}", args.scene.display());
     // With a shot size: frame it (dolly, or zoom within --focal-range) and adjust, as `shoot`
     // does; the table shows the last sizing pass's camera as the one adjusted.
-    let (rough, lens) = match scene.shot {
-        None => (scene.camera, scene.intrinsics),
+    let (rough, lens, a) = match scene.shot {
+        None => (scene.camera, scene.intrinsics, adjuster.adjust(pose, &scene.camera, &scene.intrinsics).map_err(place)?),
         Some(size) => {
             let options = ShotOptions { focal_range_mm: args.focal_range };
-            let mut sized = (scene.camera, scene.intrinsics);
-            frame_and_adjust(pose, &scene.camera, &scene.intrinsics, size, &options, |c, lens| {
-                sized = (*c, *lens);
-                adjuster.adjust(pose, c, lens).map(|a| a.placement)
-            })
-            .map_err(place)?;
-            sized
+            let shot = frame_and_adjust(pose, &scene.camera, &scene.intrinsics, size, &options, |c, lens| adjuster.adjust(pose, c, lens)).map_err(place)?;
+            (shot.sized, shot.lens, shot.adjusted)
         }
     };
-    let a = adjuster.adjust(pose, &rough, &lens).map_err(place)?;
     let framing = measure(pose, &a.placement, &Intrinsics { focal_length_mm: a.focal_length_mm, ..lens });
     // Before = the scene's camera, so RoTSft and AdjDis span the whole job; VisAcc and the
     // losses are the adjustment's own (against the sized camera: a size changes what is shown).

@@ -190,8 +190,7 @@ fn director(takes: usize, plot: Option<std::path::PathBuf>, mocap: &[std::path::
 /// `eval director --mocap`: swings with import's rough camera, and full shots of runs towards the camera.
 fn director_on_capture(mocap: &[std::path::PathBuf]) -> CliResult {
     use cinecam::director::{DirectorSettings, Emotion, direct};
-    use cinecam::shot_size::{ShotOptions, ShotSize, frame_shot};
-    use cinecam_tools::eval::director::{camera_ahead_of_travel, swings};
+    use cinecam_tools::eval::director::{run_towards_camera, swings};
     let files = crate::common::bvh_files(mocap)?;
     let options = cinecam::bvh::ImportOptions::default();
     let (clips, skipped) = crate::common::import_each(&files, |name, _, bytes| {
@@ -215,12 +214,12 @@ fn director_on_capture(mocap: &[std::path::PathBuf]) -> CliResult {
         quick_total += quick;
         // A full shot of a run towards the camera.
         let lower = name.to_lowercase();
-        let Some(ahead) = (lower.contains("run") || lower.contains("dash")).then(|| camera_ahead_of_travel(frames, 6.0)).flatten() else { continue };
-        let Ok(sized) = frame_shot(&frames[0], &ahead, &intrinsics, ShotSize::Full, &ShotOptions::default()) else { continue };
-        let start = ExactAdjuster::default().adjust(&frames[0], &sized.placement, &intrinsics).map_err(|e| format!("{name}: {e}"))?.placement;
-        let shot = direct(frames, &Emotion::Constant(1.0), &start, &intrinsics, &settings).map_err(|e| format!("{name}: {e}"))?;
-        let whole = frames.iter().zip(&shot.cameras).filter(|(p, c)| cinecam::composition::evaluate(p, c, &intrinsics, &Default::default()).visible.iter().all(|v| *v)).count();
-        runs.push((name.clone(), whole, frames.len()));
+        if !(lower.contains("run") || lower.contains("dash")) {
+            continue;
+        }
+        if let Some((whole, total)) = run_towards_camera(frames, &intrinsics).map_err(|e| format!("{name}: {e}"))? {
+            runs.push((name.clone(), whole, total));
+        }
     }
     bar.finish_and_clear();
     let directed = clips.iter().filter(|(_, f)| f.len() >= 30).count();
